@@ -1,0 +1,39 @@
+# The engine, one static library per module. The DEPENDS lists are the layering rule:
+# a module may use only what it lists (and what those list), so the link fails when a
+# lower layer reaches up.
+#
+#   core                       time scales, geodesy, error types
+#   gnss   geo                 bottom layer: satellites and receivers / frames, terrain, route
+#   matching odometer          map matching criteria, CDOP / odometer calibration
+#   engine  evaluation         the OMMGPS epoch loop / beacon and truth statistics
+#   io  simulation             file formats / the trip simulator
+function(ommgps_module name)
+  cmake_parse_arguments(M "" "" "DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(sources)
+    add_library(ommgps_${name} STATIC ${sources})
+    target_include_directories(ommgps_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(ommgps_${name} PUBLIC ${M_DEPENDS}
+                          PRIVATE ommgps_warnings ${M_PRIVATE_DEPENDS})
+  else()  # a module whose sources have not landed yet: headers only
+    add_library(ommgps_${name} INTERFACE)
+    target_include_directories(ommgps_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(ommgps_${name} INTERFACE ${M_DEPENDS})
+  endif()
+  add_library(ommgps::${name} ALIAS ommgps_${name})
+endfunction()
+
+ommgps_module(core DEPENDS Eigen3::Eigen)
+ommgps_module(gnss DEPENDS ommgps::core PRIVATE_DEPENDS ZLIB::ZLIB)
+ommgps_module(geo DEPENDS ommgps::core PRIVATE_DEPENDS PROJ::proj GDAL::GDAL GEOS::geos_c)
+ommgps_module(matching DEPENDS ommgps::geo ommgps::gnss)
+ommgps_module(odometer DEPENDS ommgps::geo)
+ommgps_module(engine DEPENDS ommgps::matching ommgps::odometer)
+ommgps_module(evaluation DEPENDS ommgps::geo)
+ommgps_module(io DEPENDS ommgps::engine ommgps::evaluation
+              PRIVATE_DEPENDS GDAL::GDAL ZLIB::ZLIB nlohmann_json::nlohmann_json)
+ommgps_module(simulation DEPENDS ommgps::io)
+
+add_library(ommgps INTERFACE)
+add_library(ommgps::ommgps ALIAS ommgps)
+target_link_libraries(ommgps INTERFACE ommgps::io ommgps::simulation)

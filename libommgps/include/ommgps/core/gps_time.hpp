@@ -1,0 +1,61 @@
+#pragma once
+// GPS time (GPST): the one time scale used inside OMMGPS. UTC appears only at the edges
+// (timestamps with a zone in CSV files, NMEA), converted with the leap-second table.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace ommgps {
+
+struct CalendarTime {
+  int year = 1980, month = 1, day = 6, hour = 0, minute = 0;
+  double second = 0.0;
+};
+
+class GpsTime {
+ public:
+  static constexpr int64_t kSecondsPerWeek = 604800;
+
+  GpsTime() = default;
+  // Seconds since the GPS epoch 1980-01-06T00:00:00 GPST, split so that sub-nanosecond
+  // resolution survives over decades.
+  GpsTime(int64_t whole_seconds, double fraction);
+
+  static GpsTime fromWeekTow(int week, double tow);
+  static GpsTime fromCalendar(const CalendarTime& gpst);
+  static GpsTime fromUtc(const CalendarTime& utc);
+  // ISO 8601 "YYYY-MM-DD[T ]hh:mm:ss[.fff][Z|+hh:mm|-hh:mm]". With a zone it is UTC
+  // (converted with leap seconds), without one it is GPS time. nullopt if malformed.
+  static std::optional<GpsTime> parseIso(std::string_view text);
+
+  int week() const;
+  double tow() const;                     // seconds of week
+  CalendarTime calendar() const;          // in GPS time
+  CalendarTime utcCalendar() const;
+  std::string iso(int decimals = 3) const;  // GPS time scale, no zone designator
+
+  int64_t wholeSeconds() const { return whole_; }
+  double fraction() const { return frac_; }
+
+  GpsTime operator+(double seconds) const;
+  GpsTime operator-(double seconds) const { return *this + (-seconds); }
+  double operator-(const GpsTime& other) const;  // seconds
+  bool operator<(const GpsTime& o) const { return (*this - o) < 0.0; }
+  bool operator>(const GpsTime& o) const { return o < *this; }
+  bool operator<=(const GpsTime& o) const { return !(o < *this); }
+  bool operator>=(const GpsTime& o) const { return !(*this < o); }
+  bool operator==(const GpsTime& o) const { return whole_ == o.whole_ && frac_ == o.frac_; }
+  bool operator!=(const GpsTime& o) const { return !(*this == o); }
+
+ private:
+  int64_t whole_ = 0;
+  double frac_ = 0.0;  // in [0, 1)
+};
+
+// GPST - UTC in whole seconds at a UTC instant given as seconds since the GPS epoch
+// counted in UTC. Valid from 1980 on; the table ends with the 2017-01-01 leap second.
+int leapSecondsAtUtc(int64_t utc_seconds_since_gps_epoch);
+
+}  // namespace ommgps

@@ -1,0 +1,1 @@
+ommgps_test(test_core SOURCES test_gps_time.cpp test_geodesy.cpp LIBS ommgps::core)
