@@ -42,12 +42,24 @@ struct LeapSecond {
   int year, month, gps_minus_utc;
 };
 // Dates (UTC, first day of the month) from which GPST - UTC takes the given value.
-constexpr std::array<LeapSecond, 18> kLeapSeconds{{{1981, 7, 1},  {1982, 7, 2},  {1983, 7, 3},
-                                                   {1985, 7, 4},  {1988, 1, 5},  {1990, 1, 6},
-                                                   {1991, 1, 7},  {1992, 7, 8},  {1993, 7, 9},
-                                                   {1994, 7, 10}, {1996, 1, 11}, {1997, 7, 12},
-                                                   {1999, 1, 13}, {2006, 1, 14}, {2009, 1, 15},
-                                                   {2012, 7, 16}, {2015, 7, 17}, {2017, 1, 18}}};
+constexpr std::array<LeapSecond, 18> kLeapSeconds{{{1981, 7, 1},
+                                                   {1982, 7, 2},
+                                                   {1983, 7, 3},
+                                                   {1985, 7, 4},
+                                                   {1988, 1, 5},
+                                                   {1990, 1, 6},
+                                                   {1991, 1, 7},
+                                                   {1992, 7, 8},
+                                                   {1993, 7, 9},
+                                                   {1994, 7, 10},
+                                                   {1996, 1, 11},
+                                                   {1997, 7, 12},
+                                                   {1999, 1, 13},
+                                                   {2006, 1, 14},
+                                                   {2009, 1, 15},
+                                                   {2012, 7, 16},
+                                                   {2015, 7, 17},
+                                                   {2017, 1, 18}}};
 
 CalendarTime calendarFrom(int64_t whole, double frac) {
   int64_t days = whole / kSecondsPerDay;
@@ -162,7 +174,9 @@ double GpsTime::tow() const {
   return static_cast<double>(whole_ - static_cast<int64_t>(week()) * kSecondsPerWeek) + frac_;
 }
 
-CalendarTime GpsTime::calendar() const { return calendarFrom(whole_, frac_); }
+CalendarTime GpsTime::calendar() const {
+  return calendarFrom(whole_, frac_);
+}
 
 CalendarTime GpsTime::utcCalendar() const {
   // The leap count at the UTC instant equals the count at (GPST - count) except inside
@@ -181,8 +195,8 @@ std::string GpsTime::iso(int decimals) const {
   char buf[64];
   const int sec = static_cast<int>(c.second);
   if (decimals <= 0) {
-    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", c.year, c.month, c.day,
-                  c.hour, c.minute, sec);
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", c.year, c.month, c.day, c.hour,
+                  c.minute, sec);
   } else {
     char fbuf[32];
     std::snprintf(fbuf, sizeof fbuf, "%.*f", decimals, t.frac_);

@@ -31,8 +31,8 @@ class GpsTime {
   static std::optional<GpsTime> parseIso(std::string_view text);
 
   int week() const;
-  double tow() const;                     // seconds of week
-  CalendarTime calendar() const;          // in GPS time
+  double tow() const;             // seconds of week
+  CalendarTime calendar() const;  // in GPS time
   CalendarTime utcCalendar() const;
   std::string iso(int decimals = 3) const;  // GPS time scale, no zone designator
 

@@ -12,7 +12,8 @@ class InputError : public std::runtime_error {
   // source: a file path, "layer 'routes'", "feature 12 of layer 'routes'", ...
   // line: 1-based line number, or 0 where lines do not apply.
   InputError(std::string source, long line, const std::string& problem);
-  InputError(std::string source, const std::string& problem) : InputError(std::move(source), 0, problem) {}
+  InputError(std::string source, const std::string& problem)
+      : InputError(std::move(source), 0, problem) {}
 
   const std::string& source() const { return source_; }
   long line() const { return line_; }
