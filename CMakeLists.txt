@@ -38,6 +38,18 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(libommgps)
 add_subdirectory(tools)
 
+# The QGIS plugin (plugin/, ui/, metadata/), built where QGIS's development files are found.
+option(OMMGPS_BUILD_PLUGIN "Build the QGIS plugin and its Python shim" ON)
+if(OMMGPS_BUILD_PLUGIN)
+  list(APPEND CMAKE_MODULE_PATH /usr/share/qgis)
+  find_package(QGIS)
+  if(QGIS_FOUND)
+    add_subdirectory(plugin)
+  else()
+    message(STATUS "QGIS development files not found: the QGIS plugin is not built")
+  endif()
+endif()
+
 if(OMMGPS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

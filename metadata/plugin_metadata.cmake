@@ -1,0 +1,21 @@
+# ommgps_plugin_metadata(<metadata.txt out>)
+# Configures metadata.txt.in (the one source of the plugin's metadata) into <out> and sets
+# OMMGPS_PLUGIN_<KEY> in the caller for the keys the C++ plugin exports (name, description,
+# category, version, icon), so the C++ and Python plugins always say the same.
+function(ommgps_plugin_metadata out)
+  configure_file(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/metadata.txt.in ${out} @ONLY)
+  file(STRINGS ${out} lines REGEX "^[a-zA-Z]+=")
+  foreach(key name description category version icon)
+    set(value "")
+    foreach(line ${lines})
+      if(line MATCHES "^${key}=(.*)$")
+        set(value "${CMAKE_MATCH_1}")
+      endif()
+    endforeach()
+    if(value STREQUAL "")
+      message(FATAL_ERROR "metadata.txt.in has no '${key}=' line")
+    endif()
+    string(TOUPPER ${key} upper)
+    set(OMMGPS_PLUGIN_${upper} "${value}" PARENT_SCOPE)
+  endforeach()
+endfunction()

@@ -1,0 +1,31 @@
+#include "processing/feedback_progress.hpp"
+
+#include <qgsexception.h>
+#include <qgsprocessingfeedback.h>
+
+#include <QObject>
+
+namespace ommgps::plugin {
+
+void FeedbackProgress::step(long done, long total) {
+  throwIfCanceled();
+  if (feedback_ && total > 0) feedback_->setProgress(100.0 * double(done) / double(total));
+}
+
+bool FeedbackProgress::canceled() const {
+  return feedback_ && feedback_->isCanceled();
+}
+
+void FeedbackProgress::throwIfCanceled() const {
+  if (canceled()) throw QgsProcessingException(QObject::tr("canceled by the user"));
+}
+
+void FeedbackProgress::info(const QString& message) const {
+  if (feedback_) feedback_->pushInfo(message);
+}
+
+void FeedbackProgress::warn(const QString& message) const {
+  if (feedback_) feedback_->pushWarning(message);
+}
+
+}  // namespace ommgps::plugin
