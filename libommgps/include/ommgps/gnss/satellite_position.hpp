@@ -1,0 +1,45 @@
+#pragma once
+// A satellite as seen by one pseudorange: the transmission time from the receiver time tag
+// and the pseudorange, the broadcast position and clock at that time, and the variance of
+// the broadcast orbit and clock (ALGORITHMS.md 7.2-7.3 [S]).
+
+#include <optional>
+
+#include "ommgps/gnss/ephemeris_state.hpp"
+#include "ommgps/gnss/navigation_store.hpp"
+
+namespace ommgps::gnss {
+
+struct SatelliteModel {
+  bool use_group_delay = true;            // subtract TGD/BGD of the single frequency used [S]
+  bool use_relativity = true;             // keep the F e sqrt(A) sin E clock term [S]
+  double glonass_sigma_m = 5.0;           // m, GLONASS orbit+clock sigma (no URA broadcast) [S]
+  double unknown_accuracy_sigma_m = 0.0;  // m; 0 = exclude satellites without URA [S]
+};
+
+struct SatelliteAtTransmission {
+  SatId sat;
+  GpsTime transmission_time;     // GPST, satellite clock removed
+  Vec3 position = Vec3::Zero();  // m, ECEF of the transmission instant
+  double clock_s = 0.0;          // total satellite clock offset incl. relativity and TGD
+  double variance_m2 = 0.0;      // orbit + clock (URA^2)
+  int glonass_frequency = 0;     // GLONASS channel, else 0
+};
+
+// Transmission time t_tx = t_rx - P/c - dt_sv with dt_sv iterated on the clock polynomial
+// (7.3), then position and full clock at t_tx. nullopt: no usable record, or URA unusable.
+std::optional<SatelliteAtTransmission> satelliteAtTransmission(const NavigationStore& nav,
+                                                               const SatId& sat,
+                                                               const GpsTime& receive_time,
+                                                               double pseudorange_m,
+                                                               const SatelliteModel& model = {});
+
+// Nominal URA (m) of the index that covers a broadcast accuracy value (IS-GPS-200
+// 20.3.3.3.1.3); 0 where the value is beyond index 14 ("use at own risk").
+double nominalUra(double accuracy_m);
+
+// Geometric range with the Earth's rotation during signal flight (Sagnac term), the one
+// form used by the solver and by pseudorange corrections. unit_los: receiver to satellite.
+double sagnacRange(const Vec3& satellite, const Vec3& receiver, Vec3* unit_los = nullptr);
+
+}  // namespace ommgps::gnss

@@ -1,0 +1,44 @@
+#pragma once
+// Every tunable number of the single point positioning solver (ALGORITHMS.md 7 and 8).
+// The pseudorange of each satellite is chosen by gnss/signal_selection.hpp.
+
+#include <vector>
+
+#include "ommgps/gnss/observation.hpp"
+#include "ommgps/gnss/saastamoinen.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
+
+namespace ommgps::gnss {
+
+enum class SppWeighting { Elevation, Uniform };
+
+struct SppOptions {
+  std::vector<System> systems = {System::Gps};  // systems used; others are ignored [R]
+  double elevation_mask_deg = 15.0;             // deg, at the a priori position [P]
+  int max_satellites = 0;                       // keep the N highest after the mask; 0 = all [R]
+  bool use_ionosphere = true;                   // Klobuchar from the navigation header [S]
+  double iono_absent_sigma_m = 5.0;  // m, I = 0 with this sigma where no Klobuchar set [R]
+  double iono_sigma_factor = 0.5;    // sigma_I = factor * I (RTKLIB ERR_BRDCI) [S]
+  bool use_troposphere = true;       // Saastamoinen, standard atmosphere [S]
+  double tropo_sigma_m = 0.3;        // m, sigma_T = this / (sin el + 0.1) (RTKLIB) [S]
+  StandardAtmosphere atmosphere;     // relative humidity 0.7 [S]
+  SatelliteModel satellite;          // TGD, relativity, GLONASS sigma [S]
+  SppWeighting weighting = SppWeighting::Elevation;  // 7.7 [S]
+  double sigma_a_m = 0.3;                            // m, elevation-independent code sigma [S]
+  double sigma_b_m = 0.3;                            // m, code sigma term divided by sin(el) [S]
+  double sigma_codebias_m = 0.3;                     // m, code bias sigma [S]
+  int max_iterations = 10;                           // least-squares iterations [S]
+  double convergence_m = 1e-4;                       // m, stop when the update norm is below [S]
+  double max_condition = 1e12;                       // normal matrix condition number limit [S]
+  double pr_min_m = 1.8e7;                           // m, plausible pseudorange, lower bound [R]
+  double pr_max_m = 3.0e7;                           // m, upper bound for MEO satellites [R]
+  double pr_max_high_orbit_m = 4.4e7;  // m, upper bound for BeiDou/QZSS GEO and IGSO [R]
+  bool validate = false;               // chi-square and GDOP test (7.10) [R]
+  double chi2_alpha = 0.001;           // false-alarm probability of the chi-square test [R]
+  double max_gdop = 30.0;              // GDOP limit of the validation [S]
+  bool raim_fde = false;               // single-satellite exclusion when validation fails [R]
+  int fde_min_satellites = 6;          // satellites needed to try an exclusion (7.10) [S]
+  double sigma_uere_m = 1.0;           // m, UERE used for the aided DOP row [R]
+};
+
+}  // namespace ommgps::gnss

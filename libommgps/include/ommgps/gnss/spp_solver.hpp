@@ -1,0 +1,43 @@
+#pragma once
+// Height-aided single point positioning from one epoch of code observations
+// (ALGORITHMS.md 7): broadcast orbits and clocks, Klobuchar, Saastamoinen, elevation mask
+// fixed at the a priori position, elevation weights, one receiver clock per system,
+// iterated least squares, DOPs, optional validation and RAIM-FDE.
+
+#include <cmath>
+#include <map>
+
+#include "ommgps/gnss/navigation_store.hpp"
+#include "ommgps/gnss/observation.hpp"
+#include "ommgps/gnss/spp_options.hpp"
+#include "ommgps/gnss/spp_solution.hpp"
+
+namespace ommgps::gnss {
+
+// What the caller knows before the epoch. The caller forms h_aid = DTM height + geoid
+// undulation + antenna height; the gnss module knows no terrain.
+struct SppAiding {
+  Vec3 apriori_ecef = Vec3::Zero();  // m; mask and models are evaluated here
+  double height_m = NAN;             // ellipsoidal antenna height h_aid; NaN: no height row
+  double sigma_h_m = 3.0;            // m, sigma of h_aid (ALGORITHMS.md 7.8) [R]
+};
+
+// Metres added to the model-corrected pseudorange of each satellite (virtual DGPS, 2.6).
+// When given, satellites without an entry are not used.
+using PseudorangeCorrections = std::map<SatId, double>;
+
+class SppSolver {
+ public:
+  explicit SppSolver(SppOptions options = {});
+
+  SppSolution solve(const ObservationEpoch& epoch, const NavigationStore& nav,
+                    const SppAiding* aiding = nullptr,
+                    const PseudorangeCorrections* corrections = nullptr) const;
+
+  const SppOptions& options() const { return options_; }
+
+ private:
+  SppOptions options_;
+};
+
+}  // namespace ommgps::gnss

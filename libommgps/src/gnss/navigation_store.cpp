@@ -1,0 +1,112 @@
+#include "ommgps/gnss/navigation_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ommgps/gnss/ephemeris_kepler.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+// GPS/QZSS: IODE must equal the 8 low bits of IODC of the same data set (IS-GPS-200
+// 20.3.4.4); a mismatch is a record caught mid-upload.
+bool issueOfDataConsistent(const KeplerEphemeris& e) {
+  if (e.sat.system != System::Gps && e.sat.system != System::Qzss) return true;
+  return e.iode == (e.iodc & 0xFF);
+}
+
+template <typename Record>
+void insertSorted(std::vector<Record>& list, const Record& r) {
+  const auto at = std::upper_bound(list.begin(), list.end(), r,
+                                   [](const Record& a, const Record& b) { return a.toe < b.toe; });
+  list.insert(at, r);
+}
+
+// The closest toe within max_age among the records accepted by `usable`; the later one on
+// a tie (it is the newer upload of the same fit).
+template <typename Record, typename Usable>
+const Record* closest(const std::vector<Record>& list, const GpsTime& t, double max_age,
+                      Usable usable) {
+  const Record* best = nullptr;
+  double best_age = max_age;
+  for (const Record& r : list) {
+    const double age = std::fabs(t - r.toe);
+    if (age <= best_age && usable(r)) {
+      best = &r;
+      best_age = age;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+NavigationStore::NavigationStore(EphemerisSelection selection) : selection_(selection) {}
+
+NavigationStore::NavigationStore(const NavigationData& data, EphemerisSelection selection)
+    : selection_(selection) {
+  add(data);
+}
+
+void NavigationStore::add(const NavigationData& data) {
+  for (const auto& e : data.kepler) {
+    if (issueOfDataConsistent(e)) insertSorted(kepler_[e.sat], e);
+  }
+  for (const auto& g : data.glonass) insertSorted(glonass_[g.sat], g);
+  if (!klobuchar_) klobuchar_ = data.klobuchar;
+  if (!beidou_klobuchar_) beidou_klobuchar_ = data.beidou_klobuchar;
+}
+
+double NavigationStore::maxAge(System system) const {
+  switch (system) {
+    case System::Galileo:
+      return selection_.galileo_max_age_s;
+    case System::Beidou:
+      return selection_.beidou_max_age_s;
+    case System::Glonass:
+      return selection_.glonass_max_age_s;
+    default:
+      return selection_.gps_max_age_s;
+  }
+}
+
+const KeplerEphemeris* NavigationStore::kepler(const SatId& sat, const GpsTime& t) const {
+  const auto it = kepler_.find(sat);
+  if (it == kepler_.end()) return nullptr;
+  const auto healthy = [&](const KeplerEphemeris& e) {
+    return !selection_.require_healthy || e.health == 0;
+  };
+  if (sat.system == System::Galileo && selection_.galileo_prefer_inav) {
+    const auto inav = [&](const KeplerEphemeris& e) { return healthy(e) && isGalileoInav(e); };
+    if (const auto* e = closest(it->second, t, maxAge(sat.system), inav)) return e;
+  }
+  return closest(it->second, t, maxAge(sat.system), healthy);
+}
+
+const GlonassEphemeris* NavigationStore::glonass(const SatId& sat, const GpsTime& t) const {
+  const auto it = glonass_.find(sat);
+  if (it == glonass_.end()) return nullptr;
+  return closest(it->second, t, maxAge(sat.system), [&](const GlonassEphemeris& g) {
+    return !selection_.require_healthy || g.health == 0;
+  });
+}
+
+std::optional<int> NavigationStore::glonassFrequencyNumber(int slot) const {
+  const auto it = glonass_.find(SatId{System::Glonass, slot});
+  if (it == glonass_.end() || it->second.empty()) return std::nullopt;
+  return it->second.front().frequency_number;
+}
+
+std::size_t NavigationStore::keplerCount() const {
+  std::size_t n = 0;
+  for (const auto& [sat, list] : kepler_) n += list.size();
+  return n;
+}
+
+std::size_t NavigationStore::glonassCount() const {
+  std::size_t n = 0;
+  for (const auto& [sat, list] : glonass_) n += list.size();
+  return n;
+}
+
+}  // namespace ommgps::gnss

@@ -1,0 +1,90 @@
+#include "ommgps/gnss/satellite_position.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "ommgps/gnss/ephemeris_glonass.hpp"
+#include "ommgps/gnss/ephemeris_kepler.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+constexpr int kClockIterations = 2;  // 7.3: the clock changes t_tx by < 1 ms, twice is exact
+
+template <typename ClockFn>
+GpsTime transmissionTime(const GpsTime& signal_time, ClockFn clock) {
+  double dt = 0.0;
+  for (int i = 0; i <= kClockIterations; ++i) dt = clock(signal_time - dt);
+  return signal_time - dt;
+}
+
+std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
+                                                  const GpsTime& signal_time,
+                                                  const SatelliteModel& model) {
+  const double sigma =
+      eph.accuracy > 0.0 ? nominalUra(eph.accuracy) : model.unknown_accuracy_sigma_m;
+  if (sigma <= 0.0) return std::nullopt;
+  SatelliteAtTransmission s;
+  s.sat = eph.sat;
+  s.transmission_time = transmissionTime(
+      signal_time, [&](const GpsTime& t) { return keplerClockPolynomial(eph, t); });
+  const auto state = keplerState(eph, s.transmission_time);
+  if (!state) return std::nullopt;
+  s.position = state->position;
+  s.clock_s = state->clock_s - (model.use_relativity ? 0.0 : state->relativity_s) -
+              (model.use_group_delay ? singleFrequencyGroupDelay(eph) : 0.0);
+  s.variance_m2 = sigma * sigma;
+  return s;
+}
+
+SatelliteAtTransmission fromGlonass(const GlonassEphemeris& eph, const GpsTime& signal_time,
+                                    const SatelliteModel& model) {
+  SatelliteAtTransmission s;
+  s.sat = eph.sat;
+  s.transmission_time =
+      transmissionTime(signal_time, [&](const GpsTime& t) { return glonassClock(eph, t); });
+  const EphemerisState state = glonassState(eph, s.transmission_time);
+  s.position = state.position;
+  s.clock_s = state.clock_s;
+  s.variance_m2 = model.glonass_sigma_m * model.glonass_sigma_m;
+  s.glonass_frequency = eph.frequency_number;
+  return s;
+}
+
+}  // namespace
+
+double nominalUra(double accuracy_m) {
+  static constexpr std::array<double, 15> kUra = {2.4,   3.4,   4.85,   6.85,   9.65,
+                                                  13.65, 24.0,  48.0,   96.0,   192.0,
+                                                  384.0, 768.0, 1536.0, 3072.0, 6144.0};
+  for (double u : kUra) {
+    if (accuracy_m <= u) return u;
+  }
+  return 0.0;
+}
+
+std::optional<SatelliteAtTransmission> satelliteAtTransmission(const NavigationStore& nav,
+                                                               const SatId& sat,
+                                                               const GpsTime& receive_time,
+                                                               double pseudorange_m,
+                                                               const SatelliteModel& model) {
+  const GpsTime signal_time = receive_time - pseudorange_m / kSpeedOfLight;
+  if (sat.system == System::Glonass) {
+    const auto* g = nav.glonass(sat, signal_time);
+    if (!g) return std::nullopt;
+    return fromGlonass(*g, signal_time, model);
+  }
+  const auto* e = nav.kepler(sat, signal_time);
+  if (!e) return std::nullopt;
+  return fromKepler(*e, signal_time, model);
+}
+
+double sagnacRange(const Vec3& satellite, const Vec3& receiver, Vec3* unit_los) {
+  const Vec3 d = satellite - receiver;
+  const double r = d.norm();
+  if (unit_los) *unit_los = d / r;
+  return r + wgs84::kOmegaEarth * (satellite.x() * receiver.y() - satellite.y() * receiver.x()) /
+                 kSpeedOfLight;
+}
+
+}  // namespace ommgps::gnss

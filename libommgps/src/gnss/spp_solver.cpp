@@ -1,0 +1,308 @@
+#include "ommgps/gnss/spp_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <set>
+
+#include "ommgps/gnss/ephemeris_kepler.hpp"
+#include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
+#include "ommgps/gnss/signal_selection.hpp"
+#include "ommgps/gnss/spp_dop.hpp"
+#include "ommgps/gnss/spp_validation.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "no a priori"
+
+// One satellite ready for the adjustment: the observation and its broadcast state.
+struct Candidate {
+  SatelliteAtTransmission sat;
+  double pseudorange_m = 0.0;
+  double correction_m = 0.0;
+  double elevation_at_apriori = 0.0;
+};
+
+// Unknown index of the receiver clock of a system: QZSS runs on GPST with GPS.
+System clockSystem(System s) {
+  return s == System::Qzss ? System::Gps : s;
+}
+
+double carrierHz(const SatelliteAtTransmission& s) {
+  switch (s.sat.system) {
+    case System::Beidou:
+      return 1561.098e6;
+    case System::Glonass:
+      return 1602.0e6 + 0.5625e6 * s.glonass_frequency;
+    default:
+      return kGpsL1Hz;
+  }
+}
+
+bool plausible(const SatId& sat, double pr, const SppOptions& o) {
+  const bool high = sat.system == System::Beidou || sat.system == System::Qzss;
+  return pr >= o.pr_min_m && pr <= (high ? o.pr_max_high_orbit_m : o.pr_max_m);
+}
+
+// The adjustment of one fixed satellite set, from a start position.
+class Adjustment {
+ public:
+  Adjustment(const SppOptions& o, const NavigationStore& nav, const GpsTime& t,
+             const std::vector<Candidate>& set, bool with_atmosphere, const SppAiding* aid)
+      : o_(o), nav_(nav), t_(t), set_(set), atmosphere_(with_atmosphere), aid_(aid) {
+    for (const auto& c : set_) columns_.emplace(clockSystem(c.sat.sat.system), 0);
+    int i = 3;
+    for (auto& [sys, col] : columns_) col = i++;
+  }
+
+  SppSolution run(const Vec3& start) {
+    SppSolution s;
+    s.time = t_;
+    s.height_aided = heightAided();
+    const int unknowns = 3 + static_cast<int>(columns_.size());
+    const int rows = static_cast<int>(set_.size()) + (s.height_aided ? 1 : 0);
+    if (set_.empty()) return fail(s, SppStatus::NoSatellites, "no usable satellite");
+    if (rows < unknowns) {
+      return fail(
+          s, SppStatus::TooFewObservations,
+          std::to_string(rows) + " observations for " + std::to_string(unknowns) + " unknowns");
+    }
+    x_ = Eigen::VectorXd::Zero(unknowns);
+    x_.head<3>() = start;
+    for (s.iterations = 1; s.iterations <= o_.max_iterations; ++s.iterations) {
+      linearise(s);
+      const Eigen::MatrixXd n = h_.transpose() * w_.asDiagonal() * h_;
+      const Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
+      if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
+          ldlt.rcond() < 1.0 / o_.max_condition) {
+        return fail(s, SppStatus::SingularGeometry, "singular geometry");
+      }
+      const Eigen::VectorXd dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
+      x_ += dx;
+      if (dx.norm() < o_.convergence_m) {
+        s.covariance = ldlt.solve(Eigen::MatrixXd::Identity(unknowns, unknowns));
+        finish(s, rows - unknowns);
+        return s;
+      }
+    }
+    s.iterations = o_.max_iterations;
+    return fail(s, SppStatus::NotConverged,
+                "not converged in " + std::to_string(o_.max_iterations) + " iterations");
+  }
+
+ private:
+  bool heightAided() const { return aid_ && std::isfinite(aid_->height_m); }
+
+  static SppSolution fail(SppSolution& s, SppStatus status, std::string reason) {
+    s.status = status;
+    s.reason = std::move(reason);
+    s.position = Vec3::Constant(NAN);
+    return std::move(s);
+  }
+
+  // Residuals v, design H and weights w at the current iterate; per-satellite records.
+  void linearise(SppSolution& s) {
+    const int rows = static_cast<int>(set_.size()) + (s.height_aided ? 1 : 0);
+    h_.setZero(rows, x_.size());
+    v_.resize(rows);
+    w_.resize(rows);
+    const Vec3 rx = x_.head<3>();
+    const Geodetic geo = ecefToGeodetic(rx);
+    s.satellites.resize(set_.size());
+    for (std::size_t i = 0; i < set_.size(); ++i) {
+      SppSatellite& u = s.satellites[i];
+      model(set_[i], rx, geo, u);
+      Vec3 los;
+      const double range = sagnacRange(u.position, rx, &los);
+      const int col = columns_.at(clockSystem(u.sat.system));
+      h_.row(i).head<3>() = -los.transpose();
+      h_(i, col) = 1.0;
+      v_[i] = u.corrected_pseudorange_m + u.correction_m - (range + x_[col]);
+      w_[i] = u.weight;
+      u.residual_m = v_[i];
+    }
+    if (s.height_aided) {
+      const int r = rows - 1;
+      h_.row(r).head<3>() << std::cos(geo.lat) * std::cos(geo.lon),
+          std::cos(geo.lat) * std::sin(geo.lon), std::sin(geo.lat);
+      v_[r] = aid_->height_m - geo.h;
+      w_[r] = 1.0 / (aid_->sigma_h_m * aid_->sigma_h_m);
+    }
+  }
+
+  // Atmosphere, model-corrected pseudorange and weight of one satellite at the iterate.
+  void model(const Candidate& c, const Vec3& rx, const Geodetic& geo, SppSatellite& u) const {
+    u.sat = c.sat.sat;
+    u.position = c.sat.position;
+    u.clock_s = c.sat.clock_s;
+    u.pseudorange_m = c.pseudorange_m;
+    u.correction_m = c.correction_m;
+    u.azel = azimuthElevation(geo, (c.sat.position - rx).normalized());
+    const bool models = atmosphere_ && rx.norm() > kMinAprioriRadius;
+    double var_iono = 0.0;
+    u.iono_m = 0.0;
+    if (models && o_.use_ionosphere) {
+      const auto& k = nav_.klobuchar();
+      if (k) {
+        const double scale = kGpsL1Hz / carrierHz(c.sat);
+        u.iono_m = klobucharDelay(*k, geo, u.azel, t_) * scale * scale;
+        var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
+      } else {
+        var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;
+      }
+    }
+    const double sin_el = std::sin(u.azel.elevation);
+    u.tropo_m = models && o_.use_troposphere
+                    ? saastamoinenDelay(geo.lat, geo.h, u.azel.elevation, o_.atmosphere)
+                    : 0.0;
+    const double var_tropo =
+        models && o_.use_troposphere ? std::pow(o_.tropo_sigma_m / (sin_el + 0.1), 2) : 0.0;
+    u.corrected_pseudorange_m =
+        c.pseudorange_m + kSpeedOfLight * c.sat.clock_s - u.iono_m - u.tropo_m;
+    if (o_.weighting == SppWeighting::Uniform) {
+      u.weight = 1.0;
+      return;
+    }
+    const double s = std::max(sin_el, 0.05);  // no infinite sigma below the horizon
+    const double var = o_.sigma_a_m * o_.sigma_a_m + std::pow(o_.sigma_b_m / s, 2) +
+                       c.sat.variance_m2 + var_iono + var_tropo +
+                       o_.sigma_codebias_m * o_.sigma_codebias_m;
+    u.weight = 1.0 / var;
+  }
+
+  void finish(SppSolution& s, int dof) {
+    linearise(s);  // post-fit residuals and per-satellite models at the solution
+    s.status = SppStatus::Ok;
+    s.position = x_.head<3>();
+    for (const auto& [sys, col] : columns_) s.receiver_clock_m[sys] = x_[col];
+    s.nsat = static_cast<int>(set_.size());
+    s.dof = dof;
+    if (dof > 0) {
+      double vv = (v_.array().square() * w_.array()).sum();
+      s.sigma0 = std::sqrt(vv / dof);
+    }
+    std::vector<AzEl> dirs;
+    for (const auto& u : s.satellites) dirs.push_back(u.azel);
+    s.dop = dilutionOfPrecision(dirs);
+    if (s.height_aided) s.aided_dop = dilutionOfPrecision(dirs, o_.sigma_uere_m / aid_->sigma_h_m);
+  }
+
+  const SppOptions& o_;
+  const NavigationStore& nav_;
+  GpsTime t_;
+  const std::vector<Candidate>& set_;
+  bool atmosphere_;
+  const SppAiding* aid_;
+  std::map<System, int> columns_;
+  Eigen::VectorXd x_, v_, w_;
+  Eigen::MatrixXd h_;
+};
+
+std::vector<Candidate> candidates(const ObservationEpoch& epoch, const NavigationStore& nav,
+                                  const SppOptions& o, const PseudorangeCorrections* prc) {
+  std::vector<Candidate> out;
+  std::set<SatId> seen;
+  for (const auto& obs : epoch.sats) {
+    if (std::find(o.systems.begin(), o.systems.end(), obs.sat.system) == o.systems.end()) continue;
+    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
+    const auto sig = selectPseudorange(obs);
+    if (!sig || !plausible(obs.sat, sig->pseudorange_m, o)) continue;
+    Candidate c;
+    if (prc) {
+      const auto it = prc->find(obs.sat);
+      if (it == prc->end()) continue;
+      c.correction_m = it->second;
+    }
+    const auto sat =
+        satelliteAtTransmission(nav, obs.sat, epoch.time, sig->pseudorange_m, o.satellite);
+    if (!sat) continue;
+    c.sat = *sat;
+    c.pseudorange_m = sig->pseudorange_m;
+    out.push_back(c);
+  }
+  return out;
+}
+
+// Mask at the a priori position, then the N highest if asked (7.4).
+std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
+                              const SppOptions& o) {
+  const Geodetic geo = ecefToGeodetic(apriori);
+  std::vector<Candidate> kept;
+  for (auto& c : all) {
+    c.elevation_at_apriori =
+        azimuthElevation(geo, (c.sat.position - apriori).normalized()).elevation;
+    if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(c);
+  }
+  if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {
+    std::partial_sort(kept.begin(), kept.begin() + o.max_satellites, kept.end(),
+                      [](const Candidate& a, const Candidate& b) {
+                        return a.elevation_at_apriori > b.elevation_at_apriori;
+                      });
+    kept.resize(o.max_satellites);
+  }
+  return kept;
+}
+
+}  // namespace
+
+const char* toString(SppStatus status) {
+  switch (status) {
+    case SppStatus::Ok:
+      return "ok";
+    case SppStatus::NoSatellites:
+      return "no-satellites";
+    case SppStatus::TooFewObservations:
+      return "too-few-observations";
+    case SppStatus::SingularGeometry:
+      return "singular-geometry";
+    case SppStatus::NotConverged:
+      return "not-converged";
+    case SppStatus::ValidationFailed:
+      return "validation-failed";
+  }
+  return "unknown";
+}
+
+SppSolver::SppSolver(SppOptions options) : options_(std::move(options)) {}
+
+SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStore& nav,
+                             const SppAiding* aiding,
+                             const PseudorangeCorrections* corrections) const {
+  const std::vector<Candidate> all = candidates(epoch, nav, options_, corrections);
+  Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
+  if (apriori.norm() < kMinAprioriRadius) {
+    // Start-up (7.4): no mask and no atmosphere until there is a position to evaluate them.
+    SppSolution start = Adjustment(options_, nav, epoch.time, all, false, aiding).run(apriori);
+    if (!start.ok()) return start;
+    apriori = start.position;
+  }
+  const std::vector<Candidate> set = masked(all, apriori, options_);
+  SppSolution s = Adjustment(options_, nav, epoch.time, set, true, aiding).run(apriori);
+  if (!s.ok() || !(options_.validate || options_.raim_fde)) return s;
+  const std::string failure = validationFailure(s, options_);
+  if (failure.empty()) return s;
+  if (options_.raim_fde && s.nsat >= options_.fde_min_satellites) {
+    SppSolution best;
+    double best_rms = INFINITY;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      std::vector<Candidate> subset = set;
+      subset.erase(subset.begin() + static_cast<long>(i));
+      SppSolution trial =
+          Adjustment(options_, nav, epoch.time, subset, true, aiding).run(s.position);
+      if (!trial.ok() || !validationFailure(trial, options_).empty()) continue;
+      const double rms = std::sqrt(weightedSquareSum(trial) / trial.nsat);
+      if (rms < best_rms) {
+        best_rms = rms;
+        best = std::move(trial);
+        best.excluded = {set[i].sat.sat};
+      }
+    }
+    if (std::isfinite(best_rms)) return best;
+  }
+  s.status = SppStatus::ValidationFailed;
+  s.reason = failure;
+  return s;
+}
+
+}  // namespace ommgps::gnss

@@ -1,0 +1,5 @@
+ommgps_test(test_gnss_spp
+  SOURCES rtklib_abi.cpp test_rtklib_crosscheck.cpp
+  LIBS ommgps::gnss ${CMAKE_DL_LIBS})
+# librtklib's callbacks (showmsg, settspan, settime) are defined in the test executable.
+set_target_properties(test_gnss_spp PROPERTIES ENABLE_EXPORTS ON)
