@@ -7,7 +7,7 @@ namespace ommgps::gnss {
 
 Dops dilutionOfPrecision(const std::vector<AzEl>& directions, double height_weight) {
   Dops d;
-  if (directions.size() < 4) return d;
+  if (directions.size() + (height_weight > 0.0 ? 1 : 0) < 4) return d;
   Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
   for (const AzEl& ae : directions) {
     const double ce = std::cos(ae.elevation);

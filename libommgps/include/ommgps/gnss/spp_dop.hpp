@@ -9,7 +9,7 @@
 
 namespace ommgps::gnss {
 
-// NaN everywhere with fewer than 4 directions or a singular geometry. height_weight > 0
+// NaN everywhere with fewer than 4 rows or a singular geometry. height_weight > 0
 // appends the row [0, 0, height_weight, 0] (the aided DOP with kappa = sigma_UERE/sigma_h).
 Dops dilutionOfPrecision(const std::vector<AzEl>& directions, double height_weight = 0.0);
 

@@ -1,0 +1,201 @@
+// Orbits, clocks, atmosphere and DOP against independent numbers: closed forms, hand
+// calculations (written out below) and RTKLIB 2.4.3 b34 (librtklib via dlopen).
+
+#include <gtest/gtest.h>
+
+#include "ommgps/gnss/ephemeris_glonass.hpp"
+#include "ommgps/gnss/ephemeris_kepler.hpp"
+#include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/saastamoinen.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
+#include "ommgps/gnss/spp_dop.hpp"
+#include "rtklib_abi.hpp"
+#include "synthetic_sky.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+namespace rtk = ommgps::test::rtklib;
+
+TEST(Kepler, CircularEquatorialOrbitIsAClosedForm) {
+  KeplerEphemeris e;
+  e.sat = {System::Gps, 1};
+  e.toe = e.toc = GpsTime::fromWeekTow(2000, 86400.0);
+  e.sqrt_a = 5153.7;
+  e.m0 = 0.3, e.omega = 0.2, e.omega0 = 1.0;
+  const auto s = keplerState(e, e.toe);
+  ASSERT_TRUE(s);
+  // r = A, argument of latitude w + M0, node longitude Omega0 - we toe.
+  const double a = 5153.7 * 5153.7, lon = 0.5 + 1.0 - wgs84::kOmegaEarth * 86400.0;
+  EXPECT_NEAR(s->position.x(), a * std::cos(lon), 1e-6);
+  EXPECT_NEAR(s->position.y(), a * std::sin(lon), 1e-6);
+  EXPECT_NEAR(s->position.z(), 0.0, 1e-6);
+  EXPECT_EQ(s->relativity_s, 0.0);
+  // A quarter of the node regression later: the node moved by -we dt, the satellite by n dt.
+  const double dt = 900.0, n = std::sqrt(3.986005e14 / (a * a * a));
+  const auto later = keplerState(e, e.toe + dt);
+  const double lon2 = 0.5 + n * dt + 1.0 - wgs84::kOmegaEarth * (86400.0 + dt);
+  EXPECT_NEAR(later->position.x(), a * std::cos(lon2), 1e-6);
+  EXPECT_NEAR(later->position.y(), a * std::sin(lon2), 1e-6);
+}
+
+TEST(Kepler, RelativisticClockTermAndGroupDelays) {
+  KeplerEphemeris e;
+  e.sat = {System::Gps, 3};
+  e.toe = e.toc = GpsTime::fromWeekTow(2000, 0.0);
+  e.sqrt_a = 5153.7, e.e = 0.01;
+  e.m0 = kPi / 2 - 0.01;  // E = pi/2 solves E - e sin E = M0
+  e.af0 = 1e-4, e.af1 = 1e-11, e.af2 = 1e-18;
+  e.tgd[0] = -7e-9, e.tgd[1] = 3e-9;
+  const auto s = keplerState(e, e.toe);
+  const double expected =
+      -2.0 * std::sqrt(3.986005e14) * 0.01 * 5153.7 / (kSpeedOfLight * kSpeedOfLight);
+  EXPECT_NEAR(s->relativity_s, expected, 1e-18);  // -4.4428e-10 * e * sqrt(A) = -22.9 ns
+  EXPECT_NEAR(s->relativity_s, -4.442807633e-10 * 0.01 * 5153.7, 1e-15);
+  EXPECT_NEAR(keplerClockPolynomial(e, e.toc + 100.0), 1e-4 + 1e-9 + 1e-14, 1e-20);
+  EXPECT_EQ(singleFrequencyGroupDelay(e), -7e-9);
+  e.sat.system = System::Galileo;
+  e.data_sources = 0x201;  // I/NAV: BGD(E1,E5b)
+  EXPECT_EQ(singleFrequencyGroupDelay(e), 3e-9);
+  e.data_sources = 0x102;  // F/NAV: BGD(E1,E5a)
+  EXPECT_EQ(singleFrequencyGroupDelay(e), -7e-9);
+}
+
+TEST(Glonass, ReturnsTheBroadcastStateAtTbAndIntegratesReversibly) {
+  GlonassEphemeris g;
+  g.sat = {System::Glonass, 1};
+  g.toe = GpsTime::fromWeekTow(1900, 1800.0);
+  g.pos = {1.0e7, -2.0e7, 1.2e7};
+  g.vel = {1500.0, 1000.0, -2500.0};
+  g.acc = {1e-6, -2e-6, 3e-6};
+  g.tau_n = 2e-5, g.gamma_n = 1e-12;
+  const EphemerisState at_tb = glonassState(g, g.toe);
+  EXPECT_EQ(at_tb.position, Vec3(1.0e7, -2.0e7, 1.2e7));
+  EXPECT_DOUBLE_EQ(glonassClock(g, g.toe + 600.0), 2e-5 + 6e-10);
+  // 15 min forward, then back from that state: within 1 mm of the start (RK4 at 60 s).
+  const EphemerisState fwd = glonassState(g, g.toe + 900.0);
+  GlonassEphemeris back = g;
+  back.toe = g.toe + 900.0;
+  for (int i = 0; i < 3; ++i) back.pos[i] = fwd.position[i];
+  const EphemerisState v = glonassState(g, g.toe + 900.0 + 1e-3);  // velocity by difference
+  for (int i = 0; i < 3; ++i) back.vel[i] = (v.position[i] - fwd.position[i]) / 1e-3;
+  EXPECT_LT((glonassState(back, g.toe).position - at_tb.position).norm(), 1.0);
+  // Motion is a plausible orbit: about 3.9 km/s at 25 500 km.
+  EXPECT_NEAR((fwd.position - at_tb.position).norm() / 900.0, 2900.0, 1200.0);
+}
+
+TEST(TransmissionTime, SatelliteClockIsRemovedFromTheSignalTime) {
+  const GpsTime t = test::epochTime();
+  NavigationData data;
+  data.kepler = test::constellation(System::Gps, t);
+  const NavigationStore nav(data);
+  const double p = 2.1e7;
+  const auto s = satelliteAtTransmission(nav, {System::Gps, 1}, t, p);
+  ASSERT_TRUE(s);
+  const KeplerEphemeris& e = *nav.kepler({System::Gps, 1}, t);
+  // t_tx + af(t_tx) = t_rx - P/c, to far below a nanosecond.
+  const double closure = (s->transmission_time - (t - p / kSpeedOfLight)) +
+                         keplerClockPolynomial(e, s->transmission_time);
+  EXPECT_NEAR(closure, 0.0, 1e-15);
+  EXPECT_NEAR(s->variance_m2, 2.4 * 2.4, 1e-12);  // accuracy 2.0 m is URA index 0
+  EXPECT_EQ(nominalUra(2.41), 3.4);
+  EXPECT_EQ(nominalUra(7000.0), 0.0);
+}
+
+TEST(SagnacRange, MatchesTheRotatedSatelliteForm) {
+  const Vec3 rx = geodeticToEcef({0.6, 0.3, 100.0});
+  const Vec3 sat(1.5e7, 1.2e7, 1.8e7);
+  // Rotate the satellite by we * tau about Z and take the plain distance (7.3).
+  double range = (sat - rx).norm();
+  for (int i = 0; i < 3; ++i) {
+    const double th = wgs84::kOmegaEarth * range / kSpeedOfLight;
+    const Vec3 rot(std::cos(th) * sat.x() + std::sin(th) * sat.y(),
+                   -std::sin(th) * sat.x() + std::cos(th) * sat.y(), sat.z());
+    range = (rot - rx).norm();
+  }
+  EXPECT_NEAR(sagnacRange(sat, rx), range, 1e-3);
+  EXPECT_GT(std::fabs(sagnacRange(sat, rx) - (sat - rx).norm()), 1.0);
+}
+
+TEST(Saastamoinen, HandCalculatedValues) {
+  // Sea level, 45 deg, zenith: P = 1013.25 hPa, T = 288.16 K, e = 6.108*0.7*
+  // exp((17.15*288.16-4684)/(288.16-38.45)) = 12.0119 hPa; hydrostatic 0.0022768*1013.25
+  // = 2.30697 m (cos 2phi = 0); wet 0.002277*(1255/288.16+0.05)*12.0119 = 0.12049 m.
+  EXPECT_NEAR(saastamoinenDelay(45.0 * kDegToRad, 0.0, kPi / 2), 2.427455, 1e-5);
+  // Berlin 52.5 deg, 100 m, 15 deg elevation: 9.24979 m (same formulas, 1/cos z).
+  EXPECT_NEAR(saastamoinenDelay(52.5 * kDegToRad, 100.0, 15.0 * kDegToRad), 9.249789, 1e-5);
+  EXPECT_EQ(saastamoinenDelay(0.5, 20000.0, 1.0), 0.0);  // outside the atmosphere model
+  EXPECT_EQ(saastamoinenDelay(0.5, 100.0, -0.1), 0.0);
+}
+
+TEST(Klobuchar, NightTimeDelayIsTheConstantFiveNanoseconds) {
+  // At zenith the slant factor is 1 + 16 (0.53 - 0.5)^3 = 1.000432; at local midnight the
+  // cosine term is off, leaving 5 ns: 1.49896 m * 1.000432.
+  const Geodetic rx{0.0, 0.0, 0.0};
+  const AzEl zenith{0.0, kPi / 2};
+  const GpsTime midnight = GpsTime::fromWeekTow(1900, 86400.0 * 3);  // lon 0: local 0 h
+  EXPECT_NEAR(klobucharDelay(test::berlinKlobuchar(), rx, zenith, midnight),
+              kSpeedOfLight * 5e-9 * 1.000432, 1e-6);
+}
+
+TEST(Klobuchar, HandCalculatedDaytimeValue) {
+  // Berlin 52.5N 13.4E, az 120 deg, el 30 deg, 12:00 GPST, brdc1580.16n parameters:
+  // el = 0.16667 sc, psi = 0.0137/0.27667 - 0.022 = 0.027518; lat_i = 0.29167 + psi cos(A)
+  // = 0.27791; lon_i = 0.074444 + psi sin(A)/cos(pi lat_i) = 0.11154; lat_m = lat_i +
+  // 0.064 cos(pi (lon_i - 1.617)) = 0.27901; t = 43200 lon_i + 43200 = 48018.4 s;
+  // F = 1 + 16 (0.53 - el)^3 = 1.76742; AMP = 5.5264e-9 s; PER = 96957 s; x = 2 pi
+  // (t - 50400)/PER = -0.15434; delay = F (5e-9 + AMP (1 - x^2/2 + x^4/24)) = 1.84884e-8 s.
+  const Geodetic rx{52.5 * kDegToRad, 13.4 * kDegToRad, 50.0};
+  const AzEl ae{120.0 * kDegToRad, 30.0 * kDegToRad};
+  const double delay =
+      klobucharDelay(test::berlinKlobuchar(), rx, ae, GpsTime::fromWeekTow(1900, 43200.0));
+  EXPECT_NEAR(delay, kSpeedOfLight * 1.84884e-8, 0.002);
+}
+
+TEST(AtmosphereModels, AgreeWithRtklib) {
+  const rtk::Library lib;
+  if (!lib.ok()) GTEST_SKIP() << "librtklib unusable (" << lib.why() << ")";
+  const KlobucharParameters k = test::berlinKlobuchar();
+  const double ion[8] = {k.alpha[0], k.alpha[1], k.alpha[2], k.alpha[3],
+                         k.beta[0],  k.beta[1],  k.beta[2],  k.beta[3]};
+  int n = 0;
+  for (double lat : {-60.0, -10.0, 35.7, 52.5, 78.0}) {
+    for (double lon : {-120.0, 0.0, 13.4, 139.0}) {
+      for (double el : {5.0, 15.0, 40.0, 89.0}) {
+        for (double az : {0.0, 95.0, 250.0}) {
+          for (double tow : {3600.0, 50000.0, 300000.0}) {
+            const Geodetic rx{lat * kDegToRad, lon * kDegToRad, 120.0};
+            const AzEl ae{az * kDegToRad, el * kDegToRad};
+            const double pos[3] = {rx.lat, rx.lon, rx.h}, azel[2] = {ae.azimuth, ae.elevation};
+            const auto t = rtk::toRtk(GpsTime::fromWeekTow(2100, tow));
+            EXPECT_NEAR(klobucharDelay(k, rx, ae, GpsTime::fromWeekTow(2100, tow)),
+                        lib.ionmodel(t, ion, pos, azel), 1e-9);
+            EXPECT_NEAR(saastamoinenDelay(rx.lat, rx.h, ae.elevation),
+                        lib.tropmodel(t, pos, azel, 0.7), 1e-9);
+            ++n;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(n, 720);
+}
+
+TEST(Dop, ZenithPlusThreeOnTheHorizon) {
+  // G'G = diag-blocks: EE = NN = 1.5, [UU Ut; tU tt] = [1 -1; -1 4] -> Q_UU = 4/3,
+  // Q_tt = 1/3, Q_EE = Q_NN = 2/3.
+  const std::vector<AzEl> dirs = {
+      {0.0, kPi / 2}, {0.0, 0.0}, {2 * kPi / 3, 0.0}, {4 * kPi / 3, 0.0}};
+  const Dops d = dilutionOfPrecision(dirs);
+  EXPECT_NEAR(d.hdop, std::sqrt(4.0 / 3.0), 1e-12);
+  EXPECT_NEAR(d.vdop, std::sqrt(4.0 / 3.0), 1e-12);
+  EXPECT_NEAR(d.pdop, std::sqrt(8.0 / 3.0), 1e-12);
+  EXPECT_NEAR(d.tdop, std::sqrt(1.0 / 3.0), 1e-12);
+  EXPECT_NEAR(d.gdop, std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(std::isnan(dilutionOfPrecision({dirs.begin(), dirs.begin() + 3}).pdop));
+  // The height row (kappa = 1) shrinks the vertical: [2 -1; -1 4] -> Q_UU = 4/7.
+  EXPECT_NEAR(dilutionOfPrecision(dirs, 1.0).vdop, std::sqrt(4.0 / 7.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace ommgps::gnss

@@ -1,0 +1,80 @@
+// Ephemeris selection rules (ALGORITHMS.md 7.2): health, age, closest toe, later on a tie,
+// IODE/IODC consistency, Galileo I/NAV before F/NAV.
+
+#include <gtest/gtest.h>
+
+#include "ommgps/gnss/navigation_store.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+const GpsTime kT0 = GpsTime::fromWeekTow(2100, 7200.0);
+
+KeplerEphemeris record(System sys, double toe_offset, int iode = 1) {
+  KeplerEphemeris e;
+  e.sat = {sys, 5};
+  e.toe = e.toc = kT0 + toe_offset;
+  e.iode = iode;
+  e.iodc = iode;
+  return e;
+}
+
+TEST(NavigationStore, ClosestHealthyRecordWithinTheAgeLimit) {
+  NavigationData d;
+  d.kepler = {record(System::Gps, 0.0, 1), record(System::Gps, 7200.0, 2),
+              record(System::Gps, 3600.0, 3)};
+  d.kepler[2].health = 1;  // the closest to 4000 s, but unhealthy
+  const NavigationStore nav(d);
+  EXPECT_EQ(nav.kepler({System::Gps, 5}, kT0 + 4000.0)->iode, 2);
+  EXPECT_EQ(nav.kepler({System::Gps, 5}, kT0 + 100.0)->iode, 1);
+  EXPECT_EQ(nav.kepler({System::Gps, 5}, kT0 + 3600.0)->iode, 2);  // tie 3600/3600: later
+  EXPECT_EQ(nav.kepler({System::Gps, 5}, kT0 - 7201.0), nullptr);  // older than 2 h
+  EXPECT_EQ(nav.kepler({System::Gps, 6}, kT0), nullptr);
+  EphemerisSelection any_health;
+  any_health.require_healthy = false;
+  EXPECT_EQ(NavigationStore(d, any_health).kepler({System::Gps, 5}, kT0 + 3600.0)->iode, 3);
+}
+
+TEST(NavigationStore, InconsistentIssueOfDataIsDropped) {
+  NavigationData d;
+  d.kepler = {record(System::Gps, 0.0, 9)};
+  d.kepler[0].iodc = 0x100 + 8;  // low 8 bits 8 != IODE 9: caught mid-upload
+  EXPECT_EQ(NavigationStore(d).keplerCount(), 0u);
+  d.kepler[0].iodc = 0x300 + 9;
+  EXPECT_EQ(NavigationStore(d).keplerCount(), 1u);
+}
+
+TEST(NavigationStore, GalileoPrefersInavAndHasItsOwnAge) {
+  NavigationData d;
+  d.kepler = {record(System::Galileo, 0.0, 1), record(System::Galileo, 600.0, 2)};
+  d.kepler[0].data_sources = 0x201;  // I/NAV
+  d.kepler[1].data_sources = 0x102;  // F/NAV, closer
+  const NavigationStore nav(d);
+  EXPECT_EQ(nav.kepler({System::Galileo, 5}, kT0 + 600.0)->iode, 1);
+  EXPECT_EQ(nav.kepler({System::Galileo, 5}, kT0 + 14000.0)->iode, 1);  // 4 h validity
+  EphemerisSelection fnav_ok;
+  fnav_ok.galileo_prefer_inav = false;
+  EXPECT_EQ(NavigationStore(d, fnav_ok).kepler({System::Galileo, 5}, kT0 + 600.0)->iode, 2);
+}
+
+TEST(NavigationStore, GlonassHalfHourAndMergedFiles) {
+  NavigationData a, b;
+  GlonassEphemeris g;
+  g.sat = {System::Glonass, 3};
+  g.toe = kT0;
+  g.frequency_number = -4;
+  a.glonass = {g};
+  g.toe = kT0 + 1800.0;
+  b.glonass = {g};
+  b.klobuchar = KlobucharParameters{};
+  NavigationStore nav(a);
+  nav.add(b);
+  EXPECT_EQ(nav.glonassCount(), 2u);
+  EXPECT_TRUE(nav.klobuchar().has_value());
+  EXPECT_EQ(nav.glonass({System::Glonass, 3}, kT0 + 1000.0)->toe, kT0 + 1800.0);
+  EXPECT_EQ(nav.glonass({System::Glonass, 3}, kT0 - 1801.0), nullptr);
+  EXPECT_EQ(nav.glonassFrequencyNumber(3), -4);
+}
+
+}  // namespace
+}  // namespace ommgps::gnss

@@ -1,0 +1,209 @@
+// The solver against exact synthetic truth: error-free pseudoranges built from the same
+// physics must give back the position and clocks, aided, unaided, multi-system, with
+// corrections and with a faulty satellite.
+
+#include <gtest/gtest.h>
+
+#include "ommgps/gnss/spp_solver.hpp"
+#include "ommgps/gnss/spp_validation.hpp"
+#include "synthetic_sky.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+using test::epochTime;
+
+class SppSolverTest : public ::testing::Test {
+ protected:
+  SppSolverTest() {
+    NavigationData data;
+    for (System s : {System::Gps, System::Galileo}) {
+      for (const auto& e : test::constellation(s, epochTime() - 600.0)) {
+        data.kepler.push_back(e);
+        sats_.push_back(e.sat);
+      }
+    }
+    data.klobuchar = test::berlinKlobuchar();
+    nav_.add(data);
+    truth_.position = geodeticToEcef({52.5 * kDegToRad, 13.4 * kDegToRad, 80.0});
+    truth_.clock_m = {{System::Gps, 12345.6}, {System::Galileo, 12360.1}};
+  }
+
+  std::vector<SatId> gps() const {
+    std::vector<SatId> out;
+    for (const auto& s : sats_) {
+      if (s.system == System::Gps) out.push_back(s);
+    }
+    return out;
+  }
+
+  SppAiding apriori(double offset_m = 30.0) const {
+    SppAiding a;
+    a.apriori_ecef = truth_.position + Vec3(offset_m, -offset_m, offset_m / 2);
+    return a;
+  }
+
+  NavigationStore nav_;
+  std::vector<SatId> sats_;
+  test::Truth truth_;
+};
+
+TEST_F(SppSolverTest, RecoversTruthWithoutAtmosphereFromEarthCentre) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  ASSERT_GE(epoch.sats.size(), 5u);
+  const SppSolution s = SppSolver(o).solve(epoch, nav_);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  EXPECT_NEAR(s.receiver_clock_m.at(System::Gps), 12345.6, 1e-3);
+  EXPECT_EQ(s.nsat, static_cast<int>(epoch.sats.size()));
+  EXPECT_EQ(s.dof, s.nsat - 4);
+  for (const auto& u : s.satellites) EXPECT_NEAR(u.residual_m, 0.0, 1e-3) << u.sat.str();
+  EXPECT_TRUE(std::isfinite(s.dop.pdop));
+  EXPECT_GT(s.dop.gdop, s.dop.pdop);
+  EXPECT_TRUE(std::isnan(s.aided_dop.pdop));  // not aided
+}
+
+TEST_F(SppSolverTest, KlobucharAndSaastamoinenAreRemovedExactly) {
+  truth_.atmosphere = true;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const SppAiding a = apriori();
+  const SppSolution s = SppSolver().solve(epoch, nav_, &a);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  for (const auto& u : s.satellites) {
+    EXPECT_GT(u.iono_m, 0.5);   // daytime Berlin: metres of delay
+    EXPECT_GT(u.tropo_m, 2.3);  // at least the zenith delay
+    // The model-corrected pseudorange is the Sagnac range plus the receiver clock.
+    EXPECT_NEAR(u.corrected_pseudorange_m, sagnacRange(u.position, truth_.position) + 12345.6,
+                1e-3);
+  }
+  // Without the models the same data is biased by metres, mostly upward.
+  SppOptions off;
+  off.use_ionosphere = off.use_troposphere = false;
+  const SppSolution biased = SppSolver(off).solve(epoch, nav_, &a);
+  EXPECT_GT((biased.position - truth_.position).norm(), 1.0);
+}
+
+TEST_F(SppSolverTest, HeightAidingWithThreeSatellitesIsExact) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  o.max_satellites = 3;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  SppAiding a = apriori(50.0);
+  a.height_m = 80.0;
+  const SppSolution s = SppSolver(o).solve(epoch, nav_, &a);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.nsat, 3);
+  EXPECT_EQ(s.dof, 0);
+  EXPECT_TRUE(s.height_aided);
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  EXPECT_NEAR(ecefToGeodetic(s.position).h, 80.0, 1e-4);  // zero dof: h equals h_aid
+  EXPECT_TRUE(std::isnan(s.dop.pdop));                    // < 4 satellites
+  EXPECT_TRUE(std::isfinite(s.aided_dop.pdop));
+  EXPECT_TRUE(std::isnan(s.sigma0));
+  // The three highest satellites are kept.
+  double lowest_kept = 90.0;
+  for (const auto& u : s.satellites) lowest_kept = std::min(lowest_kept, u.azel.elevation);
+  const SppSolution all = SppSolver().solve(epoch, nav_, &a);
+  int higher = 0;
+  for (const auto& u : all.satellites) higher += u.azel.elevation > lowest_kept + 1e-4;
+  EXPECT_EQ(higher, 2);
+
+  a.height_m = NAN;  // the same three satellites cannot be solved without the height
+  const SppSolution unaided = SppSolver(o).solve(epoch, nav_, &a);
+  EXPECT_EQ(unaided.status, SppStatus::TooFewObservations);
+  EXPECT_NE(unaided.reason.find("3 observations for 4 unknowns"), std::string::npos);
+}
+
+TEST_F(SppSolverTest, OneClockPerSystemRecoversTheIntersystemBias) {
+  SppOptions o;
+  o.systems = {System::Gps, System::Galileo};
+  o.use_ionosphere = o.use_troposphere = false;
+  const auto epoch = test::observe(nav_, sats_, epochTime(), truth_);
+  const SppSolution s = SppSolver(o).solve(epoch, nav_);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  ASSERT_EQ(s.receiver_clock_m.size(), 2u);
+  EXPECT_NEAR(s.receiver_clock_m.at(System::Galileo) - s.receiver_clock_m.at(System::Gps), 14.5,
+              1e-3);
+  EXPECT_EQ(s.covariance.rows(), 5);
+  EXPECT_EQ(s.dof, s.nsat - 5);
+}
+
+TEST_F(SppSolverTest, CorrectionsAreAddedAndSatellitesWithoutOneAreDropped) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  epoch.sats[0].signals[0].value += 25.0;  // a 25 m error the correction removes
+  PseudorangeCorrections prc;
+  for (std::size_t i = 0; i + 1 < epoch.sats.size(); ++i) prc[epoch.sats[i].sat] = 0.0;
+  prc[epoch.sats[0].sat] = -25.0;
+  const SppAiding a = apriori();
+  const SppSolution s = SppSolver(o).solve(epoch, nav_, &a, &prc);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.nsat, static_cast<int>(epoch.sats.size()) - 1);
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  EXPECT_DOUBLE_EQ(s.satellites[0].correction_m, -25.0);
+}
+
+TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  ASSERT_GE(epoch.sats.size(), 6u);
+  epoch.sats[2].signals[0].value += 80.0;
+  const SppAiding a = apriori();
+  o.validate = true;
+  const SppSolution flagged = SppSolver(o).solve(epoch, nav_, &a);
+  EXPECT_EQ(flagged.status, SppStatus::ValidationFailed);
+  EXPECT_NE(flagged.reason.find("chi-square"), std::string::npos);
+  o.raim_fde = true;
+  const SppSolution s = SppSolver(o).solve(epoch, nav_, &a);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  ASSERT_EQ(s.excluded.size(), 1u);
+  EXPECT_EQ(s.excluded[0], epoch.sats[2].sat);
+  EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
+  // Off by default: the fault goes into the solution.
+  const SppSolution plain = SppSolver().solve(epoch, nav_, &a);
+  EXPECT_TRUE(plain.ok());
+  EXPECT_GT((plain.position - truth_.position).norm(), 5.0);
+}
+
+TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_, -90.0);  // whole sky
+  const SppAiding a = apriori();
+  const SppSolution s = SppSolver(o).solve(epoch, nav_, &a);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  int above = 0;
+  for (const auto& obs : epoch.sats) {
+    const auto sat = satelliteAtTransmission(nav_, obs.sat, epoch.time, obs.signals[0].value);
+    const Vec3 los = (sat->position - a.apriori_ecef).normalized();
+    above += azimuthElevation(ecefToGeodetic(a.apriori_ecef), los).elevation >= 15.0 * kDegToRad;
+  }
+  EXPECT_EQ(s.nsat, above);
+  EXPECT_LT(s.nsat, static_cast<int>(epoch.sats.size()));
+}
+
+TEST_F(SppSolverTest, EmptyEpochSaysWhy) {
+  ObservationEpoch empty;
+  empty.time = epochTime();
+  const SppSolution s = SppSolver().solve(empty, nav_);
+  EXPECT_EQ(s.status, SppStatus::NoSatellites);
+  EXPECT_FALSE(s.reason.empty());
+  EXPECT_TRUE(std::isnan(s.position.x()));
+}
+
+TEST(ChiSquare, TableAndWilsonHilferty) {
+  EXPECT_DOUBLE_EQ(chiSquareQuantile(1, 0.001), 10.8);
+  EXPECT_DOUBLE_EQ(chiSquareQuantile(10, 0.001), 29.6);
+  // chi2(0.999, 20) = 45.315, chi2(0.99, 5) = 15.086 (statistical tables).
+  EXPECT_NEAR(chiSquareQuantile(20, 0.001), 45.315, 0.15);
+  EXPECT_NEAR(chiSquareQuantile(5, 0.01), 15.086, 0.1);
+}
+
+}  // namespace
+}  // namespace ommgps::gnss
