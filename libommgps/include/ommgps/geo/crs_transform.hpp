@@ -18,10 +18,11 @@ enum class CrsKind { kGeographic, kProjected, kGeocentric, kCompound, kVertical,
 
 struct CrsInfo {
   CrsKind kind = CrsKind::kOther;
-  std::string name;      // PROJ's name, e.g. "OSGB36 / British National Grid"
-  std::string id;        // "EPSG:27700" where PROJ knows one, else empty
-  std::string wkt;       // WKT2:2019, for writing outputs
+  std::string name;                      // PROJ's name, e.g. "OSGB36 / British National Grid"
+  std::string id;                        // "EPSG:27700" where PROJ knows one, else empty
+  std::string wkt;                       // WKT2:2019, for writing outputs
   CrsKind horizontal = CrsKind::kOther;  // of the horizontal part (the CRS itself if not compound)
+  std::string horizontal_wkt;            // WKT of that horizontal part
 };
 
 // Throws InputError("CRS '<text>'", ...) when PROJ does not know the CRS. `text` is anything

@@ -73,7 +73,8 @@ class Frames {
   const std::string& crsWkt() const;
   // e.g. "OSGM15 grid uk_os_OSGM15_GB.tif", "constant 46.000 m (fallback)".
   const std::string& geoidDescription() const;
-  // PROJ's name of the WGS84 -> grid operation, e.g. "OSGB36 to WGS 84 (6) + British National Grid".
+  // PROJ's name of the WGS84 -> grid operation, e.g. "OSGB36 to WGS 84 (6) + British National
+  // Grid".
   std::string horizontalOperation() const;
   // Everything the caller should tell the user: missing grids, fallbacks, ballpark datums.
   std::vector<std::string> warnings() const;

@@ -25,8 +25,8 @@ struct JoinedLine {
 JoinedLine joinInTravelOrder(const std::vector<Polyline>& parts, bool reverse = false);
 
 struct OffsetOptions {
-  double miter_limit = 4.0;    // mitre joins longer than this x offset become bevels [R] §1.3
-  int quadrant_segments = 8;   // GEOS arc resolution where a join is rounded
+  double miter_limit = 4.0;   // mitre joins longer than this x offset become bevels [R] §1.3
+  int quadrant_segments = 8;  // GEOS arc resolution where a join is rounded
 };
 
 // The line at `left_m` to the left of travel (negative: right), in travel order, without

@@ -48,7 +48,7 @@ struct RouteParameters {
 };
 
 struct Snap {
-  RoutePosition at;      // the foot point F: the normal intersect of P with the line
+  RoutePosition at;          // the foot point F: the normal intersect of P with the line
   double distance = 0.0;     // m, |P - F|
   double cross_track = 0.0;  // m, n . (P - F), positive left of travel
   double bearing = 0.0;      // rad, atan2(dE, dN) of the segment, clockwise from grid north
@@ -93,8 +93,8 @@ class Route {
             std::optional<double> s_pred = std::nullopt) const;
 
   RoutePosition at(std::size_t segment, double u) const;
-  RoutePosition atChainage2d(double s2) const;  // clamped to [0, length2d]
-  RoutePosition atChainage3d(double s3) const;  // clamped to [0, length3d]
+  RoutePosition atChainage2d(double s2) const;                   // clamped to [0, length2d]
+  RoutePosition atChainage3d(double s3) const;                   // clamped to [0, length3d]
   std::optional<double> heightAt(const RoutePosition& p) const;  // linear along the segment
   double bearingAt(const RoutePosition& p) const;
 

@@ -20,9 +20,9 @@
 namespace ommgps::geo {
 
 struct TerrainOptions {
-  int band = 1;                  // raster band holding heights
-  std::size_t cache_blocks = 64;  // blocks kept in the LRU cache [R]
-  int block_size = 256;          // pixels on a side of one cached block [R]
+  int band = 1;                           // raster band holding heights
+  std::size_t cache_blocks = 64;          // blocks kept in the LRU cache [R]
+  int block_size = 256;                   // pixels on a side of one cached block [R]
   std::vector<std::string> search_paths;  // extra PROJ grid folders for the CRS transform
 };
 

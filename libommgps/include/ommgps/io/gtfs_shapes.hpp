@@ -12,7 +12,7 @@ namespace ommgps::io {
 
 struct GtfsShape {
   std::string shape_id;
-  geo::Polyline lonlat;  // degrees, travel order
+  geo::Polyline lonlat;                              // degrees, travel order
   std::vector<std::optional<double>> dist_traveled;  // shape_dist_traveled (feed units)
 };
 

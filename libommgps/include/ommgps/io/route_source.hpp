@@ -21,12 +21,12 @@ struct RouteSourceOptions {
 };
 
 struct RouteLine {
-  geo::Polyline vertices;    // m, in `crs`, travel order
-  std::string crs;           // WKT of the route CRS
-  std::string crs_name;      // e.g. "OSGB36 / British National Grid"
-  std::string description;   // what was read: "layer 'route' of x.geojson, 1 feature(s), 2 part(s)"
+  geo::Polyline vertices;   // m, in `crs`, travel order
+  std::string crs;          // WKT of the route CRS
+  std::string crs_name;     // e.g. "OSGB36 / British National Grid"
+  std::string description;  // what was read: "layer 'route' of x.geojson, 1 feature(s), 2 part(s)"
   std::vector<std::string> notes;  // CRS picked, parts reversed, gaps bridged: tell the user
-  double max_gap_m = 0.0;    // largest gap bridged between parts
+  double max_gap_m = 0.0;          // largest gap bridged between parts
 };
 
 // Throws InputError naming the file, layer and feature for: an unreadable file, an unknown

@@ -1,0 +1,26 @@
+#pragma once
+// Private to geo: the state of a Route, shared by route.cpp (chainage, walking) and
+// route_snap.cpp (projection onto the line).
+
+#include <optional>
+#include <vector>
+
+#include "ommgps/geo/route.hpp"
+#include "segment_grid.hpp"
+
+namespace ommgps::geo {
+
+struct Route::Impl {
+  Polyline v;
+  std::vector<std::optional<double>> h;
+  std::vector<double> l2, l3;  // per segment
+  std::vector<double> s2, s3;  // per vertex
+  std::vector<Vec2> tangent;   // per segment, unit; a zero-length one borrows a neighbour's
+  std::size_t without_3d = 0;
+  detail::SegmentGrid grid;
+
+  std::size_t segments() const { return v.size() - 1; }
+  Vec2 leftNormal(std::size_t k) const { return {-tangent[k].y(), tangent[k].x()}; }
+};
+
+}  // namespace ommgps::geo

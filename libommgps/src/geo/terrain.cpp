@@ -1,0 +1,206 @@
+#include "ommgps/geo/terrain.hpp"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <cmath>
+#include <list>
+#include <mutex>
+#include <unordered_map>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/geo/crs_transform.hpp"
+
+namespace ommgps::geo {
+namespace {
+struct DatasetCloser {
+  void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+
+std::string wktOf(const OGRSpatialReference& srs) {
+  char* text = nullptr;
+  const char* options[] = {"FORMAT=WKT2_2019", nullptr};
+  srs.exportToWkt(&text, options);
+  std::string out = text ? text : "";
+  CPLFree(text);
+  return out;
+}
+
+// A square tile of heights (raw band values), read in one RasterIO call.
+struct Block {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<double> values;
+  double at(int col, int row) const { return values[(row - y0) * w + (col - x0)]; }
+};
+}  // namespace
+
+struct Terrain::Impl {
+  std::string path;
+  std::unique_ptr<GDALDataset, DatasetCloser> dataset;
+  GDALRasterBand* band = nullptr;
+  TerrainOptions options;
+  double gt[6] = {0, 1, 0, 0, 0, -1};
+  int cols = 0, rows = 0;
+  bool has_nodata = false;
+  double nodata = 0.0;
+  bool float32 = false;
+  double scale = 1.0, offset = 0.0;
+  std::string crs_name;
+  std::optional<CrsTransform> to_raster;
+  mutable TerrainStats stats;
+  // LRU: most recently used block first; the map points into the list.
+  mutable std::list<std::pair<long long, Block>> lru;
+  mutable std::unordered_map<long long, std::list<std::pair<long long, Block>>::iterator> index;
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InputError(path, problem); }
+
+  void open() {
+    static std::once_flag registered;
+    std::call_once(registered, [] { GDALAllRegister(); });
+    CPLErrorReset();
+    dataset.reset(GDALDataset::FromHandle(
+        GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+    if (!dataset) {
+      const std::string why = CPLGetLastErrorMsg();
+      fail("cannot be read as a raster (" + (why.empty() ? "no GDAL raster driver" : why) + ")");
+    }
+    if (options.band < 1 || options.band > dataset->GetRasterCount()) {
+      fail("has no band " + std::to_string(options.band) + " (it has " +
+           std::to_string(dataset->GetRasterCount()) + ")");
+    }
+    band = dataset->GetRasterBand(options.band);
+    cols = dataset->GetRasterXSize();
+    rows = dataset->GetRasterYSize();
+    if (cols < 2 || rows < 2) fail("needs at least 2 x 2 nodes for bilinear interpolation");
+    if (dataset->GetGeoTransform(gt) != CE_None) fail("has no georeferencing (geotransform)");
+    if (gt[2] != 0.0 || gt[4] != 0.0) fail("has a rotated geotransform, which is not supported");
+    if (gt[1] == 0.0 || gt[5] == 0.0) fail("has a zero cell size");
+    int has = 0;
+    nodata = band->GetNoDataValue(&has);
+    has_nodata = has != 0;
+    float32 = band->GetRasterDataType() == GDT_Float32;
+    scale = band->GetScale();
+    offset = band->GetOffset();
+  }
+
+  void setupCrs(const std::string& query_crs) {
+    const OGRSpatialReference* srs = dataset->GetSpatialRef();
+    crs_name = srs ? srs->GetName() : "";
+    if (query_crs.empty()) return;
+    if (!srs) fail("has no CRS, so heights cannot be looked up for '" + query_crs + "' points");
+    OGRSpatialReference query;
+    query.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    if (query.SetFromUserInput(query_crs.c_str()) == OGRERR_NONE && query.IsSame(srs)) return;
+    to_raster.emplace(query_crs, wktOf(*srs), options.search_paths);
+  }
+
+  bool isNodata(double v) const {
+    if (std::isnan(v)) return true;
+    if (!has_nodata) return false;
+    return v == nodata || (float32 && static_cast<float>(v) == static_cast<float>(nodata));
+  }
+
+  const Block& blockAt(int col, int row) const {
+    const int bs = options.block_size;
+    const int bx = col / bs, by = row / bs;
+    const long long key = static_cast<long long>(by) * ((cols + bs - 1) / bs) + bx;
+    if (const auto hit = index.find(key); hit != index.end()) {
+      lru.splice(lru.begin(), lru, hit->second);
+      return hit->second->second;
+    }
+    Block b;
+    b.x0 = bx * bs;
+    b.y0 = by * bs;
+    b.w = std::min(bs, cols - b.x0);
+    b.h = std::min(bs, rows - b.y0);
+    b.values.resize(static_cast<std::size_t>(b.w) * b.h);
+    if (band->RasterIO(GF_Read, b.x0, b.y0, b.w, b.h, b.values.data(), b.w, b.h, GDT_Float64, 0, 0,
+                       nullptr) != CE_None) {
+      fail("read error at pixel (" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
+           "): " + CPLGetLastErrorMsg());
+    }
+    ++stats.block_reads;
+    lru.emplace_front(key, std::move(b));
+    index[key] = lru.begin();
+    if (lru.size() > std::max<std::size_t>(1, options.cache_blocks)) {
+      index.erase(lru.back().first);
+      lru.pop_back();
+    }
+    return lru.front().second;
+  }
+
+  double node(int col, int row) const { return blockAt(col, row).at(col, row); }
+
+  std::optional<double> bilinear(const Vec2& xy) const {
+    // Pixel coordinates of the point relative to the node (pixel centre) grid.
+    const double x = (xy.x() - gt[0]) / gt[1] - 0.5;
+    const double y = (xy.y() - gt[3]) / gt[5] - 0.5;
+    if (!(x >= 0.0 && y >= 0.0 && x <= cols - 1 && y <= rows - 1)) {
+      ++stats.outside;
+      return std::nullopt;
+    }
+    const int i = std::min(static_cast<int>(x), cols - 2);
+    const int j = std::min(static_cast<int>(y), rows - 2);
+    const double u = x - i, v = y - j;
+    const double h00 = node(i, j), h10 = node(i + 1, j), h01 = node(i, j + 1),
+                 h11 = node(i + 1, j + 1);
+    if (isNodata(h00) || isNodata(h10) || isNodata(h01) || isNodata(h11)) {
+      ++stats.nodata;
+      return std::nullopt;
+    }
+    const double h = (1 - u) * (1 - v) * h00 + u * (1 - v) * h10 + (1 - u) * v * h01 + u * v * h11;
+    return h * scale + offset;
+  }
+};
+
+Terrain::Terrain(const std::string& path, const std::string& query_crs, TerrainOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->options = std::move(options);
+  impl_->open();
+  try {
+    impl_->setupCrs(query_crs);
+  } catch (const InputError& e) {
+    if (e.source() == path) throw;
+    throw InputError(path, "its CRS cannot be related to the route's: " + std::string(e.what()));
+  }
+}
+
+Terrain::~Terrain() = default;
+Terrain::Terrain(Terrain&&) noexcept = default;
+Terrain& Terrain::operator=(Terrain&&) noexcept = default;
+
+std::optional<double> Terrain::height(const Vec2& en) const {
+  ++impl_->stats.queries;
+  if (!impl_->to_raster) return impl_->bilinear(en);
+  const auto xy = impl_->to_raster->forward(en);
+  if (!xy) {
+    ++impl_->stats.outside;
+    return std::nullopt;
+  }
+  return impl_->bilinear(*xy);
+}
+
+const TerrainStats& Terrain::stats() const {
+  return impl_->stats;
+}
+const std::string& Terrain::path() const {
+  return impl_->path;
+}
+const std::string& Terrain::crsName() const {
+  return impl_->crs_name;
+}
+bool Terrain::reprojects() const {
+  return impl_->to_raster.has_value();
+}
+int Terrain::columns() const {
+  return impl_->cols;
+}
+int Terrain::rows() const {
+  return impl_->rows;
+}
+Vec2 Terrain::cellSize() const {
+  return {std::fabs(impl_->gt[1]), std::fabs(impl_->gt[5])};
+}
+
+}  // namespace ommgps::geo

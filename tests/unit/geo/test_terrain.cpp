@@ -1,0 +1,210 @@
+// Terrain: bilinear interpolation is exact on a tilted plane; holes, edges, other CRSs, the
+// block cache, and real rasters compared with GDAL's own RasterIO values.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/geo/crs_transform.hpp"
+#include "ommgps/geo/terrain.hpp"
+#include "raster_fixture.hpp"
+#include "test_support.hpp"
+
+using namespace ommgps;
+using namespace ommgps::geo;
+
+namespace {
+// A plane through central London: 20 m at (530000, 180000), 3 % up to the east, 1 % south.
+double plane(double e, double n) {
+  return 20.0 + 0.03 * (e - 530000.0) - 0.01 * (n - 180000.0);
+}
+
+test::RasterSpec londonSpec() {
+  test::RasterSpec s;
+  s.x0 = 529000.0;
+  s.y0 = 181000.0;
+  s.cell = 10.0;
+  s.cols = 200;
+  s.rows = 150;
+  return s;
+}
+
+// Pixel centre (i, j) of a raster in its own CRS.
+Vec2 centre(const double gt[6], int i, int j) {
+  return {gt[0] + (i + 0.5) * gt[1], gt[3] + (j + 0.5) * gt[5]};
+}
+
+double gdalValue(GDALDataset* ds, int i, int j) {
+  double v = 0.0;
+  EXPECT_EQ(
+      ds->GetRasterBand(1)->RasterIO(GF_Read, i, j, 1, 1, &v, 1, 1, GDT_Float64, 0, 0, nullptr),
+      CE_None);
+  return v;
+}
+}  // namespace
+
+TEST(Terrain, BilinearIsExactOnATiltedPlane) {
+  const auto path = (test::scratchDir("terrain-plane") / "plane.tif").string();
+  test::writeRaster(path, londonSpec(), plane);
+  const Terrain t(path, "EPSG:27700");
+  EXPECT_FALSE(t.reprojects());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> e(529005.0, 530995.0), n(179505.0, 180995.0);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p(e(rng), n(rng));
+    const auto h = t.height(p);
+    ASSERT_TRUE(h) << p.transpose();
+    EXPECT_NEAR(*h, plane(p.x(), p.y()), 1e-9);
+  }
+  // A node centre and the last node of the grid.
+  EXPECT_NEAR(*t.height({529005.0, 180995.0}), plane(529005.0, 180995.0), 1e-12);
+  EXPECT_NEAR(*t.height({530995.0, 179505.0}), plane(530995.0, 179505.0), 1e-12);
+  EXPECT_EQ(t.stats().outside + t.stats().nodata, 0u);
+}
+
+TEST(Terrain, BilinearBetweenNodesIsTheWeightedMean) {
+  // Node values 0, 1, 2, 3 around one cell: at (u, v) = (0.25, 0.5) the value is known.
+  test::RasterSpec s;
+  s.cols = 2;
+  s.rows = 2;
+  s.cell = 1.0;
+  s.y0 = 2.0;
+  const auto path = (test::scratchDir("terrain-cell") / "cell.tif").string();
+  test::writeRaster(path, s,
+                    [](double x, double y) { return (x > 1 ? 1.0 : 0.0) + (y < 1 ? 2.0 : 0.0); });
+  const Terrain t(path);
+  // Nodes at x = 0.5, 1.5 and y = 1.5 (top row), 0.5 (bottom row).
+  const double u = 0.25, v = 0.5;  // from the top-left node, v downwards
+  const double expected = (1 - u) * (1 - v) * 0 + u * (1 - v) * 1 + (1 - u) * v * 2 + u * v * 3;
+  EXPECT_NEAR(*t.height({0.5 + u, 1.5 - v}), expected, 1e-12);
+}
+
+TEST(Terrain, NodataAndOutsideAreReportedNotZero) {
+  test::RasterSpec s = londonSpec();
+  const auto path = (test::scratchDir("terrain-holes") / "holes.tif").string();
+  // One hole: the node at pixel (50, 40), centre (529505, 180595).
+  test::writeRaster(path, s, [&](double x, double y) {
+    return std::fabs(x - 529505.0) < 1 && std::fabs(y - 180595.0) < 1 ? s.nodata : plane(x, y);
+  });
+  const Terrain t(path, "EPSG:27700");
+  // The four cells around the hole have no height; one cell further they do.
+  for (const Vec2& p :
+       {Vec2(529501, 180599), Vec2(529509, 180599), Vec2(529501, 180591), Vec2(529509, 180591)}) {
+    EXPECT_FALSE(t.height(p)) << p.transpose();
+  }
+  EXPECT_TRUE(t.height({529515.0, 180599.0}));
+  EXPECT_EQ(t.stats().nodata, 4u);
+  // Outside: beyond the raster, and in the half cell between the edge and the first node.
+  EXPECT_FALSE(t.height({528000.0, 180000.0}));
+  EXPECT_FALSE(t.height({529002.0, 180500.0}));
+  EXPECT_TRUE(t.height({529005.0, 180500.0}));
+  EXPECT_EQ(t.stats().outside, 2u);
+  EXPECT_EQ(t.stats().queries, 8u);
+}
+
+TEST(Terrain, TransformsQueriesIntoTheRasterCrs) {
+  // The plane is defined in UTM 30N coordinates; queries come in British National Grid.
+  const CrsTransform bng_to_utm("EPSG:27700", "EPSG:32630");
+  const Vec2 c = *bng_to_utm.forward(Vec2(530000.0, 180000.0));
+  const auto utm_plane = [&](double x, double y) {
+    return 10.0 + 0.02 * (x - c.x()) + 0.01 * (y - c.y());
+  };
+  test::RasterSpec s;
+  s.crs = "EPSG:32630";
+  s.x0 = c.x() - 1000.0;
+  s.y0 = c.y() + 1000.0;
+  s.cols = s.rows = 200;
+  const auto path = (test::scratchDir("terrain-utm") / "utm.tif").string();
+  test::writeRaster(path, s, utm_plane);
+  const Terrain t(path, "EPSG:27700");
+  EXPECT_TRUE(t.reprojects());
+  for (const Vec2& p : {Vec2(530000, 180000), Vec2(530400, 179700), Vec2(529500, 180800)}) {
+    const Vec2 q = *bng_to_utm.forward(p);
+    ASSERT_TRUE(t.height(p));
+    EXPECT_NEAR(*t.height(p), utm_plane(q.x(), q.y()), 1e-6);
+  }
+}
+
+TEST(Terrain, BlockCacheKeepsATripCheap) {
+  const auto path = (test::scratchDir("terrain-cache") / "plane.tif").string();
+  test::writeRaster(path, londonSpec(), plane);
+  TerrainOptions o;
+  o.block_size = 64;
+  o.cache_blocks = 4;
+  const Terrain t(path, "EPSG:27700", o);
+  // 10,000 lookups along a 1.9 km line crossing 4 block columns, back and forth 5 times.
+  for (int pass = 0; pass < 5; ++pass) {
+    for (int k = 0; k < 2000; ++k) t.height({529050.0 + k * 0.95, 180300.0});
+  }
+  EXPECT_EQ(t.stats().queries, 10000u);
+  EXPECT_LE(t.stats().block_reads, 4u * 5u * 2u);  // re-reads only when the line comes back
+  EXPECT_GE(t.stats().block_reads, 4u);
+}
+
+TEST(Terrain, RealRastersMatchGdalAtNodesAndInterpolateBetween) {
+  for (const char* name :
+       {"dem-samples/olinda_dem_utm25s.tif", "dem-samples/terra_elev_luxembourg.tif"}) {
+    SCOPED_TRACE(name);
+    const auto file = test::sharedData() / name;
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "real data set absent: " << file;
+    GDALAllRegister();
+    GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(file.c_str(), GA_ReadOnly));
+    ASSERT_NE(ds, nullptr);
+    double gt[6];
+    ds->GetGeoTransform(gt);
+    int has_nodata = 0;
+    const double nodata = ds->GetRasterBand(1)->GetNoDataValue(&has_nodata);
+    const Terrain t(file.string());
+    std::size_t compared = 0;
+    for (int j = 1; j + 2 < ds->GetRasterYSize(); j += 7) {
+      for (int i = 1; i + 2 < ds->GetRasterXSize(); i += 5) {
+        const double v = gdalValue(ds, i, j);
+        const auto h = t.height(centre(gt, i, j));
+        // Near NODATA the cell holding the node centre decides: skip the whole neighbourhood.
+        bool near_hole = false;
+        for (int dj = -1; dj <= 1; ++dj) {
+          for (int di = -1; di <= 1; ++di)
+            near_hole |= has_nodata && gdalValue(ds, i + di, j + dj) == nodata;
+        }
+        if (near_hole) {
+          if (v == nodata) {
+            EXPECT_FALSE(h);
+          }
+          continue;
+        }
+        ASSERT_TRUE(h);
+        EXPECT_NEAR(*h, v, 1e-9 * (1 + std::fabs(v)));  // at the node: its value
+        const double quad[] = {v, gdalValue(ds, i + 1, j), gdalValue(ds, i, j + 1),
+                               gdalValue(ds, i + 1, j + 1)};
+        const Vec2 mid = 0.5 * (centre(gt, i, j) + centre(gt, i + 1, j + 1));
+        EXPECT_NEAR(*t.height(mid), 0.25 * (quad[0] + quad[1] + quad[2] + quad[3]), 1e-9);
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 100u);
+    GDALClose(ds);
+  }
+}
+
+TEST(Terrain, BadInputNamesTheFile) {
+  const auto dir = test::scratchDir("terrain-bad");
+  const auto text = (dir / "not-a-raster.tif").string();
+  std::ofstream(text) << "hello";
+  for (const std::string& path : {text, (dir / "missing.tif").string()}) {
+    try {
+      Terrain t(path);
+      FAIL() << "accepted " << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), path);
+    }
+  }
+  const auto plane_path = (dir / "plane.tif").string();
+  test::writeRaster(plane_path, londonSpec(), plane);
+  TerrainOptions o;
+  o.band = 2;
+  EXPECT_THROW(Terrain(plane_path, "", o), InputError);
+  EXPECT_THROW(Terrain(plane_path, "EPSG:999999"), InputError);
+}
