@@ -1,0 +1,66 @@
+#pragma once
+// Every tunable number of the OMMGPS epoch loop, gathered from the modules that own them
+// (each documented once where it is declared) plus the engine's own choices below.
+
+#include "ommgps/geo/route.hpp"
+#include "ommgps/gnss/spp_options.hpp"
+#include "ommgps/matching/cdop.hpp"
+#include "ommgps/matching/criteria.hpp"
+#include "ommgps/matching/long_track.hpp"
+#include "ommgps/matching/virtual_dgps.hpp"
+#include "ommgps/odometer/calibration_params.hpp"
+
+namespace ommgps::engine {
+
+// Where the height aid of step 1 is taken (ALGORITHMS.md 2.4 step 1).
+enum class HeightAidPoint {
+  prev_ref,   // previous Ref' if accepted, else previous Out [P]
+  predicted,  // that point walked on by C * dd [R]
+};
+
+struct HeightAidingParams {
+  bool enable = true;                                   // height_aiding [P]
+  HeightAidPoint aid_point = HeightAidPoint::prev_ref;  // height_aid_point [P]
+  double sigma_h_m = 3.0;         // m, sigma of the DTM height equation [R] §7.8
+  double antenna_height_m = 4.0;  // m, antenna above the road (double-deck bus roof) [R] §7.8
+};
+
+// What an epoch outputs (ALGORITHMS.md 4.5, §9 item 12).
+enum class OutputPolicy {
+  odometer_always,        // Algorithm 6m: Out = the odometer position, always [P]
+  gps_ref_when_accepted,  // Out = Ref' on accepted epochs, else the odometer position [P alt]
+};
+
+// From where the odometer walks (ALGORITHMS.md 4.7).
+enum class OdoAnchor {
+  prev_ref_if_accepted,  // previous Ref' if that epoch was accepted, else previous Out [P]/[R]
+  prev_output,           // always the previous Out: pure dead reckoning along the route [R]
+};
+
+// How the GPS distance dD of a calibration sample is formed (ALGORITHMS.md 4.6).
+enum class CalibDistanceSource {
+  ref_chainage_3d,  // s3(Ref_t) - s3(Ref_t-1), consistent with Algorithm 1 [R]
+  ref_chainage_2d,  // the same in 2D [R]
+  raw_3d,           // |Raw_t - Raw_t-1| with DTM heights [R]
+};
+
+struct EngineParameters {
+  gnss::SppOptions spp;                                    // single point positioning, §7
+  HeightAidingParams height;                               // §7.8
+  geo::RouteParameters route;                              // offset line and snap window, §1.3
+  matching::MatchingCriteriaParams criteria;               // §2.5
+  matching::CdopParams cdop;                               // §3
+  matching::LongTrackParams longtrack;                     // §2.7
+  matching::VirtualDgpsParams vdgps;                       // §2.6
+  odometer::OdometerCalibrationParams calibration;         // §4
+  OutputPolicy output = OutputPolicy::odometer_always;     // [P] 6m
+  OdoAnchor odo_anchor = OdoAnchor::prev_ref_if_accepted;  // [P]/[R]
+  CalibDistanceSource calib_distance = CalibDistanceSource::ref_chainage_3d;  // [R]
+  double calib_allow_gap_s = 0.0;  // s, samples may span this much beyond one epoch [R] §4.6
+  double epoch_interval_s = 1.0;   // s, nominal epoch spacing [P] "1 s epochs"
+  // 3D chainage of the route position at the first epoch when the start is known; negative:
+  // unknown, the first Raw within the gate seeds the position [R] §7.8 init_chainage_m.
+  double init_chainage_m = -1.0;
+};
+
+}  // namespace ommgps::engine

@@ -1,0 +1,121 @@
+// The OMMGPS loop on given fixes (GPS-derived coordinates mode) along an L-shaped route,
+// against the trajectory the fixes were made from.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/geo/polyline.hpp"
+
+using namespace ommgps;
+
+namespace {
+
+constexpr double kSpeed = 10.0;     // m/s along the route line
+constexpr double kOdoScale = 1.05;  // the odometer reads 5 % long: C = 1 / 1.05
+
+struct Trip {
+  geo::Frames frames{"EPSG:27700"};
+  geo::Polyline centre{{529000.0, 181000.0}, {529000.0, 181600.0}, {529600.0, 181600.0}};
+  geo::Route centreline{centre};
+  geo::Route route{geo::offsetLeft(centre, 5.0)};
+
+  Vec2 truth(double t) const { return route.atChainage2d(kSpeed * t).point; }
+
+  // A fix at time t: the truth plus a constant bias and a small deterministic wobble.
+  gnss::PositionFix fix(double t, const Vec2& extra = Vec2::Zero()) const {
+    const Vec2 en =
+        truth(t) + Vec2(3.0, -2.0) + 0.3 * Vec2(std::sin(1.7 * t), std::cos(2.3 * t)) + extra;
+    const Geodetic g = frames.geodetic(en);
+    gnss::PositionFix f;
+    f.time = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0}) + t;
+    f.lat = g.lat;
+    f.lon = g.lon;
+    f.nsat = 7;
+    return f;
+  }
+};
+
+struct TripRun {
+  std::vector<engine::EpochSolution> epochs;
+  std::vector<double> errors;  // Out to truth, m
+};
+
+TripRun run(const Trip& trip, double seconds, const std::function<Vec2(double)>& extra) {
+  engine::EngineParameters params;
+  engine::OmmgpsEngine engine({trip.centreline, trip.route, trip.frames}, params);
+  TripRun r;
+  for (double t = 0.0; t <= seconds; t += 1.0) {
+    const gnss::PositionFix f = trip.fix(t, extra(t));
+    engine::EpochInput in;
+    in.time = f.time;
+    in.fix = &f;
+    in.odometer_m = kOdoScale * kSpeed * t;
+    r.epochs.push_back(engine.push(in));
+    const auto& e = r.epochs.back();
+    r.errors.push_back(e.position ? (e.position->point - trip.truth(t)).norm() : NAN);
+  }
+  return r;
+}
+
+Vec2 none(double) {
+  return Vec2::Zero();
+}
+
+}  // namespace
+
+TEST(EngineFixMode, CalibratesTheOdometerAndFollowsTheRoute) {
+  const Trip trip;
+  const TripRun r = run(trip, 110.0, none);
+  int accepted = 0;
+  for (const auto& e : r.epochs) accepted += e.accepted;
+  // The first two epochs cannot be accepted (no previous Raw, then a CDOP fit without dof).
+  EXPECT_GE(accepted, 100);
+  // dD = C dd with dd 5 % long: C = 1/1.05 to the noise of 0.3 m wobbles over 10 m steps.
+  const auto& last = r.epochs.back().calibration;
+  ASSERT_TRUE(last.ct);
+  EXPECT_NEAR(*last.ct, 1.0 / kOdoScale, 0.01);
+  EXPECT_NEAR(last.c_global, 1.0 / kOdoScale, 0.003);
+  // Out stays on the route line near the truth. On the first leg the snap removes the
+  // cross-track part of the (3, -2) m bias but not the along-track 2 m. Past the corner the
+  // position-domain virtual DGPS correction learnt on the first leg (the east offset, now
+  // along-track) carries on: the road geometry makes the whole bias observable.
+  double after_corner = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < r.errors.size(); ++i) {
+    EXPECT_LT(r.errors[i], 4.0) << "epoch " << i;
+    if (i > 70) after_corner += r.errors[i], ++n;
+  }
+  EXPECT_LT(after_corner / n, 1.5);
+}
+
+TEST(EngineFixMode, RejectsAJumpAndBridgesItWithTheOdometer) {
+  const Trip trip;
+  const TripRun r = run(trip, 60.0, [](double t) {
+    return t >= 30.0 && t <= 32.0 ? Vec2(25.0, 15.0) : Vec2::Zero();
+  });
+  for (int t = 30; t <= 33; ++t) {
+    const auto& e = r.epochs[t];
+    EXPECT_FALSE(e.accepted) << "t=" << t;
+    EXPECT_EQ(e.source, engine::PositionSource::odometer);
+    EXPECT_LT(r.errors[t], 4.0) << "t=" << t;
+  }
+  EXPECT_EQ(r.epochs[30].reject, matching::RejectReason::distance_error);
+  // The jumped Raws stay in the 10 s CDOP window until t = 42 and spoil its fit; then the
+  // fixes are trusted again.
+  EXPECT_EQ(r.epochs[40].reject, matching::RejectReason::cdop_residual);
+  for (int t = 44; t <= 60; ++t) EXPECT_TRUE(r.epochs[t].accepted) << "t=" << t;
+}
+
+TEST(EngineFixMode, FarFixesAreOutsideTheGate) {
+  const Trip trip;
+  const TripRun r =
+      run(trip, 20.0, [](double t) { return t >= 10.0 ? Vec2(150.0, 0.0) : Vec2::Zero(); });
+  const auto& e = r.epochs[12];
+  ASSERT_TRUE(e.raw);
+  EXPECT_FALSE(e.raw->within_gate);
+  EXPECT_EQ(e.reject, matching::RejectReason::no_raw);
+  EXPECT_EQ(e.source, engine::PositionSource::odometer);
+  EXPECT_LT(r.errors[12], 4.0);
+}
