@@ -14,8 +14,9 @@
 
 #include <string>
 
+#include "ommgps/core/defect_tally.hpp"
 #include "ommgps/gnss/ephemeris.hpp"
-#include "ommgps/gnss/rinex_defect_tally.hpp"
+#include "ommgps/gnss/rinex_defects.hpp"
 
 namespace ommgps::gnss {
 
@@ -27,14 +28,14 @@ class RinexNavigationReader {
 
   const NavigationData& data() const { return data_; }
   NavigationData release() { return std::move(data_); }
-  const RinexDefectTally& defects() const { return defects_; }
+  const DefectTally& defects() const { return defects_; }
 
  private:
   NavigationData data_;
-  RinexDefectTally defects_;
+  DefectTally defects_;
 };
 
 // One file, for the common case; defects, where given, receives the tally.
-NavigationData readRinexNavigation(const std::string& path, RinexDefectTally* defects = nullptr);
+NavigationData readRinexNavigation(const std::string& path, DefectTally* defects = nullptr);
 
 }  // namespace ommgps::gnss

@@ -13,7 +13,7 @@
 //    epochs; flags 2-5 (moving antenna, new site, header records, external event) are not
 //    epochs: header records following flags 3/4 update header(), all are counted.
 // A malformed line throws InputError (file, line, what was expected); recoverable defects
-// are skipped and counted in defects().
+// are skipped and counted in defects() (kinds in rinex_defects.hpp).
 
 #include <map>
 #include <memory>
@@ -21,21 +21,22 @@
 #include <string>
 #include <vector>
 
+#include "ommgps/core/defect_tally.hpp"
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
 #include "ommgps/gnss/observation.hpp"
-#include "ommgps/gnss/rinex_defect_tally.hpp"
+#include "ommgps/gnss/rinex_defects.hpp"
 
 namespace ommgps::gnss {
 
 struct RinexObservationHeader {
-  double version = 0.0;         // RINEX VERSION / TYPE, e.g. 2.11, 3.05
-  char file_system = 'G';       // G, R, E, C, J, S or M (mixed), as the header says
-  double compact_version = 0.0; // CRINEX version (1.0 or 3.0) if the file was Hatanaka
+  double version = 0.0;          // RINEX VERSION / TYPE, e.g. 2.11, 3.05
+  char file_system = 'G';        // G, R, E, C, J, S or M (mixed), as the header says
+  double compact_version = 0.0;  // CRINEX version (1.0 or 3.0) if the file was Hatanaka
   std::string marker_name, marker_number, receiver_type, antenna_type;
-  std::optional<Vec3> approx_position;       // APPROX POSITION XYZ, ECEF m
-  Vec3 antenna_delta_hen = Vec3::Zero();     // ANTENNA: DELTA H/E/N, m
-  double interval = 0.0;                     // INTERVAL, s; 0 where absent
+  std::optional<Vec3> approx_position;    // APPROX POSITION XYZ, ECEF m
+  Vec3 antenna_delta_hen = Vec3::Zero();  // ANTENNA: DELTA H/E/N, m
+  double interval = 0.0;                  // INTERVAL, s; 0 where absent
   // Observation codes per system, in file column order, as RINEX 3 codes. For RINEX 2 the
   // one type list is mapped for each system seen in the file type (M: G, R, E, C, J, S).
   std::map<System, std::vector<std::string>> obs_types;
@@ -62,7 +63,7 @@ class RinexObservationReader {
   // capacity reused); false at the end of the file. Throws InputError on a malformed line.
   bool next(ObservationEpoch& epoch);
 
-  const RinexDefectTally& defects() const;
+  const DefectTally& defects() const;
   long epochsRead() const;    // epochs delivered so far
   long eventRecords() const;  // epoch-flag 2-5 records met so far
   const std::string& path() const;
