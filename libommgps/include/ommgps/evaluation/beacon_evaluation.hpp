@@ -1,0 +1,57 @@
+#pragma once
+// Accuracy at the beacons (paper section 4, Tables 2 and 3; ALGORITHMS.md 6): OMMGPS's
+// position at each detection time, linearly interpolated between the epochs around it,
+// against the beacon's normal intersect with the offset line; the same for the raw GPS
+// fixes as the "GPS only" baseline; and the trip statistics with the cut-off rule.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ommgps/evaluation/evaluation_params.hpp"
+#include "ommgps/evaluation/track_epoch.hpp"
+
+namespace ommgps::evaluation {
+
+struct Beacon {
+  std::string id;
+  GpsTime t;                    // detection time (beacon_time_offset_s is added to it)
+  Vec2 truth = Vec2::Zero();    // B_b: the beacon's foot point on the offset line R, m
+  double chainage_m = 0.0;      // s_b, chainage of B_b on R, m
+  std::optional<Vec2> tangent;  // unit route direction at B_b, for the cross-track error
+};
+
+enum class EstimateSource { gps_anchored, odometer, mixed };  // of the epochs used
+enum class GpsOnlyMethod { none, interpolated, nearest };
+
+struct BeaconError {
+  std::string id;
+  GpsTime t;  // detection time in GPST
+  // OMMGPS; absent ("no estimate") when an epoch around t is missing.
+  std::optional<Vec2> estimate;
+  double error_m = ErrorStatistics::kNaN;  // |P - B|, 2D
+  double along_m = ErrorStatistics::kNaN;  // s(P) - s_b, positive ahead of the beacon
+  std::optional<double> cross_m;           // tangent x (P - B), positive left of travel
+  EstimateSource source = EstimateSource::mixed;
+  // GPS only: Raw interpolated when both epochs around t have one, else the nearest Raw
+  // within gps_only_max_gap_s, else none ("no GPS").
+  GpsOnlyMethod gps_method = GpsOnlyMethod::none;
+  std::optional<Vec2> gps_estimate;
+  double gps_error_m = ErrorStatistics::kNaN;
+};
+
+struct BeaconReport {
+  std::vector<BeaconError> beacons;  // input order
+  ErrorStatistics ommgps;            // over the beacons with an estimate
+  CutoffResult ommgps_cutoff;        // the same after the cut-off rule
+  ErrorStatistics gps_only;          // over the beacons with GPS
+  std::size_t no_estimate = 0;
+  std::size_t no_gps = 0;
+  std::size_t from_gps = 0, from_odometer = 0, from_mixed = 0;  // sources of the estimates
+};
+
+// track and raw must be time-ordered (InputError otherwise); beacons may come in any order.
+BeaconReport evaluateBeacons(const std::vector<TrackEpoch>& track, const std::vector<RawFix>& raw,
+                             const std::vector<Beacon>& beacons, const EvaluationParams& p);
+
+}  // namespace ommgps::evaluation
