@@ -1,6 +1,6 @@
 ommgps_test(test_gnss_rinex
   SOURCES test_observation_reader.cpp test_hatanaka.cpp test_navigation_reader.cpp
-          test_signal_selection.cpp test_malformed_files.cpp
+          test_signal_selection.cpp test_malformed_files.cpp test_rtklib_convbin_crosscheck.cpp
   LIBS ommgps::gnss)
 
 # Throughput and memory of streaming the 24 h ESBC file: prints figures, asserts nothing.
