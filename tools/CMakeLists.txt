@@ -1,1 +1,2 @@
 add_subdirectory(ommgps)
+add_subdirectory(bench)

@@ -21,8 +21,9 @@ GpsTime transmissionTime(const GpsTime& signal_time, ClockFn clock) {
 std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
                                                   const GpsTime& signal_time,
                                                   const SatelliteModel& model) {
+  // 0 m (old RINEX 2 files) is covered by index 0; negative (Galileo NAPA) is unknown.
   const double sigma =
-      eph.accuracy > 0.0 ? nominalUra(eph.accuracy) : model.unknown_accuracy_sigma_m;
+      eph.accuracy >= 0.0 ? nominalUra(eph.accuracy) : model.unknown_accuracy_sigma_m;
   if (sigma <= 0.0) return std::nullopt;
   SatelliteAtTransmission s;
   s.sat = eph.sat;

@@ -14,7 +14,7 @@ struct SatelliteModel {
   bool use_group_delay = true;            // subtract TGD/BGD of the single frequency used [S]
   bool use_relativity = true;             // keep the F e sqrt(A) sin E clock term [S]
   double glonass_sigma_m = 5.0;           // m, GLONASS orbit+clock sigma (no URA broadcast) [S]
-  double unknown_accuracy_sigma_m = 0.0;  // m; 0 = exclude satellites without URA [S]
+  double unknown_accuracy_sigma_m = 0.0;  // m, for a negative (unknown) URA; 0 = exclude [S]
 };
 
 struct SatelliteAtTransmission {

@@ -1,0 +1,417 @@
+// ommgps-spp-compare: `ommgps spp` beside RTKLIB's rnx2rtkp on the same files in one run.
+// Prints, per case and tool: epochs, epochs solved, median and 95th percentile horizontal
+// error against the reference, throughput (epochs/s, wall clock of the whole process) and
+// peak resident memory. Both tools get the same models, set explicitly: single point, L1,
+// 15 deg mask, broadcast ionosphere, Saastamoinen, no RAIM.
+//
+// Usage: ommgps-spp-compare [--data DIR] [--work DIR] [--ommgps-spp PATH]
+
+#include <cpl_conv.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ommgps/core/geodesy.hpp"
+#include "ommgps/core/gps_time.hpp"
+#include "ommgps/geo/crs_transform.hpp"
+#include "ommgps/gnss/rinex_observation_reader.hpp"
+
+namespace fs = std::filesystem;
+using ommgps::GpsTime;
+using ommgps::Vec3;
+
+namespace {
+
+constexpr double kMatchToleranceS = 0.06;  // s, GT rows at 0.2/0.3 s against RINEX epochs
+// s; rnx2rtkp stamps its solutions with the receiver-clock-corrected time (ms away)
+constexpr double kSameEpochS = 0.02;
+constexpr double kDtmCellM = 5.0;    // m, stand-in DTM spacing
+constexpr double kDtmReachM = 60.0;  // m, a node takes the nearest GT height this close
+const GpsTime kSmartlocT0 = GpsTime::fromWeekTow(1900, 126641.7);  // libRSF t = 0 (README)
+
+struct Fix {
+  GpsTime t;
+  Vec3 x;
+};
+
+struct Process {
+  double seconds = 0.0;
+  double peak_mb = 0.0;
+  int exit_code = -1;
+};
+
+// Runs argv with stdout/stderr to `log`, measuring wall time and peak RSS of the child.
+Process run(const std::vector<std::string>& argv, const fs::path& log) {
+  std::fflush(stdout);  // the child must not inherit (and print again) our buffered rows
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  Process p;
+  p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  p.peak_mb = usage.ru_maxrss / 1024.0;
+  p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return p;
+}
+
+std::optional<GpsTime> parseTime(std::string text) {
+  std::replace(text.begin(), text.end(), '/', '-');
+  return GpsTime::parseIso(text);
+}
+
+// Our CSV: time,x,y,z,lat,lon,h,nsat,pdop,status; counts every row in *epochs.
+std::vector<Fix> readOurs(const fs::path& csv, long* epochs) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<Fix> out;
+  *epochs = 0;
+  while (std::getline(in, line)) {
+    ++*epochs;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (f.size() < 10 || f[9] != "ok") continue;
+    if (const auto t = parseTime(f[0]))
+      out.push_back({*t, Vec3(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]))});
+  }
+  return out;
+}
+
+// rnx2rtkp xyz output: "yyyy/mm/dd hh:mm:ss.sss x y z Q ns ...", '%' comments.
+std::vector<Fix> readRtklib(const fs::path& pos) {
+  std::ifstream in(pos);
+  std::vector<Fix> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '%') continue;
+    std::stringstream ss(line);
+    std::string date, time;
+    double x, y, z;
+    if (!(ss >> date >> time >> x >> y >> z)) continue;
+    if (const auto t = parseTime(date + " " + time)) out.push_back({*t, Vec3(x, y, z)});
+  }
+  return out;
+}
+
+double horizontalError(const Vec3& x, const Vec3& ref) {
+  const ommgps::Geodetic g = ommgps::ecefToGeodetic(ref);
+  const Vec3 enu = ommgps::enuRotation(g.lat, g.lon) * (x - ref);
+  return std::hypot(enu.x(), enu.y());
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = p * (v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+// Reference at a fix's time: a fixed point, or the nearest GT row within tolerance.
+struct Reference {
+  std::optional<Vec3> fixed;
+  std::vector<Fix> trajectory;
+  std::optional<Vec3> at(const GpsTime& t) const {
+    if (fixed) return fixed;
+    const auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t,
+                                     [](const Fix& f, const GpsTime& q) { return f.t < q; });
+    for (auto c : {it, it == trajectory.begin() ? it : it - 1}) {
+      if (c != trajectory.end() && std::fabs(c->t - t) < kMatchToleranceS) return c->x;
+    }
+    return std::nullopt;
+  }
+};
+
+struct Result {
+  long epochs = 0, solved = 0;
+  double median = NAN, p95 = NAN;                // over all epochs the tool solved
+  long common = 0;                               // epochs both tools solved
+  double common_median = NAN, common_p95 = NAN;  // over those
+  Process process;
+};
+
+struct Errors {
+  std::vector<double> all, common;
+};
+
+// Horizontal errors of `fixes`; `common` keeps those at epochs `other` also solved.
+Errors errors(const std::vector<Fix>& fixes, const std::vector<Fix>& other, const Reference& ref) {
+  Errors e;
+  std::size_t j = 0;
+  for (const auto& f : fixes) {
+    const auto x = ref.at(f.t);
+    if (!x) continue;
+    e.all.push_back(horizontalError(f.x, *x));
+    while (j < other.size() && other[j].t < f.t - kSameEpochS) ++j;
+    if (j < other.size() && std::fabs(other[j].t - f.t) < kSameEpochS)
+      e.common.push_back(e.all.back());
+  }
+  return e;
+}
+
+Result evaluate(const std::vector<Fix>& fixes, const std::vector<Fix>& other, long epochs,
+                const Reference& ref, const Process& p) {
+  Result r;
+  r.epochs = epochs;
+  r.solved = static_cast<long>(fixes.size());
+  r.process = p;
+  const Errors e = errors(fixes, other, ref);
+  r.median = percentile(e.all, 0.5);
+  r.p95 = percentile(e.all, 0.95);
+  r.common = static_cast<long>(e.common.size());
+  r.common_median = percentile(e.common, 0.5);
+  r.common_p95 = percentile(e.common, 0.95);
+  return r;
+}
+
+struct Variant {
+  std::string label;
+  std::vector<std::string> options;  // more ommgps spp options
+};
+
+struct Case {
+  std::string name;
+  fs::path obs;
+  std::vector<fs::path> navs;
+  std::string systems;  // "G" or "G,R,E,C,J"
+  std::vector<Variant> variants;
+  bool compare_rtklib = true;
+};
+
+int rtklibNavsys(const std::string& systems) {
+  int mask = 0;
+  for (char c : systems) {
+    mask |= c == 'G' ? 1 : c == 'R' ? 4 : c == 'E' ? 8 : c == 'J' ? 16 : c == 'C' ? 32 : 0;
+  }
+  return mask;
+}
+
+fs::path rtklibConfig(const fs::path& work, const std::string& systems) {
+  const fs::path conf = work / ("rnx2rtkp_" + std::to_string(rtklibNavsys(systems)) + ".conf");
+  std::ofstream(conf) << "pos1-posmode=single\npos1-frequency=l1\npos1-elmask=15\n"
+                         "pos1-ionoopt=brdc\npos1-tropopt=saas\npos1-navsys="
+                      << rtklibNavsys(systems)
+                      << "\npos1-raimfde=off\nout-solformat=xyz\nout-timesys=gpst\n"
+                         "out-timeform=hms\nout-timendec=3\nout-outhead=on\n";
+  return conf;
+}
+
+void printHeader() {
+  std::printf("%-28s %-18s %6s %6s %6s %8s %8s | %6s %8s %8s | %9s %7s\n", "case", "tool", "epochs",
+              "solved", "share", "med_h", "p95_h", "common", "med_h", "p95_h", "epochs/s",
+              "peak_MB");
+}
+
+void printRow(const std::string& name, const std::string& tool, const Result& r) {
+  const double rate = r.process.seconds > 0 ? r.epochs / r.process.seconds : NAN;
+  std::printf("%-28s %-18s %6ld %6ld %5.1f%% %8.3f %8.3f | %6ld %8.3f %8.3f | %9.0f %7.1f%s\n",
+              name.c_str(), tool.c_str(), r.epochs, r.solved,
+              100.0 * r.solved / std::max(1L, r.epochs), r.median, r.p95, r.common, r.common_median,
+              r.common_p95, rate, r.process.peak_mb,
+              r.process.exit_code == 0 ? "" : "  (exit code != 0)");
+}
+
+void runCase(const Case& c, const Reference& ref, const fs::path& work, const std::string& spp) {
+  std::vector<Fix> rtk_fixes;
+  Process pr;
+  if (c.compare_rtklib) {
+    const fs::path pos = work / (c.name + ".pos");
+    std::vector<std::string> rtk = {"rnx2rtkp",    "-k", rtklibConfig(work, c.systems).string(),
+                                    "-p",          "0",  "-m",
+                                    "15",          "-o", pos.string(),
+                                    c.obs.string()};
+    for (const auto& n : c.navs) rtk.push_back(n.string());
+    pr = run(rtk, work / (c.name + ".rnx2rtkp.log"));
+    rtk_fixes = readRtklib(pos);
+  }
+  for (const auto& v : c.variants) {
+    const std::string stem = c.name + " " + v.label;
+    const fs::path csv = work / (stem + ".csv");
+    std::vector<std::string> ours = {spp,         "spp",     "--obs", c.obs.string(),
+                                     "--systems", c.systems, "--out", csv.string()};
+    for (const auto& n : c.navs) ours.insert(ours.end(), {"--nav", n.string()});
+    ours.insert(ours.end(), v.options.begin(), v.options.end());
+    const Process po = run(ours, work / (stem + ".ommgps.log"));
+    long epochs = 0;
+    const std::vector<Fix> fixes = readOurs(csv, &epochs);
+    const Result ro = evaluate(fixes, rtk_fixes, epochs, ref, po);
+    printRow(c.name, "ommgps " + v.label, ro);
+    if (!c.compare_rtklib) continue;
+    if (v.label == "--validate") {  // like for like: both reject epochs failing the test
+      const Result rr = evaluate(rtk_fixes, fixes, epochs, ref, pr);
+      printRow(c.name, "rnx2rtkp", rr);
+    }
+  }
+}
+
+std::vector<Fix> readGroundTruth(const fs::path& gt) {
+  std::ifstream in(gt);
+  std::vector<Fix> out;
+  for (std::string tag; in >> tag;) {
+    double t, x, y, z;
+    in >> t >> x >> y >> z;
+    std::string rest;
+    std::getline(in, rest);
+    if (tag == "point3") out.push_back({kSmartlocT0 + t, Vec3(x, y, z)});
+  }
+  return out;
+}
+
+// The stand-in DTM of the data README: GT ellipsoidal heights on a 5 m UTM 33N grid, each
+// node the nearest GT height within 60 m. Written with GDAL as GeoTIFF.
+void writeTrajectoryDtm(const std::vector<Fix>& gt, const fs::path& path) {
+  const ommgps::geo::CrsTransform to_utm("EPSG:4326", "EPSG:32633");
+  std::vector<Vec3> pts;
+  for (const auto& f : gt) {
+    const auto g = ommgps::ecefToGeodetic(f.x);
+    const auto en =
+        to_utm.forward(ommgps::Vec2(g.lon * ommgps::kRadToDeg, g.lat * ommgps::kRadToDeg));
+    if (en) pts.emplace_back(en->x(), en->y(), g.h);
+  }
+  double e0 = 1e300, e1 = -1e300, n0 = 1e300, n1 = -1e300;
+  for (const auto& p : pts)
+    e0 = std::min(e0, p.x()), e1 = std::max(e1, p.x()), n0 = std::min(n0, p.y()),
+    n1 = std::max(n1, p.y());
+  e0 -= kDtmReachM, n0 -= kDtmReachM, e1 += kDtmReachM, n1 += kDtmReachM;
+  const int cols = static_cast<int>((e1 - e0) / kDtmCellM) + 1,
+            rows = static_cast<int>((n1 - n0) / kDtmCellM) + 1;
+  std::vector<float> z(static_cast<std::size_t>(cols) * rows, -9999.0f);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double e = e0 + (c + 0.5) * kDtmCellM, n = n1 - (r + 0.5) * kDtmCellM;
+      double best = kDtmReachM * kDtmReachM;
+      for (const auto& p : pts) {
+        const double d2 = (p.x() - e) * (p.x() - e) + (p.y() - n) * (p.y() - n);
+        if (d2 < best)
+          best = d2, z[static_cast<std::size_t>(r) * cols + c] = static_cast<float>(p.z());
+      }
+    }
+  }
+  GDALAllRegister();
+  GDALDatasetH ds =
+      GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), cols, rows, 1, GDT_Float32, nullptr);
+  double gt_[6] = {e0, kDtmCellM, 0, n1, 0, -kDtmCellM};
+  GDALSetGeoTransform(ds, gt_);
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  OSRImportFromEPSG(srs, 32633);
+  char* wkt = nullptr;
+  OSRExportToWkt(srs, &wkt);
+  GDALSetProjection(ds, wkt);
+  CPLFree(wkt);
+  OSRDestroySpatialReference(srs);
+  GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+  GDALSetRasterNoDataValue(band, -9999.0);
+  if (GDALRasterIO(band, GF_Write, 0, 0, cols, rows, z.data(), cols, rows, GDT_Float32, 0, 0) !=
+      CE_None) {
+    std::cerr << "writing " << path << " failed\n";
+  }
+  GDALClose(ds);
+}
+
+std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (argv[i] == "--" + name) return argv[i + 1];
+  }
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const fs::path data = option(argc, argv, "data", OMMGPS_SHARED_DATA);
+  const fs::path work =
+      option(argc, argv, "work", (fs::temp_directory_path() / "ommgps-spp-compare").string());
+  const std::string spp = option(argc, argv, "ommgps-spp", OMMGPS_SPP_BINARY);
+  fs::create_directories(work);
+  printHeader();
+  const std::vector<Variant> plain_and_validated = {{"default", {}},
+                                                    {"--validate", {"--validate"}}};
+  const fs::path st = data / "static";
+  const std::vector<Case> statics = {
+      {"geonet-0759 G",
+       st / "geonet-0759-3040-2005/07590920.05o",
+       {st / "geonet-0759-3040-2005/07590920.05n"},
+       "G",
+       plain_and_validated},
+      {"geonet-3040 G",
+       st / "geonet-0759-3040-2005/30400920.05o",
+       {st / "geonet-0759-3040-2005/30400920.05n"},
+       "G",
+       plain_and_validated},
+      {"slac G",
+       st / "slac-2021-118/slac1180.21o",
+       {st / "slac-2021-118/brdc1180.21n"},
+       "G",
+       plain_and_validated},
+      {"esbc-24h G",
+       st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz",
+       {st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx"},
+       "G",
+       plain_and_validated},
+      {"esbc-24h GREJC",
+       st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz",
+       {st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx"},
+       "G,R,E,C,J",
+       plain_and_validated},
+  };
+  for (const auto& c : statics) {
+    if (!fs::exists(c.obs)) {
+      std::printf("%-34s absent: %s\n", c.name.c_str(), c.obs.c_str());
+      continue;
+    }
+    Reference ref;
+    ref.fixed = ommgps::gnss::RinexObservationReader(c.obs.string()).header().approx_position;
+    runCase(c, ref, work, spp);
+  }
+  const fs::path sl = data / "smartloc-berlin-potsdamer-platz";
+  if (!fs::exists(sl / "Berlin_Potsdamer_Platz.obs")) {
+    std::printf("smartLoc absent: %s\n", sl.c_str());
+    return 0;
+  }
+  Reference gt;
+  gt.trajectory = readGroundTruth(sl / "Berlin_Potsdamer_Platz_GT.txt");
+  const fs::path dtm = work / "smartloc_gt_dtm.tif";
+  writeTrajectoryDtm(gt.trajectory, dtm);
+  const std::vector<std::string> aid = {"--dtm", dtm.string(), "--dtm-crs", "EPSG:32633"};
+  std::vector<std::string> aid3 = aid;
+  aid3.insert(aid3.end(), {"--max-sats", "3"});
+  const std::vector<fs::path> navs = {sl / "brdc1580.16n", sl / "brdc1580.16g"};
+  const fs::path obs = sl / "Berlin_Potsdamer_Platz.obs";
+  const std::vector<Variant> urban = {{"default", {}},
+                                      {"--validate", {"--validate"}},
+                                      {"--raim", {"--raim"}},
+                                      {"DTM-aided", aid},
+                                      {"DTM-aided --raim", [&] {
+                                         auto o = aid;
+                                         o.push_back("--raim");
+                                         return o;
+                                       }()}};
+  runCase({"smartloc G,R", obs, navs, "G,R", urban}, gt, work, spp);
+  std::vector<Variant> gps = urban;
+  gps.push_back({"DTM-aided, 3 sats", aid3});
+  runCase({"smartloc G", obs, {navs[0]}, "G", gps}, gt, work, spp);
+  return 0;
+}
