@@ -7,6 +7,14 @@ void DefectTally::add(const std::string& kind, long line) {
   if (e.count++ == 0) e.first_line = line;
 }
 
+void DefectTally::merge(const DefectTally& other, const std::string& prefix) {
+  for (const auto& [kind, e] : other.entries_) {
+    Entry& mine = entries_[prefix + kind];
+    if (mine.count == 0) mine.first_line = e.first_line;
+    mine.count += e.count;
+  }
+}
+
 long DefectTally::count(const std::string& kind) const {
   const auto it = entries_.find(kind);
   return it == entries_.end() ? 0 : it->second.count;

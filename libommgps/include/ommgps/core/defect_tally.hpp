@@ -15,6 +15,8 @@ class DefectTally {
   };
 
   void add(const std::string& kind, long line = 0);
+  // Adds every entry of other, its kinds prefixed (e.g. "odometer: ").
+  void merge(const DefectTally& other, const std::string& prefix = "");
   long count(const std::string& kind) const;
   long total() const;
   bool empty() const { return entries_.empty(); }
