@@ -27,8 +27,17 @@ double blendFactor(int j, double rho, double ct, double c_global) {
   return (1.0 - w) * ct + w * c_global;
 }
 
+namespace {
+
+OdometerCalibrationParams validated(const OdometerCalibrationParams& p) {
+  validate(p);
+  return p;
+}
+
+}  // namespace
+
 OdometerCalibration::OdometerCalibration(const OdometerCalibrationParams& p)
-    : p_((validate(p), p)), window_(p_), global_(p_.c_init, p_.eps_sum2_m2), c_hold_(p_.c_init) {}
+    : p_(validated(p)), window_(p_), global_(p_.c_init, p_.eps_sum2_m2), c_hold_(p_.c_init) {}
 
 CalibrationStep OdometerCalibration::update(const std::optional<CalibrationSample>& sample) {
   if (sample && !(std::isfinite(sample->dD) && std::isfinite(sample->dd))) {

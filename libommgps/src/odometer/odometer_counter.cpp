@@ -30,16 +30,13 @@ OdometerCounter::OdometerCounter(const OdometerCounterParams& p) : p_(p) {
 
 CounterStep OdometerCounter::next(double reading) {
   const std::size_t index = index_++;
-  const bool in_range =
-      std::isfinite(reading) &&
-      (p_.modulus_counts == 0.0 ? true : reading >= 0.0 && reading < p_.modulus_counts);
-  if (!in_range) {
+  const bool wraps = p_.modulus_counts > 0.0;
+  if (!std::isfinite(reading) || (wraps && !(reading >= 0.0 && reading < p_.modulus_counts))) {
+    const std::string range =
+        wraps ? " in [0, " + std::to_string(p_.modulus_counts) + ")" : std::string();
     throw InputError(
         "odometer reading " + std::to_string(index),
-        "expected a finite cumulative reading" +
-            (p_.modulus_counts > 0.0 ? " in [0, " + std::to_string(p_.modulus_counts) + ")"
-                                     : std::string()) +
-            ", got " + std::to_string(reading));
+        "expected a finite cumulative reading" + range + ", got " + std::to_string(reading));
   }
   CounterStep s;
   if (!have_last_) {
