@@ -96,6 +96,7 @@ class CompactRinexLineSource final : public LineSource {
 
   void readCrinexHeader();
   bool passHeaderLine(std::string& line);
+  void noteTypeCount(const std::string& line, std::string_view label);
   bool expandEpoch();
   void readEventRecords(int count);
   void readClock();
@@ -135,20 +136,26 @@ void CompactRinexLineSource::readCrinexHeader() {
 bool CompactRinexLineSource::passHeaderLine(std::string& line) {
   if (!in_->next(line)) return false;
   const std::string_view label = rinex::headerLabel(line);
-  int count = 0;
   if (label == "RINEX VERSION / TYPE") {
     double version = 0.0;
     rinex::parseReal(column(line, 0, 9), version);
     rinex3_ = version >= 3.0;
-  } else if (label == "# / TYPES OF OBSERV" && rinex::parseInt(column(line, 0, 6), count)) {
-    rinex2_types_ = count;
-  } else if (label == "SYS / # / OBS TYPES" && line[0] != ' ' &&
-             rinex::parseInt(column(line, 3, 3), count)) {
-    rinex3_types_[line[0]] = count;
   } else if (label == "END OF HEADER") {
     in_header_ = false;
+  } else {
+    noteTypeCount(line, label);
   }
   return true;
+}
+
+// Header records may also follow event flags 3/4 and change the number of types.
+void CompactRinexLineSource::noteTypeCount(const std::string& line, std::string_view label) {
+  int count = 0;
+  if (label == "# / TYPES OF OBSERV" && rinex::parseInt(column(line, 0, 6), count))
+    rinex2_types_ = count;
+  else if (label == "SYS / # / OBS TYPES" && line[0] != ' ' &&
+           rinex::parseInt(column(line, 3, 3), count))
+    rinex3_types_[line[0]] = count;
 }
 
 bool CompactRinexLineSource::expandEpoch() {
@@ -197,15 +204,15 @@ bool CompactRinexLineSource::expandEpoch() {
   return true;
 }
 
-// Event records (flags 2-5) are written in full; the next epoch line restarts.
+// The special records of event flags 2-5 are not compressed; they pass through.
 void CompactRinexLineSource::readEventRecords(int count) {
   out_.push_back(rinex3_ ? epoch_line_.substr(0, 35) : epoch_line_.substr(0, 32));
   for (int i = 0; i < count; ++i) {
     std::string record;
     require(record, "a special record of an event epoch");
+    noteTypeCount(record, rinex::headerLabel(record));
     out_.push_back(std::move(record));
   }
-  epoch_line_.clear();
 }
 
 void CompactRinexLineSource::readClock() {

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "ommgps/core/input_error.hpp"
@@ -24,10 +25,24 @@ void LineSource::unread(std::string line) {
 
 namespace {
 
+// zlib reads gzip, not the LZW of Unix compress (.Z, still common for old CRX archives):
+// say so rather than report its bytes as a malformed first line.
+void rejectUnixCompress(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;  // gzopen reports it
+  unsigned char magic[2] = {0, 0};
+  const size_t n = std::fread(magic, 1, 2, f);
+  std::fclose(f);
+  if (n == 2 && magic[0] == 0x1f && magic[1] == 0x9d)
+    throw InputError(path,
+                     "Unix compress (.Z) data: expected plain or gzip text (uncompress it first)");
+}
+
 // zlib reads gzip members and, transparently, plain files: one class serves both.
 class GzipFileLineSource final : public LineSource {
  public:
   explicit GzipFileLineSource(const std::string& path) : path_(path) {
+    rejectUnixCompress(path);
     file_ = gzopen(path.c_str(), "rb");
     if (file_ == nullptr) throw InputError(path, "cannot open the file for reading");
     gzbuffer(file_, 1 << 17);

@@ -83,6 +83,13 @@ TEST(MalformedObservation, MissingAndEmptyFiles) {
             empty + ":1: empty file: expected a RINEX VERSION / TYPE record");
 }
 
+TEST(MalformedObservation, UnixCompressIsNamedNotMisread) {
+  const std::string z = (test::scratchDir("rinex-unix-compress") / "delf0010.21d.Z").string();
+  std::ofstream(z, std::ios::binary) << "\x1f\x9d\x90" << "compressed bytes";
+  EXPECT_EQ(observationError(z),
+            z + ": Unix compress (.Z) data: expected plain or gzip text (uncompress it first)");
+}
+
 TEST(MalformedObservation, BadNumberIsSkippedAndCounted) {
   RinexObservationReader reader(rinexTestFile("bad_number.obs"));
   ObservationEpoch epoch;
