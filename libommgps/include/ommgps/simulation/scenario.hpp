@@ -1,0 +1,59 @@
+#pragma once
+// Everything that defines a simulated trip: the preset, the seed, the start time and every
+// model parameter, each settable by name ("vehicle.cruise_speed_mps=8") and all of them
+// recorded in scenario.json so a trip can be reproduced byte for byte.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ommgps/core/gps_time.hpp"
+#include "ommgps/simulation/atmosphere_errors.hpp"
+#include "ommgps/simulation/beacons.hpp"
+#include "ommgps/simulation/constellation.hpp"
+#include "ommgps/simulation/odometer_model.hpp"
+#include "ommgps/simulation/pseudorange_model.hpp"
+#include "ommgps/simulation/receiver_clock.hpp"
+#include "ommgps/simulation/urban_canyon.hpp"
+#include "ommgps/simulation/vehicle_motion.hpp"
+
+namespace ommgps::sim {
+
+struct TripGeometry {
+  double antenna_height_m = 4.0;    // m, antenna above the road (double-decker roof) [R] §7.8
+  double route_offset_m = 5.0;      // m, the bus line left of the centre-line [P] §1.3
+  double dtm_cell_m = 5.0;          // m, node spacing of the DTM written with the trip [R]
+  double dtm_margin_m = 300.0;      // m, DTM extent beyond the route's bounding box [R]
+  double synthetic_relief_m = 6.0;  // m, relief of the gentle DTM made when none is given [R]
+  double synthetic_base_m = 25.0;   // m, mean height of that DTM (central London ODN) [R]
+};
+
+struct ScenarioParameters {
+  std::string preset = "london-canyon";
+  uint64_t seed = 1;
+  GpsTime start = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});  // GPST [R]
+  TripGeometry geometry;
+  VehicleOptions vehicle;
+  OdometerOptions odometer;
+  BeaconOptions beacons;
+  CanyonOptions canyon;
+  ConstellationOptions constellation;
+  ReceiverOptions receiver;
+  ReceiverClockOptions clock;
+  AtmosphereOptions atmosphere;
+};
+
+std::vector<std::string> presetNames();  // open-sky, suburban, london-canyon
+// InputError("preset", ...) naming the presets for an unknown name.
+ScenarioParameters presetParameters(const std::string& preset);
+
+struct NamedParameter {
+  std::string name;  // "group.field"
+  double* value;
+};
+// Every numeric parameter, by name, pointing into `p`.
+std::vector<NamedParameter> parameterTable(ScenarioParameters& p);
+// "name=value"; InputError("--param", ...) for an unknown name or a bad number.
+void setParameter(ScenarioParameters& p, const std::string& assignment);
+
+}  // namespace ommgps::sim

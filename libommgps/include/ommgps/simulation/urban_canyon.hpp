@@ -1,0 +1,75 @@
+#pragma once
+// Building walls along both sides of the street, per block, and what they do to a satellite
+// signal: pass it (line of sight), stop it, or let it through as a reflection off the
+// opposite wall (non-line-of-sight, with the extra path the mirror geometry gives).
+//
+// The street is taken as locally straight at the antenna: facades are vertical planes
+// parallel to the centre-line at a setback per block, blocks cover chainage intervals of the
+// centre-line, and gaps between blocks are junctions and side streets.
+
+#include <vector>
+
+#include "ommgps/simulation/random.hpp"
+
+namespace ommgps::sim {
+
+struct CanyonOptions {
+  double wall_height_mean_m = 22.0;       // m, mean building height (central London) [R]
+  double wall_height_sd_m = 6.0;          // m, block-to-block height spread [R]
+  double wall_height_min_m = 6.0;         // m, lowest block [R]
+  double setback_mean_m = 11.0;           // m, centre-line to facade (Oxford St ~ 22 m wide) [R]
+  double setback_sd_m = 2.0;              // m, block-to-block setback spread [R]
+  double setback_min_m = 6.0;             // m, narrowest half-width (must clear the bus) [R]
+  double block_length_mean_m = 70.0;      // m, facade length between gaps [R]
+  double block_length_sd_m = 30.0;        // m [R]
+  double block_length_min_m = 15.0;       // m [R]
+  double side_street_probability = 0.35;  // share of block ends that open on a side street [R]
+  double junction_gap_m = 14.0;           // m, width of a side street or junction opening [R]
+  double reflections = 1.0;               // 1 = model NLOS reflections off the opposite wall [R]
+};
+
+struct Block {
+  double start_m = 0.0;    // centre-line chainage where the facade starts
+  double end_m = 0.0;      // ... and ends (> start)
+  double height_m = 0.0;   // above the road surface
+  double setback_m = 0.0;  // perpendicular distance of the facade from the centre-line
+};
+
+// Where the antenna is in the street: along-street chainage of the centre-line, lateral
+// offset (positive to the left of travel), height above the road, street azimuth.
+struct AntennaPose {
+  double chainage_m = 0.0;
+  double lateral_m = 0.0;
+  double height_m = 0.0;
+  double street_azimuth = 0.0;  // rad, clockwise from grid north, direction of travel
+};
+
+enum class PathKind { LineOfSight, Reflected, Blocked };
+
+struct SignalPath {
+  PathKind kind = PathKind::LineOfSight;
+  double extra_path_m = 0.0;  // reflected only: reflected minus direct path length
+};
+
+class UrbanCanyon {
+ public:
+  UrbanCanyon() = default;  // open sky
+  // Blocks of each side, in any order; they must not overlap within a side.
+  UrbanCanyon(std::vector<Block> left, std::vector<Block> right, bool reflections = true);
+
+  // Seeded random blocks over [0, length_m], with gaps forced at the junction chainages.
+  static UrbanCanyon generate(const CanyonOptions& options, double length_m,
+                              const std::vector<double>& junction_chainages_m, Rng& rng);
+
+  // azimuth (clockwise from north) and elevation of the satellite, rad.
+  SignalPath trace(const AntennaPose& pose, double azimuth, double elevation) const;
+
+  const std::vector<Block>& left() const { return left_; }
+  const std::vector<Block>& right() const { return right_; }
+
+ private:
+  std::vector<Block> left_, right_;
+  bool reflections_ = true;
+};
+
+}  // namespace ommgps::sim

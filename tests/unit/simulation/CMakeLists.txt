@@ -1,0 +1,3 @@
+ommgps_test(test_simulation
+  SOURCES test_urban_canyon.cpp test_trip_models.cpp test_simulated_rinex.cpp
+  LIBS ommgps::simulation)
