@@ -80,6 +80,7 @@ class Library {
     load(readrnx, "readrnx");
     load(freenav, "freenav");
     load(satsys, "satsys");
+    load(satno, "satno");
   }
   ~Library() {
     if (handle_) dlclose(handle_);
@@ -97,6 +98,7 @@ class Library {
   int (*readrnx)(const char*, int, const char*, void*, void*, void*) = nullptr;
   void (*freenav)(void*, int) = nullptr;
   int (*satsys)(int, int*) = nullptr;
+  int (*satno)(int, int) = nullptr;
 
  private:
   template <typename F>
