@@ -2,6 +2,8 @@
 
 #include <qgsapplication.h>
 
+#include <QCoreApplication>
+
 #include "plugin_metadata.hpp"
 #include "processing/exception_boundary.hpp"
 
@@ -12,7 +14,25 @@ const char* const kCitation =
     "Taylor, G., Brunsdon, C., Li, J., Olden, A., Steup, D. and Winter, M. (2006). GPS "
     "accuracy estimation using map matching techniques: applied to vehicle positioning and "
     "odometer calibration. <i>Computers, Environment and Urban Systems</i> 30.";
+// Indexed by Group.
+struct GroupNames {
+  const char* id;
+  const char* name;
+};
+constexpr GroupNames kGroups[] = {{"route", QT_TRANSLATE_NOOP("ommgps", "Route")},
+                                  {"positioning", QT_TRANSLATE_NOOP("ommgps", "Positioning")},
+                                  {"evaluation", QT_TRANSLATE_NOOP("ommgps", "Evaluation")},
+                                  {"simulation", QT_TRANSLATE_NOOP("ommgps", "Simulation")}};
+
 }  // namespace
+
+QString Algorithm::group() const {
+  return QCoreApplication::translate("ommgps", kGroups[static_cast<int>(group_)].name);
+}
+
+QString Algorithm::groupId() const {
+  return QString::fromLatin1(kGroups[static_cast<int>(group_)].id);
+}
 
 QIcon Algorithm::icon() const {
   return QIcon(svgIconPath());
@@ -41,6 +61,24 @@ void Algorithm::addDocumented(QgsProcessingParameterDefinition* parameter, const
     parameter->setFlags(parameter->flags() | QgsProcessingParameterDefinition::FlagAdvanced);
   }
   addParameter(parameter);
+}
+
+std::unique_ptr<QgsProcessingFeatureSource> Algorithm::requiredSource(
+    const QVariantMap& parameters, const QString& name, QgsProcessingContext& context) const {
+  std::unique_ptr<QgsProcessingFeatureSource> source(parameterAsSource(parameters, name, context));
+  if (!source) throw QgsProcessingException(invalidSourceError(parameters, name));
+  return source;
+}
+
+OutputSink Algorithm::createSink(const QVariantMap& parameters, const QString& name,
+                                 QgsProcessingContext& context, const QgsFields& fields,
+                                 QgsWkbTypes::Type geometry,
+                                 const QgsCoordinateReferenceSystem& crs) const {
+  QString destination;
+  std::unique_ptr<QgsFeatureSink> sink(
+      parameterAsSink(parameters, name, context, destination, fields, geometry, crs));
+  if (!sink) throw QgsProcessingException(invalidSinkError(parameters, name));
+  return OutputSink(std::move(sink), destination, name, fields);
 }
 
 QVariantMap Algorithm::processAlgorithm(const QVariantMap& parameters,

@@ -6,10 +6,21 @@
 
 #include <qgsprocessingalgorithm.h>
 
+#include <memory>
+
+#include "processing/output_sink.hpp"
+
 namespace ommgps::plugin {
+
+// The toolbox groups of the provider (in the order of the name table in algorithm.cpp).
+enum class Group { kRoute, kPositioning, kEvaluation, kSimulation };
 
 class Algorithm : public QgsProcessingAlgorithm {
  public:
+  explicit Algorithm(Group group) : group_(group) {}
+
+  QString group() const final;
+  QString groupId() const final;
   QIcon icon() const override;
   QString svgIconPath() const override;
   QString shortHelpString() const final;
@@ -25,9 +36,20 @@ class Algorithm : public QgsProcessingAlgorithm {
   void addDocumented(QgsProcessingParameterDefinition* parameter, const QString& help,
                      bool advanced = false);
 
+  // The feature source of parameter `name`; throws QGIS's message if it is invalid.
+  std::unique_ptr<QgsProcessingFeatureSource> requiredSource(const QVariantMap& parameters,
+                                                             const QString& name,
+                                                             QgsProcessingContext& context) const;
+  // The feature sink of parameter `name`; throws QGIS's message if it cannot be created.
+  OutputSink createSink(const QVariantMap& parameters, const QString& name,
+                        QgsProcessingContext& context, const QgsFields& fields,
+                        QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs) const;
+
  private:
   QVariantMap processAlgorithm(const QVariantMap& parameters, QgsProcessingContext& context,
                                QgsProcessingFeedback* feedback) final;
+
+  Group group_;
 };
 
 }  // namespace ommgps::plugin

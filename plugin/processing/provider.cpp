@@ -1,6 +1,7 @@
 #include "processing/provider.hpp"
 
 #include "plugin_metadata.hpp"
+#include "processing/alg_build_offset_route.hpp"
 
 // Outside any namespace, as Qt requires: the icon and styles are compiled into a static
 // library, whose resources are registered only when asked.
@@ -39,6 +40,8 @@ QString Provider::svgIconPath() const {
   return QString::fromUtf8(metadata::kIconResource);
 }
 
-void Provider::loadAlgorithms() {}
+void Provider::loadAlgorithms() {
+  addAlgorithm(new BuildOffsetRoute);
+}
 
 }  // namespace ommgps::plugin

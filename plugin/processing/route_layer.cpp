@@ -1,0 +1,90 @@
+#include "processing/route_layer.hpp"
+
+#include <qgsfeatureiterator.h>
+#include <qgsfeaturesource.h>
+#include <qgsgeometry.h>
+
+#include <cmath>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/geo/crs_transform.hpp"
+#include "processing/feedback_progress.hpp"
+
+namespace ommgps::plugin {
+
+namespace {
+
+std::string layerSource(const QString& layer) {
+  return QStringLiteral("layer '%1'").arg(layer).toStdString();
+}
+
+// "EPSG:32630 (WGS 84 / UTM zone 30N)" around the centre of a geographic layer's extent
+// (longitude, latitude in degrees; any geographic datum is close enough to pick a zone).
+QString utmSuggestion(const QgsRectangle& extent) {
+  const QgsPointXY c = extent.center();
+  if (extent.isNull() || std::abs(c.y()) > 84.0 || std::abs(c.x()) > 180.0) return {};
+  return QString::fromStdString(geo::utmDescription(geo::utmEpsg(c.x(), c.y())));
+}
+
+geo::Polyline toPolyline(const QgsPolylineXY& line) {
+  geo::Polyline out;
+  out.reserve(line.size());
+  for (const QgsPointXY& p : line) out.emplace_back(p.x(), p.y());
+  return out;
+}
+
+}  // namespace
+
+void requireMetricProjectedCrs(const QgsCoordinateReferenceSystem& crs, const QString& layer,
+                               const QgsRectangle& extent) {
+  if (!crs.isValid()) {
+    throw InputError(layerSource(layer), "has no valid CRS; set the layer's CRS first");
+  }
+  if (crs.isGeographic()) {
+    const QString utm = utmSuggestion(extent);
+    throw InputError(layerSource(layer),
+                     QStringLiteral("is in the geographic CRS %1 (degrees), but route distances "
+                                    "are metres: reproject the layer to a projected CRS%2 first")
+                         .arg(crs.authid(), utm.isEmpty() ? QString() : ", e.g. " + utm)
+                         .toStdString());
+  }
+  if (crs.mapUnits() != QgsUnitTypes::DistanceMeters) {
+    throw InputError(layerSource(layer),
+                     QStringLiteral("is in %1, whose unit is %2: reproject it to a metric CRS")
+                         .arg(crs.authid(), QgsUnitTypes::toString(crs.mapUnits()))
+                         .toStdString());
+  }
+}
+
+RouteLayerLines readRouteLayer(QgsFeatureSource& source, FeedbackProgress& progress) {
+  const QString name = source.sourceName();
+  requireMetricProjectedCrs(source.sourceCrs(), name, source.sourceExtent());
+  RouteLayerLines out;
+  out.crs = source.sourceCrs();
+  const long long total = source.featureCount();
+  QgsFeatureIterator it = source.getFeatures(QgsFeatureRequest().setNoAttributes());
+  for (QgsFeature f; it.nextFeature(f);) {
+    progress.step(++out.features, total);
+    QgsGeometry g = f.geometry();
+    if (g.isNull() || g.isEmpty()) continue;  // no geometry: nothing of the route here
+    if (QgsWkbTypes::isCurvedType(g.wkbType())) g.convertToStraightSegment();
+    const QgsMultiPolylineXY lines =
+        g.isMultipart() ? g.asMultiPolyline() : QgsMultiPolylineXY{g.asPolyline()};
+    for (const QgsPolylineXY& line : lines) {
+      if (line.size() < 2) {
+        throw InputError(
+            QStringLiteral("feature %1 of layer '%2'").arg(f.id()).arg(name).toStdString(),
+            "has a line part with fewer than 2 vertices");
+      }
+      out.parts.push_back(toPolyline(line));
+    }
+  }
+  if (out.parts.empty()) {
+    throw InputError(layerSource(name),
+                     "has no line features (or none is selected, where "
+                     "'selected features only' is ticked)");
+  }
+  return out;
+}
+
+}  // namespace ommgps::plugin
