@@ -16,7 +16,8 @@ struct RouteSourceOptions {
   bool reverse = false;  // travel against the digitised direction
   // Projected CRS of the route (anything PROJ reads); empty = the layer's own CRS.
   // "utm" picks the WGS84 UTM zone of the route's centroid. A geographic layer CRS without
-  // one of these is refused, naming the UTM zone to use.
+  // one of these is refused, naming the UTM zone to use. A layer without a CRS is taken to
+  // be in this one.
   std::string crs;
 };
 
