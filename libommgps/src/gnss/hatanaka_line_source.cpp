@@ -1,5 +1,6 @@
 #include "ommgps/gnss/hatanaka_line_source.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -159,16 +160,16 @@ void CompactRinexLineSource::noteTypeCount(const std::string& line, std::string_
 }
 
 bool CompactRinexLineSource::expandEpoch() {
+  constexpr char kDosEndOfFile = '\x1a';
   std::string line;
-  do {
-    if (!in_->next(line)) return false;
-  } while (rinex::isBlank(line));
+  do {  // CRX 3.0 lines starting with '&' here are escape (comment) lines
+    if (!in_->next(line) || line[0] == kDosEndOfFile) return false;
+  } while (rinex::isBlank(line) || (rinex3_ && line[0] == '&'));
   const char restart = rinex3_ ? '>' : '&';
   if (line[0] == restart) {
     epoch_line_ = line;
     if (!rinex3_) epoch_line_[0] = ' ';
     previous_.clear();  // a restarted epoch line restarts every arc and flag string
-    clock_ = DifferenceArc{};
   } else if (epoch_line_.empty()) {
     fail(std::string("expected an epoch line starting with '") + restart +
          "' (Compact RINEX restart)");
@@ -272,6 +273,11 @@ void CompactRinexLineSource::readSatellite(const std::string& id, SatelliteState
       decodeField(token, state.arcs[k]);
   }
   if (pos < line.size()) applyTextDifference(state.flags, std::string_view(line).substr(pos));
+  // CRX 1.0 defines the flags of a blank field as blank; CRX 3.0 keeps them apart.
+  if (rinex3_) return;
+  state.flags.resize(std::max(state.flags.size(), 2 * types), ' ');
+  for (size_t k = 0; k < types; ++k)
+    if (state.arcs[k].order < 0) state.flags[2 * k] = state.flags[2 * k + 1] = ' ';
 }
 
 void CompactRinexLineSource::writeEpochLines(const std::vector<std::string>& sats) {

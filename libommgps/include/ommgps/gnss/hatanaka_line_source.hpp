@@ -12,7 +12,10 @@
 //    with value v and order m, then each epoch gives the next m-th order difference
 //    (orders grow 1, 2, .. m over the first epochs); an empty field ends the arc;
 //  - the LLI/SSI flags of a satellite are a character difference against its previous
-//    epoch's flags, as for the epoch line.
+//    epoch's flags, as for the epoch line (CRX 1.0 blanks the flags of a blank field);
+//  - event epochs (flags 2-5) are written in full, their special records unchanged; CRX 3.0
+//    lines starting with '&' between epochs are escape lines and are skipped.
+// The clock integer has 9 decimals (RINEX 2, F12.9) or 12 (RINEX 3, F15.12).
 // Error line numbers are those of the compressed file.
 
 #include <memory>
