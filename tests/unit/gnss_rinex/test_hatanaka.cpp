@@ -109,8 +109,10 @@ TEST(Hatanaka, GzippedCompactFileIsReadInPlace) {
 //  G07 from epoch 3, "3&21000000000", -1000, -1000: 21000000.000, 20999999.000, 20999997.000
 //  clock "2&123", 2, 0, 0, 0 (order 2): 123, 125, 127, 129, 131 ns
 //  G05 flags "&717", "  &", -, "   &", "   7": SSI 7 throughout on C1; L1 LLI 1 then 0
-TEST(Hatanaka, HandMadeCrx10DecodesDifferenceSequences) {
-  RinexObservationReader r(rinexTestFile("hand_crx10.21d"));
+// hand_crx10_event.21d holds the same values with a flag-4 event (new APPROX POSITION
+// XYZ 1, 2, 3) after epoch 2, so that epoch 3 restarts every arc: G05 C1 "3&20000003000",
+// 3000, 1000; L1 "3&4500", -, "3&5000"; clock "2&127", 2, 0. Same values by hand.
+void expectHandMadeSequences(RinexObservationReader& r) {
   const double c1[] = {20000000.0, 20000001.0, 20000003.0, 20000006.0, 20000010.0};
   const double l1[] = {1.5, 2.5, 4.5, 0.0, 5.0};
   const double c1_g07[] = {0, 0, 21000000.0, 20999999.0, 20999997.0};
@@ -140,6 +142,20 @@ TEST(Hatanaka, HandMadeCrx10DecodesDifferenceSequences) {
     }
   }
   EXPECT_FALSE(r.next(e));
+}
+
+TEST(Hatanaka, HandMadeCrx10DecodesDifferenceSequences) {
+  RinexObservationReader r(rinexTestFile("hand_crx10.21d"));
+  expectHandMadeSequences(r);
+  EXPECT_EQ(r.eventRecords(), 0);
+}
+
+TEST(Hatanaka, HandMadeCrx10EventRestartsTheArcs) {
+  RinexObservationReader r(rinexTestFile("hand_crx10_event.21d"));
+  expectHandMadeSequences(r);
+  EXPECT_EQ(r.eventRecords(), 1);
+  ASSERT_TRUE(r.header().approx_position.has_value());
+  EXPECT_DOUBLE_EQ((*r.header().approx_position)[1], 2.0);
 }
 
 }  // namespace
