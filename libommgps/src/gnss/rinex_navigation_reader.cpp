@@ -13,8 +13,8 @@ namespace {
 
 using rinex::column;
 
-constexpr double kHalfWeek = 302400.0;
-constexpr double kHalfDay = 43200.0;
+constexpr double kWeek = 604800.0;  // s
+constexpr double kDay = 86400.0;    // s
 constexpr double kKm = 1000.0;
 constexpr double kBdtBehindGpst = 14.0;  // s, BDT = GPST - 14 s
 constexpr size_t kFieldWidth = 19;       // D19.12
@@ -26,6 +26,11 @@ struct Record {
   long first_line = 0;
   std::vector<std::string> lines;
 };
+
+// Integer fields written as reals ("3.100000000000e+01").
+int asInt(double field) {
+  return static_cast<int>(std::lround(field));
+}
 
 // t moved by whole periods to within half a period of reference.
 GpsTime nearest(GpsTime t, const GpsTime& reference, double period) {
@@ -96,13 +101,7 @@ void NavigationFileReader::readHeader() {
 }
 
 void NavigationFileReader::readVersionLine(const std::string& line) {
-  if (rinex::headerLabel(line) != "RINEX VERSION / TYPE")
-    fail("expected the RINEX VERSION / TYPE record (label in columns 61-80)");
-  if (!rinex::parseReal(column(line, 0, 9), version_))
-    fail("expected the RINEX version number in columns 1-9");
-  if (version_ < 2.0 || version_ >= 4.0)
-    fail("unsupported RINEX version " + std::string(rinex::trim(column(line, 0, 9))) +
-         ": expected 2.xx or 3.xx");
+  version_ = rinex::rinexVersion(line, path_, 1);
   const char type = line.size() > 20 ? line[20] : ' ';
   if (rinex3()) {
     file_system_ = line.size() > 40 && line[40] != ' ' ? line[40] : 'G';
@@ -241,28 +240,25 @@ void NavigationFileReader::decodeKepler(const SatId& sat, const CalendarTime& to
   const bool beidou = sat.system == System::Beidou;
   e.toc = rinex::toGpsTime(toc, beidou ? "BDT" : "GPS");
   e.af0 = v[0], e.af1 = v[1], e.af2 = v[2];
-  e.iode = static_cast<int>(std::lround(v[3]));
+  e.iode = asInt(v[3]);
   e.crs = v[4], e.delta_n = v[5], e.m0 = v[6];
   e.cuc = v[7], e.e = v[8], e.cus = v[9], e.sqrt_a = v[10];
   // toe from its seconds of week in the week of toc: immune to 10-bit week fields.
   const double toe_sow = v[11] + (beidou ? kBdtBehindGpst : 0.0);
-  e.toe = nearest(GpsTime::fromWeekTow(e.toc.week(), toe_sow), e.toc, 2 * kHalfWeek);
+  e.toe = nearest(GpsTime::fromWeekTow(e.toc.week(), toe_sow), e.toc, kWeek);
   e.week = e.toe.week();
   e.cic = v[12], e.omega0 = v[13], e.cis = v[14];
   e.i0 = v[15], e.crc = v[16], e.omega = v[17], e.omega_dot = v[18];
   e.idot = v[19];
-  if (sat.system == System::Galileo) e.data_sources = static_cast<int>(std::lround(v[20]));
+  if (sat.system == System::Galileo) e.data_sources = asInt(v[20]);
   e.accuracy = v[23];
-  e.health = static_cast<int>(std::lround(v[24]));
+  e.health = asInt(v[24]);
   e.tgd[0] = v[25];
   e.tgd[1] = sat.system == System::Galileo || beidou ? v[26] : 0.0;
-  if (sat.system == System::Gps || sat.system == System::Qzss)
-    e.iodc = static_cast<int>(std::lround(v[26]));
+  if (sat.system == System::Gps || sat.system == System::Qzss) e.iodc = asInt(v[26]);
   e.transmission_tow = v[27];
-  if (beidou)
-    e.iodc = static_cast<int>(std::lround(v[28]));
-  else if (sat.system != System::Galileo)
-    e.fit_interval_h = v[28];
+  if (beidou) e.iodc = asInt(v[28]);                        // AODC
+  if (sat.system == System::Gps) e.fit_interval_h = v[28];  // QZSS gives a flag there
   data_.kepler.push_back(e);
 }
 
@@ -278,16 +274,16 @@ void NavigationFileReader::decodeGlonass(const SatId& sat, const CalendarTime& t
   const GpsTime utc_as_gps = GpsTime::fromCalendar(toc);
   const GpsTime day_start = GpsTime::fromCalendar({toc.year, toc.month, toc.day, 0, 0, 0.0});
   const GpsTime frame_utc =
-      rinex3() ? nearest(GpsTime::fromWeekTow(utc_as_gps.week(), v[2]), utc_as_gps, 2 * kHalfWeek)
-               : nearest(day_start + v[2], utc_as_gps, 2 * kHalfDay);
+      rinex3() ? nearest(GpsTime::fromWeekTow(utc_as_gps.week(), v[2]), utc_as_gps, kWeek)
+               : nearest(day_start + v[2], utc_as_gps, kDay);
   g.frame_time = frame_utc + leap;
   for (int i = 0; i < 3; ++i) {
     g.pos[i] = v[3 + 4 * i] * kKm;
     g.vel[i] = v[4 + 4 * i] * kKm;
     g.acc[i] = v[5 + 4 * i] * kKm;
   }
-  g.health = static_cast<int>(std::lround(v[6]));
-  g.frequency_number = static_cast<int>(std::lround(v[10]));
+  g.health = asInt(v[6]);
+  g.frequency_number = asInt(v[10]);
   g.age = v[14];
   data_.glonass.push_back(g);
 }

@@ -130,13 +130,7 @@ void RinexObservationReader::Impl::open() {
 }
 
 void RinexObservationReader::Impl::readVersionLine() {
-  if (rinex::headerLabel(line) != "RINEX VERSION / TYPE")
-    fail("expected the RINEX VERSION / TYPE record (label in columns 61-80)");
-  if (!rinex::parseReal(column(line, 0, 9), header.version))
-    fail("expected the RINEX version number in columns 1-9");
-  if (header.version < 2.0 || header.version >= 4.0)
-    fail("unsupported RINEX version " + std::string(rinex::trim(column(line, 0, 9))) +
-         ": expected 2.xx or 3.xx");
+  header.version = rinex::rinexVersion(line, path, lineNo());
   const char type = column(line, 20, 1).empty() ? ' ' : line[20];
   if (type != 'O')
     fail(std::string("expected an observation file ('O' in column 21), found '") + type + "'");
@@ -178,7 +172,8 @@ void RinexObservationReader::Impl::applyHeaderLine(std::string_view label) {
   } else if (label == "ANT # / TYPE") {
     header.antenna_type = text(20, 20);
   } else if (label == "APPROX POSITION XYZ") {
-    header.approx_position = threeReals("APPROX POSITION XYZ");
+    const Vec3 xyz = threeReals("APPROX POSITION XYZ");
+    header.approx_position = xyz.isZero() ? std::nullopt : std::optional<Vec3>(xyz);  // 0: unknown
   } else if (label == "ANTENNA: DELTA H/E/N") {
     header.antenna_delta_hen = threeReals("ANTENNA: DELTA H/E/N");
   } else if (label == "INTERVAL") {

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "ommgps/core/input_error.hpp"
+
 namespace ommgps::gnss::rinex {
 
 std::string_view column(std::string_view line, size_t start, size_t width) {
@@ -86,6 +88,21 @@ std::string_view headerLabel(std::string_view line) {
   const std::string_view label = column(line, 60, 20);
   const size_t last = label.find_last_not_of(' ');
   return last == std::string_view::npos ? std::string_view{} : label.substr(0, last + 1);
+}
+
+double rinexVersion(std::string_view line, const std::string& source, long line_number) {
+  if (headerLabel(line) != "RINEX VERSION / TYPE")
+    throw InputError(source, line_number,
+                     "expected the RINEX VERSION / TYPE record (label in columns 61-80)");
+  double version = 0.0;
+  const std::string_view field = column(line, 0, 9);
+  if (!parseReal(field, version))
+    throw InputError(source, line_number, "expected the RINEX version number in columns 1-9");
+  if (version < 2.0 || version >= 4.0)
+    throw InputError(
+        source, line_number,
+        "unsupported RINEX version " + std::string(trim(field)) + ": expected 2.xx or 3.xx");
+  return version;
 }
 
 std::string defaultTimeSystem(char sys) {

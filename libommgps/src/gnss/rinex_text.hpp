@@ -27,6 +27,10 @@ bool parseFixed(std::string_view field, double& out);
 // The header label of a line (columns 61-80, trailing blanks removed).
 std::string_view headerLabel(std::string_view line);
 
+// The version in a RINEX VERSION / TYPE record, 2.xx or 3.xx; otherwise throws InputError
+// naming source and line_number.
+double rinexVersion(std::string_view line, const std::string& source, long line_number);
+
 // RINEX time systems as named in TIME OF FIRST OBS: GPS, GLO, GAL, BDT, QZS, IRN.
 // Default for a file of satellite system letter sys (RINEX 3.05 table A2 notes).
 std::string defaultTimeSystem(char sys);

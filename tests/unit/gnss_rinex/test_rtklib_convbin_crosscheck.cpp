@@ -42,6 +42,7 @@ void compareWithConvbin(const std::string& relative, long& matched, long& ours_t
       "convbin -r rinex -v 3.04 -od -os -o '" + rinex3 + "' '" + rinex2 + "' > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   RinexObservationReader ours(rinex2), peer(rinex3);
+  EXPECT_FALSE(peer.header().approx_position.has_value());  // convbin writes 0, 0, 0
   ObservationEpoch a, b;
   matched = ours_total = 0;
   while (peer.next(b)) {

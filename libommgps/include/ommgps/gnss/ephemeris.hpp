@@ -26,7 +26,7 @@ struct KeplerEphemeris {
   double tgd[2] = {0, 0};  // GPS TGD | Galileo BGD E5a/E1, E5b/E1 | BeiDou TGD1, TGD2 (s)
   int week = 0;          // continuous GPS week of toe
   double transmission_tow = 0;  // s of week
-  double fit_interval_h = 0;    // GPS/QZSS fit interval, h (0 where not given)
+  double fit_interval_h = 0;    // GPS fit interval, h (0 where not given)
   int data_sources = 0;  // Galileo: I/NAV or F/NAV bits
 };
 

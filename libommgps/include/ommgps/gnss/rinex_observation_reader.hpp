@@ -34,7 +34,7 @@ struct RinexObservationHeader {
   char file_system = 'G';        // G, R, E, C, J, S or M (mixed), as the header says
   double compact_version = 0.0;  // CRINEX version (1.0 or 3.0) if the file was Hatanaka
   std::string marker_name, marker_number, receiver_type, antenna_type;
-  std::optional<Vec3> approx_position;    // APPROX POSITION XYZ, ECEF m
+  std::optional<Vec3> approx_position;    // APPROX POSITION XYZ, ECEF m; 0,0,0 = absent
   Vec3 antenna_delta_hen = Vec3::Zero();  // ANTENNA: DELTA H/E/N, m
   double interval = 0.0;                  // INTERVAL, s; 0 where absent
   // Observation codes per system, in file column order, as RINEX 3 codes. For RINEX 2 the
