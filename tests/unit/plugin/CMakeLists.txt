@@ -24,3 +24,6 @@ add_dependencies(test_plugin_module ommgpsplugin)
 ommgps_plugin_test(test_plugin_processing
   SOURCES processing_harness.cpp test_build_offset_route.cpp test_output_style.cpp
   LIBS ommgps_qgis_processing GDAL::GDAL)
+
+# Real QGIS (Xvfb) and qgis_process: tests/desktop, built only with the plugin.
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/desktop ${PROJECT_BINARY_DIR}/tests/desktop)
