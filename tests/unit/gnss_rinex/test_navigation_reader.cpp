@@ -230,6 +230,11 @@ TEST(RinexNavigationReader, Rinex3DExponentsAndRunTogetherFields) {
   ASSERT_TRUE(nav.klobuchar.has_value());
   EXPECT_DOUBLE_EQ(nav.klobuchar->alpha[1], 1.4901e-08);  // "GPSA   4.6566D-09  1.4901D-08"
   EXPECT_DOUBLE_EQ(nav.klobuchar->beta[3], -5.2429e+05);
+  // "BDSA   1.1176D-08 ..." and "BDSB   1.4131D+05 -5.2429D+05 ..."
+  ASSERT_TRUE(nav.beidou_klobuchar.has_value());
+  EXPECT_DOUBLE_EQ(nav.beidou_klobuchar->alpha[0], 1.1176e-08);
+  EXPECT_DOUBLE_EQ(nav.beidou_klobuchar->alpha[2], -4.1723e-07);
+  EXPECT_DOUBLE_EQ(nav.beidou_klobuchar->beta[1], -5.2429e+05);
 }
 
 }  // namespace
