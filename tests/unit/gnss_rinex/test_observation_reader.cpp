@@ -267,5 +267,22 @@ TEST(RinexObservationReader, EventFlagsUpdateHeaderAndAreNotEpochs) {
   EXPECT_TRUE(reader.defects().empty()) << reader.defects().summary();
 }
 
+TEST(RinexObservationReader, Rinex3EventsChangeTypesAndSite) {
+  RinexObservationReader reader(rinexTestFile("events_r305.obs"));
+  ObservationEpoch epoch;
+  ASSERT_TRUE(reader.next(epoch));
+  EXPECT_EQ(signal(epoch.sats[0], "L1C")->ssi, 8);
+  ASSERT_TRUE(reader.next(epoch));  // after flag 4: G has one type, S1C
+  EXPECT_EQ(reader.header().obs_types.at(System::Gps), std::vector<std::string>{"S1C"});
+  ASSERT_EQ(epoch.sats[0].signals.size(), 1u);
+  EXPECT_DOUBLE_EQ(signal(epoch.sats[0], "S1C")->value, 45.25);
+  ASSERT_TRUE(reader.next(epoch));  // flag 3 with a blank date: a new site
+  EXPECT_EQ(reader.header().marker_name, "NEWSITE");
+  EXPECT_EQ(epoch.time, gpst(2020, 6, 25, 0, 0, 2.0));
+  EXPECT_FALSE(reader.next(epoch));
+  EXPECT_EQ(reader.eventRecords(), 2);
+  EXPECT_TRUE(reader.defects().empty()) << reader.defects().summary();
+}
+
 }  // namespace
 }  // namespace ommgps::gnss
