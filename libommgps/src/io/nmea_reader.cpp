@@ -169,6 +169,8 @@ bool NmeaReader::next(gnss::PositionFix& out) {
   for (;;) {
     while (ready_.empty()) {
       if (!std::getline(in_, line)) {
+        // Zero fixes from a file with no line at all is a wrong file, not a quiet trip.
+        if (line_ == 0) throw InputError(path_, "the file is empty: expected NMEA sentences");
         if (!pending_rmc_) return false;
         ready_.push_back(*pending_rmc_);
         pending_rmc_.reset();
