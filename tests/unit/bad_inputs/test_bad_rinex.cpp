@@ -1,0 +1,88 @@
+// RINEX observation, navigation and Compact RINEX files that are cut, of the wrong version,
+// empty, out of time order or one 10 MB line: the exact message the user sees.
+#include <gtest/gtest.h>
+
+#include "bad_input_files.hpp"
+#include "ommgps/gnss/rinex_navigation_reader.hpp"
+#include "ommgps/gnss/rinex_observation_reader.hpp"
+
+namespace ommgps::test {
+namespace {
+
+// Reads every epoch; returns how many were delivered.
+long readObservations(const std::string& path, DefectTally* defects = nullptr) {
+  gnss::RinexObservationReader reader(path);
+  gnss::ObservationEpoch epoch;
+  while (reader.next(epoch)) {
+  }
+  if (defects) *defects = reader.defects();
+  return reader.epochsRead();
+}
+
+std::string observationError(const std::string& path) {
+  return inputErrorOf([&] { readObservations(path); });
+}
+
+std::string navigationError(const std::string& path) {
+  return inputErrorOf([&] { gnss::readRinexNavigation(path); });
+}
+
+TEST(BadRinex, ObservationFileCutBetweenSatelliteRecords) {
+  // The epoch line announces 3 satellites; the file ends after the second.
+  const auto f = badInput("obs_truncated_r3.rnx");
+  EXPECT_EQ(observationError(f),
+            f + ":9: file ends early: expected a satellite observation record");
+}
+
+TEST(BadRinex, ObservationVersionOne) {
+  const auto f = badInput("obs_version_1.rnx");
+  EXPECT_EQ(observationError(f), f + ":1: unsupported RINEX version 1.00: expected 2.xx or 3.xx");
+}
+
+TEST(BadRinex, NavigationVersionFour) {
+  const auto f = badInput("nav_version_4.rnx");
+  EXPECT_EQ(navigationError(f), f + ":1: unsupported RINEX version 4.01: expected 2.xx or 3.xx");
+}
+
+TEST(BadRinex, EmptyFiles) {
+  const auto f = badInput("empty.rnx");
+  const std::string expected = f + ":1: empty file: expected a RINEX VERSION / TYPE record";
+  EXPECT_EQ(observationError(f), expected);
+  EXPECT_EQ(navigationError(f), expected);
+}
+
+TEST(BadRinex, CompactRinexCutInsideAnEpoch) {
+  // 17 whole lines, then the file stops in the middle of G07's differences (line 18).
+  const auto f = badInput("crx_cut.21d");
+  EXPECT_EQ(observationError(f),
+            f + ":19: file ends early: expected the receiver clock offset line (Compact RINEX)");
+}
+
+TEST(BadRinex, RepeatedAndBackwardsEpochsAreCountedWithTheirLine) {
+  // Epochs at 30 s (line 6), 30 s again (line 8) and 0 s (line 10): delivered in file order,
+  // the two out of order counted from line 8, so the run report names them.
+  DefectTally defects;
+  EXPECT_EQ(readObservations(badInput("obs_repeated_epoch_r3.rnx"), &defects), 3);
+  EXPECT_EQ(defects.count(gnss::rinex_defect::kEpochOutOfOrder), 2);
+  EXPECT_EQ(defects.entries().at(gnss::rinex_defect::kEpochOutOfOrder).first_line, 8);
+}
+
+TEST(BadRinex, NavigationRecordCutIsSkippedAndCounted) {
+  // The second GPS record (line 17) stops after 5 of its 8 lines: the first record is kept.
+  DefectTally defects;
+  const auto data = gnss::readRinexNavigation(badInput("nav_truncated.21n"), &defects);
+  ASSERT_EQ(data.kepler.size(), 1u);
+  EXPECT_EQ(data.kepler[0].sat.prn, 6);
+  EXPECT_EQ(defects.summary(), "1 truncated navigation record (first at line 17)");
+}
+
+TEST(BadRinex, TenMegabyteSingleLine) {
+  const auto f = longLineFile("long.obs", "", 'x', kTenMegabytes);
+  EXPECT_EQ(observationError(f),
+            f + ":1: expected the RINEX VERSION / TYPE record (label in columns 61-80)");
+  EXPECT_EQ(navigationError(f),
+            f + ":1: expected the RINEX VERSION / TYPE record (label in columns 61-80)");
+}
+
+}  // namespace
+}  // namespace ommgps::test
