@@ -4,6 +4,10 @@
 // peak resident memory. Both tools get the same models, set explicitly: single point, L1,
 // 15 deg mask, broadcast ionosphere, Saastamoinen, no RAIM.
 //
+// Rows: "ommgps default" (no validation, as `ommgps spp` runs by default), "ommgps
+// --validate" (chi-square and GDOP test, what rnx2rtkp always does: the like-for-like row),
+// --raim, and for smartLoc the DTM-aided runs. "common" columns: the epochs both tools solved.
+//
 // Usage: ommgps-spp-compare [--data DIR] [--work DIR] [--ommgps-spp PATH]
 
 #include <cpl_conv.h>
@@ -395,6 +399,11 @@ int main(int argc, char** argv) {
   gt.trajectory = readGroundTruth(sl / "Berlin_Potsdamer_Platz_GT.txt");
   const fs::path dtm = work / "smartloc_gt_dtm.tif";
   writeTrajectoryDtm(gt.trajectory, dtm);
+  std::printf(
+      "smartLoc: reference = NovAtel GT (libRSF t = 0 at GPS week 1900 TOW 126641.7);\n"
+      "DTM = stand-in from the GT ellipsoidal antenna heights (%s), so --geoid 0\n"
+      "--antenna-height 0; no real DTM covers the site.\n",
+      dtm.c_str());
   const std::vector<std::string> aid = {"--dtm", dtm.string(), "--dtm-crs", "EPSG:32633"};
   std::vector<std::string> aid3 = aid;
   aid3.insert(aid3.end(), {"--max-sats", "3"});
