@@ -32,7 +32,7 @@ ommgps_module(engine DEPENDS ommgps::matching ommgps::odometer)
 ommgps_module(evaluation DEPENDS ommgps::geo)
 ommgps_module(io DEPENDS ommgps::engine ommgps::evaluation
               PRIVATE_DEPENDS GDAL::GDAL ZLIB::ZLIB nlohmann_json::nlohmann_json)
-ommgps_module(simulation DEPENDS ommgps::io)
+ommgps_module(simulation DEPENDS ommgps::io PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 
 add_library(ommgps INTERFACE)
 add_library(ommgps::ommgps ALIAS ommgps)

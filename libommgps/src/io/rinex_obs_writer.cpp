@@ -52,8 +52,8 @@ std::string headerText(const RinexObsHeader& h, const GpsTime& first) {
   t += headerLine("DBHZ", "SIGNAL STRENGTH UNIT");
   t += headerLine(formatted("%10.3f", h.interval_s), "INTERVAL");
   const CalendarTime c = first.calendar();
-  t += headerLine(formatted("  %04d    %02d    %02d    %02d    %02d   %10.7f     GPS", c.year,
-                            c.month, c.day, c.hour, c.minute, c.second),
+  t += headerLine(formatted("%6d%6d%6d%6d%6d%13.7f     GPS", c.year, c.month, c.day, c.hour,
+                            c.minute, c.second),
                   "TIME OF FIRST OBS");
   for (const auto& entry : h.obs_types) {
     t += headerLine(formatted("%c", static_cast<char>(entry.first)), "SYS / PHASE SHIFT");

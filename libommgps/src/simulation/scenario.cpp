@@ -19,6 +19,7 @@ void suburban(ScenarioParameters& p) {
   c.block_length_mean_m = 35.0, c.block_length_sd_m = 15.0;
   c.side_street_probability = 0.6, c.junction_gap_m = 10.0;
   p.receiver.multipath_los_m = 1.2;
+  p.receiver.nlos_diffuse_mean_m = 5.0;
 }
 
 }  // namespace

@@ -14,9 +14,12 @@ inline constexpr const char* kX = "x";
 inline constexpr const char* kY = "y";
 // Truth: time, x, y, z (road surface height) in the route's CRS, then the simulator's extras.
 inline constexpr const char* kZ = "z";
-inline constexpr const char* kChainage = "chainage_m";  // along the offset route line
+inline constexpr const char* kChainage = "chainage_m";  // 3D, along the offset route line
 inline constexpr const char* kSpeed = "speed_mps";
-inline constexpr const char* kOdometerScale =
-    "odometer_scale";  // true C: metres per odometer metre
+// The true odometer factor C: truth metres per odometer metre.
+inline constexpr const char* kOdometerScale = "odometer_scale";
+// The antenna in WGS84 ECEF (m), to score GNSS solutions without a CRS transform.
+inline constexpr const char* kAntennaEcef[3] = {"antenna_ecef_x", "antenna_ecef_y",
+                                                "antenna_ecef_z"};
 
 }  // namespace ommgps::io::trip_csv

@@ -18,16 +18,17 @@
 namespace ommgps::sim {
 
 struct ReceiverOptions {
-  double elevation_min_deg = 5.0;    // deg, the receiver tracks nothing lower [R]
-  double cn0_zenith_dbhz = 47.0;     // dB-Hz, line-of-sight C/N0 at the zenith [R]
-  double cn0_horizon_dbhz = 35.0;    // dB-Hz, ... at the horizon (antenna gain roll-off) [R]
-  double cn0_nlos_loss_db = 10.0;    // dB, reflection and polarisation loss of NLOS [R]
-  double cn0_sd_db = 1.5;            // dB, epoch-to-epoch C/N0 noise [R]
-  double cn0_track_min_dbhz = 26.0;  // dB-Hz, tracking threshold [R]
-  double code_sigma_45dbhz_m = 0.5;  // m, thermal code noise 1 sigma at 45 dB-Hz [R]
-  double multipath_los_m = 2.0;      // m, LOS multipath 1 sigma at the horizon (x cos^2 el) [R]
-  double multipath_time_s = 8.0;     // s, its correlation time [R]
-  double nlos_diffuse_mean_m = 2.0;  // m, mean exponential excess beyond the mirror path [R]
+  double elevation_min_deg = 5.0;     // deg, the receiver tracks nothing lower [R]
+  double cn0_zenith_dbhz = 47.0;      // dB-Hz, line-of-sight C/N0 at the zenith [R]
+  double cn0_horizon_dbhz = 35.0;     // dB-Hz, ... at the horizon (antenna gain roll-off) [R]
+  double cn0_nlos_loss_db = 8.0;      // dB, reflection and polarisation loss of NLOS [R]
+  double cn0_sd_db = 1.5;             // dB, epoch-to-epoch C/N0 noise [R]
+  double cn0_track_min_dbhz = 26.0;   // dB-Hz, tracking threshold [R]
+  double code_sigma_45dbhz_m = 0.5;   // m, thermal code noise 1 sigma at 45 dB-Hz [R]
+  double multipath_los_m = 2.0;       // m, LOS multipath 1 sigma at the horizon (x cos^2 el) [R]
+  double multipath_time_s = 8.0;      // s, its correlation time [R]
+  double nlos_diffuse_mean_m = 20.0;  // m, mean exponential NLOS excess beyond the mirror path
+                                      // (diffraction, further bounces) [R]
 };
 
 // Geometric range (Earth rotation included, gnss::sagnacRange) and total satellite clock

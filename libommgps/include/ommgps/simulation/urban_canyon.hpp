@@ -14,18 +14,18 @@
 namespace ommgps::sim {
 
 struct CanyonOptions {
-  double wall_height_mean_m = 22.0;       // m, mean building height (central London) [R]
-  double wall_height_sd_m = 6.0;          // m, block-to-block height spread [R]
-  double wall_height_min_m = 6.0;         // m, lowest block [R]
-  double setback_mean_m = 11.0;           // m, centre-line to facade (Oxford St ~ 22 m wide) [R]
-  double setback_sd_m = 2.0;              // m, block-to-block setback spread [R]
-  double setback_min_m = 6.0;             // m, narrowest half-width (must clear the bus) [R]
-  double block_length_mean_m = 70.0;      // m, facade length between gaps [R]
-  double block_length_sd_m = 30.0;        // m [R]
-  double block_length_min_m = 15.0;       // m [R]
-  double side_street_probability = 0.35;  // share of block ends that open on a side street [R]
-  double junction_gap_m = 14.0;           // m, width of a side street or junction opening [R]
-  double reflections = 1.0;               // 1 = model NLOS reflections off the opposite wall [R]
+  double wall_height_mean_m = 26.0;      // m, mean building height (central London) [R]
+  double wall_height_sd_m = 8.0;         // m, block-to-block height spread [R]
+  double wall_height_min_m = 10.0;       // m, lowest block [R]
+  double setback_mean_m = 10.0;          // m, centre-line to facade (Oxford St ~ 20 m wide) [R]
+  double setback_sd_m = 2.0;             // m, block-to-block setback spread [R]
+  double setback_min_m = 6.0;            // m, narrowest half-width (must clear the bus) [R]
+  double block_length_mean_m = 100.0;    // m, facade length between gaps [R]
+  double block_length_sd_m = 40.0;       // m [R]
+  double block_length_min_m = 15.0;      // m [R]
+  double side_street_probability = 0.2;  // share of block ends that open on a side street [R]
+  double junction_gap_m = 14.0;          // m, width of a side street or junction opening [R]
+  double reflections = 1.0;              // 1 = model NLOS reflections off the opposite wall [R]
 };
 
 struct Block {

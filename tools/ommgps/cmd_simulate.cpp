@@ -1,0 +1,90 @@
+// ommgps simulate: a bus trip on a route, written as the files a real bus would give.
+#include <cstdio>
+#include <iostream>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "ommgps/io/route_source.hpp"
+#include "ommgps/simulation/trip_simulator.hpp"
+
+namespace ommgps::cli {
+namespace {
+
+std::vector<OptionSpec> specs() {
+  return {
+      {"route", "ROUTE", "route centre-line: a line layer OGR reads (travel order), projected CRS"},
+      {"out", "DIR", "folder for the trip files (created if needed)"},
+      {"preset", "NAME", "open-sky | suburban | london-canyon (default london-canyon)"},
+      {"seed", "N", "random seed, a non-negative integer (default 1); same seed, same bytes"},
+      {"start", "ISO8601", "first epoch; without a zone GPS time (default 2024-03-12T09:00:00)"},
+      {"dtm", "FILE", "DTM to sample onto the trip's grid (default: a gentle synthetic one)"},
+      {"param", "NAME=VALUE", "set one model parameter (names listed below)", true},
+  };
+}
+
+std::string parameterHelp() {
+  sim::ScenarioParameters defaults = sim::presetParameters("london-canyon");
+  std::string text =
+      "Parameters (--param NAME=VALUE; london-canyon defaults, see scenario.json):\n";
+  for (const auto& entry : sim::parameterTable(defaults)) {
+    char line[120];
+    std::snprintf(line, sizeof line, "  %-40s %g\n", entry.name.c_str(), *entry.value);
+    text += line;
+  }
+  return text;
+}
+
+uint64_t parseSeed(const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long seed = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0') {
+    throw UsageError("--seed expects a non-negative integer, got '" + text + "'");
+  }
+  return seed;
+}
+
+sim::ScenarioParameters scenarioFrom(const CliArgs& args) {
+  auto p = sim::presetParameters(args.get("preset").value_or("london-canyon"));
+  if (const auto seed = args.get("seed")) p.seed = parseSeed(*seed);
+  if (const auto start = args.get("start")) {
+    const auto t = GpsTime::parseIso(*start);
+    if (!t)
+      throw UsageError("--start expects ISO 8601 (YYYY-MM-DDThh:mm:ss), got '" + *start + "'");
+    p.start = *t;
+  }
+  for (const auto& assignment : args.all("param")) sim::setParameter(p, assignment);
+  return p;
+}
+
+int runSimulate(int argc, char** argv) {
+  const auto options = specs();
+  const CliArgs args(options, argc, argv);
+  if (args.helpRequested()) {
+    std::cout
+        << "Usage: ommgps simulate --route ROUTE --out DIR [--preset open-sky|suburban|"
+           "london-canyon] [--seed N] [--start ISO8601] [--dtm FILE] [--param name=value...]\n\n"
+           "Writes into DIR: route.gpkg, dtm.tif (route CRS), observations.rnx and\n"
+           "navigation.rnx (RINEX 3.04), odometer.csv (time,count), beacons.csv\n"
+           "(id,time,x,y), truth.csv (time,x,y,z,chainage_m,speed_mps,odometer_scale) and\n"
+           "scenario.json (every parameter, the seed, a summary).\n\n"
+        << CliArgs::describe(options) << "\n"
+        << parameterHelp();
+    return 0;
+  }
+  const auto p = scenarioFrom(args);
+  const io::RouteLine route = io::readRouteLine(args.require("route"), {});
+  const std::string out = args.require("out");
+  const auto s = sim::simulateTrip(p, route, args.get("dtm"), out);
+  std::printf(
+      "%s: %d epochs (%.0f s), route %.0f m, %d stops, %d red lights; >= 4 satellites above "
+      "15 deg in %.1f %% of epochs (mean %.1f, %.1f %% NLOS); odometer scale %.4f .. %.4f\n",
+      out.c_str(), s.epochs, s.duration_s, s.route_length_m, s.bus_stops, s.red_lights,
+      100.0 * s.share_epochs_4_above_15, s.mean_tracked_above_15, 100.0 * s.share_nlos_above_15,
+      s.odometer_scale_min, s.odometer_scale_max);
+  return 0;
+}
+
+const CommandRegistrar kRegistered{{"simulate", "simulate a bus trip on a route", runSimulate}};
+
+}  // namespace
+}  // namespace ommgps::cli
