@@ -1,3 +1,3 @@
 ommgps_test(test_io_route
-  SOURCES test_route_source.cpp test_gtfs_shapes.cpp test_outputs.cpp
+  SOURCES test_route_source.cpp test_gtfs_shapes.cpp test_outputs.cpp test_sample_data.cpp
   LIBS ommgps::io GDAL::GDAL)
