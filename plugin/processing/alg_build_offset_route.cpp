@@ -122,7 +122,7 @@ void BuildOffsetRoute::initAlgorithm(const QVariantMap&) {
   addDocumented(offset, QObject::tr("Distance of the route line from the centre-line, in the "
                                     "route layer's units, positive to the left of travel, "
                                     "negative to the right; 0 keeps the centre-line. The paper "
-                                    "uses 5&nbsp;m left (a bus in the nearside lane)."));
+                                    "uses 5 m left (a bus in the nearside lane)."));
   addDocumented(new QgsProcessingParameterRasterLayer(
                     QStringLiteral("DTM"), QObject::tr("DTM (ground heights)"), QVariant(), true),
                 QObject::tr("Optional terrain model (any raster GDAL reads, any CRS) for the "

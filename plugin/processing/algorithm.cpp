@@ -50,7 +50,16 @@ QString Algorithm::shortHelpString() const {
         QStringLiteral("<dt><b>%1</b>%2</dt><dd>%3</dd>")
             .arg(p->description(), advanced ? QObject::tr(" (advanced)") : QString(), p->help());
   }
-  return html + QStringLiteral("</dl><h3>%1</h3><p>%2</p>")
+  html += QStringLiteral("</dl>");
+  QStringList values;  // outputs that are not layers or files: numbers models can chain
+  for (const QgsProcessingOutputDefinition* o : outputDefinitions()) {
+    if (!parameterDefinition(o->name())) values << o->description();
+  }
+  if (!values.isEmpty()) {
+    html +=
+        QStringLiteral("<h3>%1</h3><p>%2</p>").arg(QObject::tr("Other outputs"), values.join(", "));
+  }
+  return html + QStringLiteral("<h3>%1</h3><p>%2</p>")
                     .arg(QObject::tr("Reference"), QString::fromUtf8(kCitation));
 }
 

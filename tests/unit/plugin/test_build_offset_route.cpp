@@ -282,6 +282,7 @@ TEST(BuildOffsetRouteDefinition, ParametersAndHelpAreWhatQgisUsersExpect) {
     EXPECT_TRUE(help.contains(p->description())) << p->name().toStdString();
     EXPECT_FALSE(p->help().isEmpty()) << p->name().toStdString();
   }
+  EXPECT_TRUE(help.contains("Route length, 2D (m)"));  // numeric outputs models can chain
   EXPECT_TRUE(help.contains("Taylor")) << help.toStdString();
   EXPECT_TRUE(help.contains("(2006)"));
   EXPECT_TRUE(a->tags().contains("chainage"));
