@@ -14,6 +14,7 @@ endif()
 option(OMMGPS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OMMGPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMMGPS_WERROR "Treat warnings as errors" OFF)
+option(OMMGPS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 # Where the read-only real data sets live (never shipped, see ../shared/data/README.md).
 set(OMMGPS_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
@@ -53,4 +54,7 @@ endif()
 if(OMMGPS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OMMGPS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,7 +1,20 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs the whole suite.
+# The README's test command: installs what is missing, builds, and runs the whole suite;
+# then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of every
+# reader and the engine (tools/fuzz.sh, FUZZ_SECONDS per target, default 15). Each step's
+# wall time is printed at the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/tools/bootstrap.sh"
-"$root/tools/build.sh"
-ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
+timings=()
+step() {
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  timings+=("$(printf '%-10s %5d s' "$name" $((SECONDS - start)))")
+}
+step bootstrap "$root/tools/bootstrap.sh"
+step build "$root/tools/build.sh"
+step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
+step sanitize "$root/tools/sanitize.sh"
+step fuzz "$root/tools/fuzz.sh" "${FUZZ_SECONDS:-15}"
+printf 'test.sh: %s\n' "${timings[@]}"
