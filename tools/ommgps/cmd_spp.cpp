@@ -2,6 +2,7 @@
 // per epoch (issue 3). The DTM-to-h_aid glue lives here: the gnss module knows no terrain.
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -17,6 +18,7 @@
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
+#include "ommgps/io/vector_writer.hpp"
 
 namespace ommgps::cli {
 namespace {
@@ -39,7 +41,8 @@ const std::vector<OptionSpec> kSpecs = {
     {"raim", "", "--validate plus single-satellite exclusion (default off)"},
     {"no-iono", "", "no Klobuchar ionosphere correction"},
     {"no-tropo", "", "no Saastamoinen troposphere correction"},
-    {"out", "OUT.csv", "output: one row per epoch: time,x,y,z,lat,lon,h,nsat,pdop,status"},
+    {"out", "OUT.csv|OUT.gpkg",
+     "one row per epoch: time,x,y,z,lat,lon,h,nsat,pdop,status (GPKG: layer 'spp')"},
 };
 
 std::vector<gnss::System> parseSystems(const std::string& list) {
@@ -94,19 +97,94 @@ class HeightAid {
   double last_ = NAN;
 };
 
-void writeRow(std::ostream& out, const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) {
-  char buf[256];
-  if (s.ok()) {
-    const Geodetic g = ecefToGeodetic(s.position);
-    std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.9f,%.9f,%.4f,%d,", s.position.x(),
-                  s.position.y(), s.position.z(), g.lat * kRadToDeg, g.lon * kRadToDeg, g.h,
-                  s.nsat);
-    out << epoch.time.iso(3) << ',' << buf;
-    if (std::isfinite(s.dop.pdop)) out << std::fixed << std::setprecision(2) << s.dop.pdop;
-  } else {
-    out << epoch.time.iso(3) << ",,,,,,," << s.nsat << ',';
+// One row per epoch, to CSV or (by the .gpkg extension) a GeoPackage point layer in
+// EPSG:4979 (lon, lat, ellipsoidal h); failed epochs keep their row, empty coordinates.
+class EpochWriter {
+ public:
+  virtual ~EpochWriter() = default;
+  virtual void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) = 0;
+  virtual void finish() = 0;
+};
+
+class CsvEpochWriter : public EpochWriter {
+ public:
+  explicit CsvEpochWriter(const std::string& path) : path_(path), out_(path) {
+    if (!out_) throw InputError(path, "cannot create the output file");
+    out_ << "time,x,y,z,lat,lon,h,nsat,pdop,status\n";
   }
-  out << ',' << gnss::toString(s.status) << '\n';
+  void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) override {
+    out_ << epoch.time.iso(3) << ',';
+    if (s.ok()) {
+      const Geodetic g = ecefToGeodetic(s.position);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.9f,%.9f,%.4f,", s.position.x(),
+                    s.position.y(), s.position.z(), g.lat * kRadToDeg, g.lon * kRadToDeg, g.h);
+      out_ << buf;
+    } else {
+      out_ << ",,,,,,";
+    }
+    out_ << s.nsat << ',';
+    if (s.ok() && std::isfinite(s.dop.pdop)) {
+      out_ << std::fixed << std::setprecision(2) << s.dop.pdop;
+    }
+    out_ << ',' << gnss::toString(s.status) << '\n';
+  }
+  void finish() override {
+    out_.close();
+    if (!out_) throw InputError(path_, "write failed");
+  }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+class GpkgEpochWriter : public EpochWriter {
+ public:
+  explicit GpkgEpochWriter(const std::string& path) : writer_(path, "EPSG:4979") {
+    using io::FieldType;
+    layer_ = writer_.addLayer("spp", io::GeometryType::kPoint25D,
+                              {{"time", FieldType::kTime},
+                               {"x", FieldType::kReal},
+                               {"y", FieldType::kReal},
+                               {"z", FieldType::kReal},
+                               {"lat", FieldType::kReal},
+                               {"lon", FieldType::kReal},
+                               {"h", FieldType::kReal},
+                               {"nsat", FieldType::kInteger},
+                               {"pdop", FieldType::kReal},
+                               {"status", FieldType::kString}});
+  }
+  void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) override {
+    const auto real = [&](double v) -> io::FieldValue {
+      if (s.ok() && std::isfinite(v)) return v;
+      return std::monostate{};
+    };
+    const Geodetic g = ecefToGeodetic(s.position);
+    const Vec3 point =
+        s.ok() ? Vec3(g.lon * kRadToDeg, g.lat * kRadToDeg, g.h) : Vec3::Constant(NAN);
+    writer_.addPoint(layer_, point,
+                     {epoch.time.iso(3), real(s.position.x()), real(s.position.y()),
+                      real(s.position.z()), real(g.lat * kRadToDeg), real(g.lon * kRadToDeg),
+                      real(g.h), static_cast<std::int64_t>(s.nsat), real(s.dop.pdop),
+                      std::string(gnss::toString(s.status))});
+  }
+  void finish() override { writer_.commit(); }
+
+ private:
+  io::VectorWriter writer_;
+  int layer_ = 0;
+};
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::unique_ptr<EpochWriter> epochWriter(const std::string& path) {
+  if (endsWith(path, ".csv")) return std::make_unique<CsvEpochWriter>(path);
+  if (endsWith(path, ".gpkg")) return std::make_unique<GpkgEpochWriter>(path);
+  throw UsageError("--out: '" + path + "' must end in .csv or .gpkg");
 }
 
 int runSpp(int argc, char** argv) {
@@ -114,7 +192,7 @@ int runSpp(int argc, char** argv) {
   if (args.helpRequested()) {
     std::cout << "Usage: ommgps spp --obs OBS --nav NAV [--nav NAV...] [--systems G,E,C,R]\n"
                  "       [--elevation-mask DEG] [--dtm DTM --dtm-crs CRS] [--antenna-height M]\n"
-                 "       --out OUT.csv\n\n"
+                 "       --out OUT.csv|OUT.gpkg\n\n"
                  "Single point positioning per epoch (broadcast orbits, Klobuchar, Saastamoinen,\n"
                  "one receiver clock per system), height-aided where a DTM is given: the aid\n"
                  "point is the previous solution (the last DTM height found where the DTM has\n"
@@ -125,11 +203,6 @@ int runSpp(int argc, char** argv) {
     return 0;
   }
   const std::string out_path = args.require("out");
-  if (out_path.size() < 4 || out_path.substr(out_path.size() - 4) != ".csv") {
-    throw UsageError(
-        "--out: only CSV output (.csv) is available; GeoPackage output waits for "
-        "the io vector writer");
-  }
   const gnss::SppOptions options = sppOptions(args);
   const gnss::SppSolver solver(options);
   std::unique_ptr<gnss::SppSolver> seeder;
@@ -147,9 +220,7 @@ int runSpp(int argc, char** argv) {
   aid.sigma_h_m = args.number("sigma-h", aid.sigma_h_m);
 
   gnss::RinexObservationReader reader(args.require("obs"));
-  std::ofstream out(out_path);
-  if (!out) throw InputError(out_path, "cannot create the output file");
-  out << "time,x,y,z,lat,lon,h,nsat,pdop,status\n";
+  const auto out = epochWriter(out_path);
   std::optional<Vec3> last;
   GpsTime last_time;
   if (height && reader.header().approx_position) last = reader.header().approx_position;
@@ -179,16 +250,15 @@ int runSpp(int argc, char** argv) {
       ++solved;
     }
     ++epochs;
-    writeRow(out, epoch, s);
+    out->add(epoch, s);
   }
-  out.close();
-  if (!out) throw InputError(out_path, "write failed");
+  out->finish();
   std::cerr << "ommgps spp: " << solved << " of " << epochs << " epochs solved -> " << out_path
             << "\n";
   return 0;
 }
 
-const CommandRegistrar kRegistered{{"spp", "single point positioning per epoch (CSV)", runSpp}};
+const CommandRegistrar kRegistered{{"spp", "single point positioning per epoch", runSpp}};
 
 }  // namespace
 }  // namespace ommgps::cli
