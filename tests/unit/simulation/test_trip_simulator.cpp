@@ -8,10 +8,15 @@
 #include "ommgps/geo/crs_transform.hpp"
 #include "ommgps/geo/route.hpp"
 #include "ommgps/geo/terrain.hpp"
+#include "ommgps/gnss/navigation_store.hpp"
+#include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
+#include "ommgps/io/csv_table.hpp"
 #include "ommgps/io/odometer_csv_reader.hpp"
 #include "ommgps/io/route_source.hpp"
+#include "ommgps/io/trip_csv_columns.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 #include "test_support.hpp"
@@ -95,6 +100,47 @@ TEST(TripSimulator, FilesReadBackThroughTheProjectReaders) {
   const auto route = io::readRouteLine((dir / TripFiles::kRoute).string(), {});
   ASSERT_EQ(route.vertices.size(), shortRoute().vertices.size());
   EXPECT_NEAR((route.vertices.back() - shortRoute().vertices.back()).norm(), 0.0, 1e-6);
+}
+
+// Mean horizontal error of plain (unaided, unvalidated) SPP over the trip, from the files.
+double meanSppError(const std::filesystem::path& dir) {
+  io::CsvTable truth((dir / TripFiles::kTruth).string());
+  size_t col[3];
+  for (int i = 0; i < 3; ++i) col[i] = truth.require(io::trip_csv::kAntennaEcef[i], "antenna ECEF");
+  const gnss::NavigationStore nav(
+      gnss::readRinexNavigation((dir / TripFiles::kNavigation).string()));
+  gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
+  const gnss::SppSolver solver;
+  gnss::ObservationEpoch e;
+  double sum = 0.0;
+  int solved = 0;
+  while (obs.next(e) && truth.next()) {
+    const Vec3 antenna{truth.number(col[0]), truth.number(col[1]), truth.number(col[2])};
+    const auto fix = solver.solve(e, nav);
+    if (!fix.ok()) continue;
+    const Geodetic g = ecefToGeodetic(antenna);
+    const Vec3 enu = enuRotation(g.lat, g.lon) * (fix.position - antenna);
+    sum += std::hypot(enu.x(), enu.y());
+    ++solved;
+  }
+  return solved ? sum / solved : NAN;
+}
+
+TEST(TripSimulator, PresetsSpanOpenSkyToThePapersLondonCanyon) {
+  const auto open = test::scratchDir("sim-trip-open"), canyon = test::scratchDir("sim-trip-canyon");
+  const TripSummary o =
+      simulateTrip(presetParameters("open-sky"), shortRoute(), std::nullopt, open);
+  const TripSummary c =
+      simulateTrip(presetParameters("london-canyon"), shortRoute(), std::nullopt, canyon);
+  EXPECT_EQ(o.share_epochs_4_above_15, 1.0);
+  EXPECT_EQ(o.share_nlos_above_15, 0.0);
+  EXPECT_LT(meanSppError(open), 3.0);  // clean: metres
+  // Paper conditions: frequent epochs below four satellites, tens of metres of plain SPP.
+  EXPECT_LT(c.share_epochs_4_above_15, 0.97);
+  EXPECT_GT(c.share_nlos_above_15, 0.1);
+  const double canyon_error = meanSppError(canyon);
+  EXPECT_GT(canyon_error, 10.0);
+  EXPECT_LT(canyon_error, 150.0);
 }
 
 }  // namespace
