@@ -272,8 +272,9 @@ SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStor
   const std::vector<Candidate> all = candidates(epoch, nav, options_, corrections);
   Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
   if (apriori.norm() < kMinAprioriRadius) {
-    // Start-up (7.4): no mask and no atmosphere until there is a position to evaluate them.
-    SppSolution start = Adjustment(options_, nav, epoch.time, all, false, aiding).run(apriori);
+    // Start-up (7.4): no mask, no atmosphere and no height row (its gradient needs a
+    // position) until there is a position to evaluate them.
+    SppSolution start = Adjustment(options_, nav, epoch.time, all, false, nullptr).run(apriori);
     if (!start.ok()) return start;
     apriori = start.position;
   }
