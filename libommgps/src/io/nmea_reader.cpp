@@ -1,5 +1,6 @@
 #include "ommgps/io/nmea_reader.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -25,14 +26,20 @@ bool toNumber(const std::string& s, double& out) {
   if (s.empty()) return false;
   char* end = nullptr;
   out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+// A number in [lo, hi): the fields cast to int below (hhmmss, ddmm, ddmmyy, satellites) must
+// be in range first, a cast of 1e100 being undefined behaviour.
+bool toNumberIn(const std::string& s, double lo, double hi, double& out) {
+  return toNumber(s, out) && out >= lo && out < hi;
 }
 
 // "ddmm.mmmm" / "dddmm.mmmm" with a hemisphere letter, to radians.
 bool toAngle(const std::string& value, const std::string& hemisphere, char negative, char positive,
              double& rad) {
   double v = 0.0;
-  if (!toNumber(value, v) || hemisphere.size() != 1 ||
+  if (!toNumberIn(value, 0.0, 18100.0, v) || hemisphere.size() != 1 ||
       (hemisphere[0] != negative && hemisphere[0] != positive)) {
     return false;
   }
@@ -83,7 +90,7 @@ NmeaReader::NmeaReader(const std::string& path, std::optional<CalendarTime> utc_
 
 std::optional<GpsTime> NmeaReader::timeOfDay(const std::string& hhmmss) {
   double v = 0.0;
-  if (!date_ || hhmmss.size() < 6 || !toNumber(hhmmss, v)) return std::nullopt;
+  if (!date_ || hhmmss.size() < 6 || !toNumberIn(hhmmss, 0.0, 240000.0, v)) return std::nullopt;
   const int hh = static_cast<int>(v / 10000.0), mm = static_cast<int>(v / 100.0) % 100;
   const double ss = v - hh * 10000.0 - mm * 100.0;
   if (hh > 23 || mm > 59 || ss >= 61.0) return std::nullopt;
@@ -111,7 +118,7 @@ bool NmeaReader::handleGga(const std::string& body, gnss::PositionFix& out) {
   out.height.reset();
   if (toNumber(f[9], alt) && toNumber(f[11], sep)) out.height = alt + sep;
   double v = 0.0;
-  out.nsat = toNumber(f[7], v) ? static_cast<int>(v) : -1;
+  out.nsat = toNumberIn(f[7], 0.0, 1000.0, v) ? static_cast<int>(v) : -1;
   out.hdop = toNumber(f[8], v) ? v : std::nan("");
   out.pdop = std::nan("");
   return true;
@@ -121,7 +128,7 @@ bool NmeaReader::handleRmc(const std::string& body, gnss::PositionFix& out) {
   const auto f = splitFields(body);
   if (f.size() < 10 || f[9].size() != 6) return defects_.add("malformed RMC", line_), false;
   double ddmmyy = 0.0;
-  if (!toNumber(f[9], ddmmyy)) return defects_.add("malformed RMC", line_), false;
+  if (!toNumberIn(f[9], 0.0, 1e6, ddmmyy)) return defects_.add("malformed RMC", line_), false;
   const int d = static_cast<int>(ddmmyy / 10000.0), m = static_cast<int>(ddmmyy / 100.0) % 100,
             y = static_cast<int>(ddmmyy) % 100;
   if (d < 1 || d > 31 || m < 1 || m > 12) return defects_.add("malformed RMC", line_), false;

@@ -32,7 +32,7 @@ TEST(BadRouteAndDtm, RouteLayersThatAreNoRoute) {
 }
 
 TEST(BadRouteAndDtm, DtmThatDoesNotCoverTheRouteIsAWarning) {
-  // A 3 x 3 grid 130 km from the route: every vertex lacks a height, so the trip runs in 2D
+  // A 3 x 3 grid 150 km from the route: every vertex lacks a height, so the trip runs in 2D
   // and says so.
   io::TripSetupOptions options;
   options.route = badInput("route_ok.geojson");

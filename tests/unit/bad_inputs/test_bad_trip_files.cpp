@@ -156,6 +156,19 @@ TEST(BadTripFiles, BinaryNmeaIsSkippedAndCounted) {
             "line 2)");
 }
 
+TEST(BadTripFiles, HugeNumbersInNmeaFieldsAreSkippedAndCounted) {
+  // Fuzzing found these cast to int unchecked (undefined behaviour): a 120-digit latitude, a
+  // time of 1e+300, an RMC date of 1e+100 (6 characters) and 1e300 satellites.
+  io::NmeaReader reader(badInput("nmea_huge_numbers.nmea"), CalendarTime{2024, 3, 12, 0, 0, 0.0});
+  const auto fixes = readAll<io::NmeaReader, gnss::PositionFix>(reader);
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(fixes[0].line, 4);
+  EXPECT_EQ(fixes[0].nsat, -1);
+  EXPECT_NEAR(fixes[0].lat * kRadToDeg, 51.0 + 30.9 / 60.0, 1e-12);
+  EXPECT_EQ(reader.defects().summary(),
+            "2 malformed GGA (first at line 1); 1 malformed RMC (first at line 3)");
+}
+
 TEST(BadTripFiles, TenMegabyteSingleLine) {
   const auto csv = longLineFile("long.csv", "time,distance_m\n", 'x', kTenMegabytes);
   EXPECT_EQ((errorOf<io::OdometerCsvReader, io::OdometerReading>(csv)),
