@@ -24,7 +24,7 @@ configure_file(plugin_metadata.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/plug
                @ONLY)
 target_include_directories(ommgps_qgis_processing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ommgps_qgis_processing PUBLIC ommgps::geo ommgps_qgis
+target_link_libraries(ommgps_qgis_processing PUBLIC ommgps::ommgps ommgps_qgis
                       PRIVATE ommgps_warnings)
 
 file(GLOB desktop_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/desktop/*.cpp)

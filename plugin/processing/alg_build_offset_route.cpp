@@ -1,4 +1,5 @@
-#include "processing/alg_build_offset_route.hpp"
+#include "processing/algorithm.hpp"
+#include "processing/algorithms.hpp"
 
 #include <qgslinestring.h>
 #include <qgsprocessingoutputs.h>
@@ -37,10 +38,9 @@ QVariant height(const std::optional<double>& h) {
 
 // The route after join and offset, with DTM heights at its vertices where a DTM is given.
 geo::Route buildRoute(const geo::Polyline& line, const QgsRasterLayer* dtm,
-                      const QgsCoordinateReferenceSystem& crs) {
+                      const std::string& crs_wkt) {
   if (!dtm) return geo::Route(line);
-  const geo::Terrain terrain(
-      gdalSource(*dtm), crs.toWkt(QgsCoordinateReferenceSystem::WKT_PREFERRED_GDAL).toStdString());
+  const geo::Terrain terrain(gdalSource(*dtm), crs_wkt);
   return geo::Route::withTerrain(line, terrain);
 }
 
@@ -74,23 +74,26 @@ void writeSegments(const geo::Route& route, bool has_heights, OutputSink& sink,
   }
 }
 
+// Processing algorithm "Build offset route": the route line R of ALGORITHMS.md section 1.3,
+// the centre-line offset to the left of travel, one feature per segment with its 2D and 3D
+// chainage and length (3D from an optional DTM, section 1.4 and Algorithm 2).
+class BuildOffsetRoute : public Algorithm {
+ public:
+  BuildOffsetRoute()
+      : Algorithm(
+            {Group::kRoute, "buildoffsetroute", QT_TRANSLATE_NOOP("ommgps", "Build offset route"),
+             QT_TRANSLATE_NOOP(
+                 "ommgps", "route,offset,centre-line,center line,chainage,3d length,dtm,bus")}) {}
+  QgsProcessingAlgorithm* createInstance() const override { return new BuildOffsetRoute; }
+  void initAlgorithm(const QVariantMap& configuration) override;
+
+ protected:
+  QString helpSummary() const override;
+  QVariantMap run(const QVariantMap& parameters, QgsProcessingContext& context,
+                  QgsProcessingFeedback* feedback) override;
+};
+
 }  // namespace
-
-QString BuildOffsetRoute::name() const {
-  return QStringLiteral("buildoffsetroute");
-}
-
-QString BuildOffsetRoute::displayName() const {
-  return QObject::tr("Build offset route");
-}
-
-QStringList BuildOffsetRoute::tags() const {
-  return QObject::tr("route,offset,centre-line,center line,chainage,3d length,dtm,bus").split(',');
-}
-
-QgsProcessingAlgorithm* BuildOffsetRoute::createInstance() const {
-  return new BuildOffsetRoute;
-}
 
 QString BuildOffsetRoute::helpSummary() const {
   return QObject::tr(
@@ -105,16 +108,10 @@ QString BuildOffsetRoute::helpSummary() const {
 }
 
 void BuildOffsetRoute::initAlgorithm(const QVariantMap&) {
-  addDocumented(new QgsProcessingParameterFeatureSource(QStringLiteral("INPUT"),
-                                                        QObject::tr("Route centre-line"),
-                                                        {QgsProcessing::TypeVectorLine}),
-                QObject::tr("Line layer of the road centre-line in the direction of travel; its "
-                            "features (or the selected ones) and their parts are joined end to "
-                            "end, starting from the first feature."));
-  addDocumented(
-      new QgsProcessingParameterBoolean(
-          QStringLiteral("REVERSE"), QObject::tr("Travel against the digitised direction"), false),
-      QObject::tr("Tick when the vehicle travels from the last vertex to the first."));
+  addRouteParameters(
+      QObject::tr("Line layer of the road centre-line in the direction of travel; its "
+                  "features (or the selected ones) and their parts are joined end to "
+                  "end, starting from the first feature."));
   auto* offset = new QgsProcessingParameterDistance(
       QStringLiteral("OFFSET"), QObject::tr("Offset to the left of travel"), kDefaults.offset_m,
       QStringLiteral("INPUT"), false, -100.0, 100.0);
@@ -123,11 +120,10 @@ void BuildOffsetRoute::initAlgorithm(const QVariantMap&) {
                                     "route layer's units, positive to the left of travel, "
                                     "negative to the right; 0 keeps the centre-line. The paper "
                                     "uses 5 m left (a bus in the nearside lane)."));
-  addDocumented(new QgsProcessingParameterRasterLayer(
-                    QStringLiteral("DTM"), QObject::tr("DTM (ground heights)"), QVariant(), true),
-                QObject::tr("Optional terrain model (any raster GDAL reads, any CRS) for the "
-                            "vertex heights and the 3D chainage. Without it the 3D values equal "
-                            "the 2D ones."));
+  addDtmParameter(
+      QObject::tr("Optional terrain model (any raster GDAL reads, any CRS) for the "
+                  "vertex heights and the 3D chainage. Without it the 3D values equal "
+                  "the 2D ones."));
   auto* miter = new QgsProcessingParameterNumber(
       QStringLiteral("MITER_LIMIT"), QObject::tr("Mitre limit"),
       QgsProcessingParameterNumber::Double, kDefaults.offset.miter_limit, false, 1.0, 100.0);
@@ -151,25 +147,20 @@ void BuildOffsetRoute::initAlgorithm(const QVariantMap&) {
 QVariantMap BuildOffsetRoute::run(const QVariantMap& parameters, QgsProcessingContext& context,
                                   QgsProcessingFeedback* feedback) {
   FeedbackProgress progress(feedback);
-  std::unique_ptr<QgsProcessingFeatureSource> source(
-      parameterAsSource(parameters, QStringLiteral("INPUT"), context));
-  if (!source)
-    throw QgsProcessingException(invalidSourceError(parameters, QStringLiteral("INPUT")));
-  const RouteLayerLines lines = readRouteLayer(*source, progress);
-  const geo::JoinedLine joined = geo::joinInTravelOrder(
-      lines.parts, parameterAsBool(parameters, QStringLiteral("REVERSE"), context));
-  progress.info(QObject::tr("%1 line part(s) joined, %2 reversed, largest gap bridged %3 m")
-                    .arg(joined.parts)
-                    .arg(joined.reversed_parts)
-                    .arg(joined.max_gap_m, 0, 'f', 3));
+  std::unique_ptr<QgsProcessingFeatureSource> source =
+      requiredSource(parameters, QStringLiteral("INPUT"), context);
+  const io::RouteLine centreline = readRouteLine(
+      *source, parameterAsBool(parameters, QStringLiteral("REVERSE"), context), progress);
+  for (const std::string& note : centreline.notes) progress.info(QString::fromStdString(note));
 
   const double offset_m = parameterAsDouble(parameters, QStringLiteral("OFFSET"), context);
   geo::OffsetOptions options;
   options.miter_limit = parameterAsDouble(parameters, QStringLiteral("MITER_LIMIT"), context);
-  const geo::Polyline line =
-      offset_m == 0.0 ? joined.vertices : geo::offsetLeft(joined.vertices, offset_m, options);
+  const geo::Polyline line = offset_m == 0.0
+                                 ? centreline.vertices
+                                 : geo::offsetLeft(centreline.vertices, offset_m, options);
   const QgsRasterLayer* dtm = parameterAsRasterLayer(parameters, QStringLiteral("DTM"), context);
-  const geo::Route route = buildRoute(line, dtm, lines.crs);
+  const geo::Route route = buildRoute(line, dtm, centreline.crs);
   if (dtm && route.segmentsWithout3d() > 0) {
     progress.warn(QObject::tr("%1 of %2 segment(s) have an end off the DTM (or on NODATA): their "
                               "3D length is their 2D length")
@@ -177,8 +168,9 @@ QVariantMap BuildOffsetRoute::run(const QVariantMap& parameters, QgsProcessingCo
                       .arg(route.segmentCount()));
   }
 
-  OutputSink sink = createSink(parameters, QStringLiteral("OUTPUT"), context, segmentFields(),
-                               dtm ? QgsWkbTypes::LineStringZ : QgsWkbTypes::LineString, lines.crs);
+  OutputSink sink =
+      createSink(parameters, QStringLiteral("OUTPUT"), context, segmentFields(),
+                 dtm ? QgsWkbTypes::LineStringZ : QgsWkbTypes::LineString, source->sourceCrs());
   writeSegments(route, dtm != nullptr, sink, progress);
   progress.info(QObject::tr("route line: %1 segment(s), %2 m in 2D, %3 m in 3D")
                     .arg(route.segmentCount())
@@ -189,6 +181,10 @@ QVariantMap BuildOffsetRoute::run(const QVariantMap& parameters, QgsProcessingCo
   return {{QStringLiteral("OUTPUT"), destination},
           {QStringLiteral("LENGTH_2D"), route.length2d()},
           {QStringLiteral("LENGTH_3D"), route.length3d()}};
+}
+
+QgsProcessingAlgorithm* newBuildOffsetRoute() {
+  return new BuildOffsetRoute;
 }
 
 }  // namespace ommgps::plugin

@@ -1,6 +1,7 @@
 #include "processing/algorithm.hpp"
 
 #include <qgsapplication.h>
+#include <qgsprocessingparameters.h>
 
 #include <QCoreApplication>
 
@@ -26,12 +27,24 @@ constexpr GroupNames kGroups[] = {{"route", QT_TRANSLATE_NOOP("ommgps", "Route")
 
 }  // namespace
 
+QString Algorithm::name() const {
+  return QString::fromLatin1(identity_.name);
+}
+
+QString Algorithm::displayName() const {
+  return QCoreApplication::translate("ommgps", identity_.display_name);
+}
+
+QStringList Algorithm::tags() const {
+  return QCoreApplication::translate("ommgps", identity_.tags).split(',');
+}
+
 QString Algorithm::group() const {
-  return QCoreApplication::translate("ommgps", kGroups[static_cast<int>(group_)].name);
+  return QCoreApplication::translate("ommgps", kGroups[static_cast<int>(identity_.group)].name);
 }
 
 QString Algorithm::groupId() const {
-  return QString::fromLatin1(kGroups[static_cast<int>(group_)].id);
+  return QString::fromLatin1(kGroups[static_cast<int>(identity_.group)].id);
 }
 
 QIcon Algorithm::icon() const {
@@ -70,6 +83,23 @@ void Algorithm::addDocumented(QgsProcessingParameterDefinition* parameter, const
     parameter->setFlags(parameter->flags() | QgsProcessingParameterDefinition::FlagAdvanced);
   }
   addParameter(parameter);
+}
+
+void Algorithm::addRouteParameters(const QString& input_help) {
+  addDocumented(new QgsProcessingParameterFeatureSource(QStringLiteral("INPUT"),
+                                                        QObject::tr("Route centre-line"),
+                                                        {QgsProcessing::TypeVectorLine}),
+                input_help);
+  addDocumented(
+      new QgsProcessingParameterBoolean(
+          QStringLiteral("REVERSE"), QObject::tr("Travel against the digitised direction"), false),
+      QObject::tr("Tick when the vehicle travels from the last vertex to the first."));
+}
+
+void Algorithm::addDtmParameter(const QString& help) {
+  addDocumented(new QgsProcessingParameterRasterLayer(
+                    QStringLiteral("DTM"), QObject::tr("DTM (ground heights)"), QVariant(), true),
+                help);
 }
 
 std::unique_ptr<QgsProcessingFeatureSource> Algorithm::requiredSource(

@@ -15,10 +15,22 @@ namespace ommgps::plugin {
 // The toolbox groups of the provider (in the order of the name table in algorithm.cpp).
 enum class Group { kRoute, kPositioning, kEvaluation, kSimulation };
 
+// What identifies an algorithm in the toolbox. Strings are static (literals); display names
+// and tags are marked with QT_TRANSLATE_NOOP("ommgps", ...) and translated when shown.
+struct AlgorithmIdentity {
+  Group group;
+  const char* name;          // the id after "ommgps:"
+  const char* display_name;  // e.g. "Build offset route"
+  const char* tags;          // comma separated
+};
+
 class Algorithm : public QgsProcessingAlgorithm {
  public:
-  explicit Algorithm(Group group) : group_(group) {}
+  explicit Algorithm(const AlgorithmIdentity& identity) : identity_(identity) {}
 
+  QString name() const final;
+  QString displayName() const final;
+  QStringList tags() const final;
   QString group() const final;
   QString groupId() const final;
   QIcon icon() const override;
@@ -36,6 +48,12 @@ class Algorithm : public QgsProcessingAlgorithm {
   void addDocumented(QgsProcessingParameterDefinition* parameter, const QString& help,
                      bool advanced = false);
 
+  // The route centre-line every trip algorithm starts from: INPUT (line layer, help text
+  // given) and REVERSE (travel against the digitised direction); read with readRouteLine().
+  void addRouteParameters(const QString& input_help);
+  // DTM: an optional raster layer of ground heights (help text given).
+  void addDtmParameter(const QString& help);
+
   // The feature source of parameter `name`; throws QGIS's message if it is invalid.
   std::unique_ptr<QgsProcessingFeatureSource> requiredSource(const QVariantMap& parameters,
                                                              const QString& name,
@@ -49,7 +67,7 @@ class Algorithm : public QgsProcessingAlgorithm {
   QVariantMap processAlgorithm(const QVariantMap& parameters, QgsProcessingContext& context,
                                QgsProcessingFeedback* feedback) final;
 
-  Group group_;
+  AlgorithmIdentity identity_;
 };
 
 }  // namespace ommgps::plugin

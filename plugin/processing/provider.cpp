@@ -1,7 +1,7 @@
 #include "processing/provider.hpp"
 
 #include "plugin_metadata.hpp"
-#include "processing/alg_build_offset_route.hpp"
+#include "processing/algorithms.hpp"
 
 // Outside any namespace, as Qt requires: the icon and styles are compiled into a static
 // library, whose resources are registered only when asked.
@@ -41,7 +41,8 @@ QString Provider::svgIconPath() const {
 }
 
 void Provider::loadAlgorithms() {
-  addAlgorithm(new BuildOffsetRoute);
+  addAlgorithm(newBuildOffsetRoute());
+  addAlgorithm(newSimulateTrip());
 }
 
 }  // namespace ommgps::plugin

@@ -87,4 +87,26 @@ RouteLayerLines readRouteLayer(QgsFeatureSource& source, FeedbackProgress& progr
   return out;
 }
 
+io::RouteLine readRouteLine(QgsFeatureSource& source, bool reverse, FeedbackProgress& progress) {
+  const RouteLayerLines lines = readRouteLayer(source, progress);
+  const geo::JoinedLine joined = geo::joinInTravelOrder(lines.parts, reverse);
+  io::RouteLine route;
+  route.vertices = joined.vertices;
+  route.crs = lines.crs.toWkt(QgsCoordinateReferenceSystem::WKT_PREFERRED_GDAL).toStdString();
+  route.crs_name = lines.crs.description().toStdString();
+  route.description = QStringLiteral("layer '%1', %2 feature(s), %3 part(s)")
+                          .arg(source.sourceName())
+                          .arg(lines.features)
+                          .arg(joined.parts)
+                          .toStdString();
+  route.max_gap_m = joined.max_gap_m;
+  route.notes.push_back(QStringLiteral("%1 line part(s) joined, %2 reversed, largest gap bridged "
+                                       "%3 m")
+                            .arg(joined.parts)
+                            .arg(joined.reversed_parts)
+                            .arg(joined.max_gap_m, 0, 'f', 3)
+                            .toStdString());
+  return route;
+}
+
 }  // namespace ommgps::plugin

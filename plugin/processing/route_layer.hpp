@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ommgps/geo/polyline.hpp"
+#include "ommgps/io/route_source.hpp"
 
 class QgsFeatureSource;
 
@@ -26,6 +27,11 @@ struct RouteLayerLines {
 // Throws ommgps::InputError naming the layer (and feature) for an invalid, geographic or
 // non-metric CRS, a layer without features, or a feature whose line has under 2 vertices.
 RouteLayerLines readRouteLayer(QgsFeatureSource& source, FeedbackProgress& progress);
+
+// The layer as the route line libommgps's trip functions take: its parts joined in travel
+// order (geo::joinInTravelOrder; reverse flips it), in the layer's CRS, with notes on what
+// the joining did. Throws as readRouteLayer.
+io::RouteLine readRouteLine(QgsFeatureSource& source, bool reverse, FeedbackProgress& progress);
 
 // The same CRS check alone (e.g. for a layer whose features are read elsewhere). extent is
 // in the CRS's units and locates the layer, so the message can name its UTM zone.

@@ -23,6 +23,7 @@ add_dependencies(test_plugin_module ommgpsplugin)
 
 ommgps_plugin_test(test_plugin_processing
   SOURCES processing_harness.cpp test_build_offset_route.cpp test_output_style.cpp
+          test_simulate_trip.cpp
   LIBS ommgps_qgis_processing GDAL::GDAL)
 
 # Real QGIS (Xvfb) and qgis_process: tests/desktop, built only with the plugin.

@@ -1,0 +1,11 @@
+#pragma once
+// The algorithms of the "ommgps" provider, one file each (alg_<name>.cpp).
+
+class QgsProcessingAlgorithm;
+
+namespace ommgps::plugin {
+
+QgsProcessingAlgorithm* newBuildOffsetRoute();
+QgsProcessingAlgorithm* newSimulateTrip();
+
+}  // namespace ommgps::plugin
