@@ -1,7 +1,7 @@
 // The OMMGPS epoch loop fed a sequence of epochs decoded from the bytes: times that step
-// forward, repeat or go back, fixes near or far from a small L-shaped route (or NaN, or at
-// the poles), odometer distances that advance, stall, go backwards or are NaN, infinite or
-// huge. An InputError ends the trip (as it ends a run); anything else must not escape.
+// forward, repeat or go back, fixes near or far from a small L-shaped route, odometer
+// distances that advance, stall, go backwards or are NaN, infinite or huge. An InputError ends the
+// trip (as it ends a run); anything else must not escape.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
@@ -62,16 +62,18 @@ gnss::PositionFix fixNear(FuzzedDataProvider& in, double s, const GpsTime& t) {
   f.lat = g.lat;
   f.lon = g.lon;
   f.nsat = in.ConsumeIntegralInRange(-1, 12);
+  // Far, but what a reader can deliver (finite, within +-90 / +-180 degrees): null island,
+  // the antimeridian, the pole.
   switch (in.ConsumeIntegralInRange(0, 15)) {
     case 0:
-      f.lat = std::nan("");
+      f.lat = f.lon = 0.0;
       break;
     case 1:
-      f.lon = std::numeric_limits<double>::infinity();
+      f.lon = 179.0 * kDegToRad;
       break;
     case 2:
-      f.lat = M_PI / 2.0;
-      break;  // the pole: far outside the route CRS
+      f.lat = kPi / 2.0;
+      break;
     case 3:
       f.height = in.ConsumeFloatingPoint<double>();
       break;
