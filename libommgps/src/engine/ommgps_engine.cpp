@@ -62,7 +62,9 @@ struct OmmgpsEngine::State {
   matching::CdopWindow cdop;
   matching::VirtualDgps vdgps;
   odometer::OdometerCalibration calibration;
-  double factor;  // the factor of the last odometer walk, for the snap-window prediction
+  double factor;       // the factor of the last odometer walk, for the snap-window prediction
+  int far_epochs = 0;  // consecutive Raws in the gate but beyond it from the window's Ref
+  bool lost = false;   // the prediction is not trusted: snap on the whole route
   std::optional<PreviousEpoch> prev;
 
   EpochSolution push(const EpochInput& in);
@@ -201,7 +203,7 @@ void OmmgpsEngine::State::correct(const EpochInput& in, const gnss::SppSolution*
 
 // s_pred = chainage of the previous Out + C dd (ALGORITHMS.md 1.3 step 1).
 Prediction OmmgpsEngine::State::predict(const std::optional<double>& dd) const {
-  if (!prev || !prev->out) return {};
+  if (!prev || !prev->out || lost) return {};
   const double s_pred = prev->out->s2 + factor * dd.value_or(0.0);
   return {params.route.windowAround(s_pred), s_pred};
 }
@@ -210,18 +212,26 @@ Prediction OmmgpsEngine::State::predict(const std::optional<double>& dd) const {
 void OmmgpsEngine::State::matchAndTest(EpochSolution& out, const Prediction& prediction) {
   const auto& [window, s_pred] = prediction;
   out.ref = context.route.snap(*out.cor, window, s_pred);
+  // Fixes near the route but far from the window's part of it: the position may be lost.
+  // Once lost, snaps use the whole route until an epoch is accepted again.
+  far_epochs = out.ref->distance > params.criteria.gate_dist_m ? far_epochs + 1 : 0;
+  lost = lost || far_epochs >= params.reacquire_after_epochs;
   const geo::Snap raw_foot = context.route.snap(out.raw->en, window, s_pred);
   cdop.push({out.time, raw_foot.normal, raw_foot.cross_track, 1.0});
   const matching::CdopResult fit = cdop.solve();
   out.cdop = fit.cdop;
   out.cdop_sigma0 = fit.sigma0;
   out.cdop_bias = fit.bias;
-  const matching::MatchedFix fix{out.raw->en, out.ref->at.point, out.raw->centreline_distance_m,
+  // Criterion 4 measures Raw to the part of the centre-line it is matched to (the window),
+  // so a fix near another leg of the route does not pass for this one.
+  const double matched_distance = context.centreline.snap(out.raw->en, window, s_pred).distance;
+  const matching::MatchedFix fix{out.raw->en, out.ref->at.point, matched_distance,
                                  out.raw->satellites};
   out.criteria =
       matching::evaluateCriteria(params.criteria, fix, prev ? prev->fix : std::nullopt, fit);
   out.accepted = out.criteria.accepted;
   out.reject = out.criteria.reason;
+  if (out.accepted) lost = false, far_epochs = 0;
   out.ref_adjusted = out.ref->at;
   if (out.accepted) {
     const auto lt = matching::longTrackCorrection(context.route, out.raw->en, fit.bias, fit.cdop,
@@ -263,9 +273,9 @@ void OmmgpsEngine::State::position(EpochSolution& out) {
   if (sample) out.dD_m = sample->dD;
   out.calibration = calibration.update(sample);
   const auto from = anchor();
-  if (!from) {  // start-up: the first Ref seeds the trip, or the known start chainage
-    if (out.ref) {
-      out.position = out.ref->at;
+  if (!from) {  // start-up: the first accepted Ref' seeds the trip, or the known start
+    if (out.accepted) {
+      out.position = out.ref_adjusted;
       out.source = PositionSource::gps;
     } else if (params.init_chainage_m >= 0.0) {
       out.position = context.route.atChainage3d(params.init_chainage_m);

@@ -83,7 +83,11 @@ TEST(EngineFixMode, CalibratesTheOdometerAndFollowsTheRoute) {
   // along-track) carries on: the road geometry makes the whole bias observable.
   double after_corner = 0.0;
   int n = 0;
-  for (size_t i = 0; i < r.errors.size(); ++i) {
+  // The position is seeded by the first accepted epoch; before it there is none.
+  size_t seeded = 0;
+  while (seeded < r.epochs.size() && !r.epochs[seeded].position) ++seeded;
+  EXPECT_LE(seeded, 3u);
+  for (size_t i = seeded; i < r.errors.size(); ++i) {
     EXPECT_LT(r.errors[i], 4.0) << "epoch " << i;
     if (i > 70) after_corner += r.errors[i], ++n;
   }

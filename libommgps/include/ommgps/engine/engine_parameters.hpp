@@ -59,8 +59,12 @@ struct EngineParameters {
   double calib_allow_gap_s = 0.0;  // s, samples may span this much beyond one epoch [R] §4.6
   double epoch_interval_s = 1.0;   // s, nominal epoch spacing [P] "1 s epochs"
   // 3D chainage of the route position at the first epoch when the start is known; negative:
-  // unknown, the first Raw within the gate seeds the position [R] §7.8 init_chainage_m.
+  // unknown, the first accepted epoch seeds the position [R] §7.8 init_chainage_m.
   double init_chainage_m = -1.0;
+  // After this many consecutive Raws within the gate whose snap inside the chainage window is
+  // still farther than the gate, the window is dropped for the next snap: the predicted
+  // position is taken to be lost and the criteria re-acquire it on the whole route [R].
+  int reacquire_after_epochs = 10;
 };
 
 }  // namespace ommgps::engine

@@ -18,9 +18,9 @@ namespace ommgps::engine {
 
 // Where this epoch's position comes from (the paper's GPS / odometer epoch counts).
 enum class PositionSource {
-  gps,       // accepted by the map-matching criteria, or the Ref that seeded the trip
+  gps,       // accepted by the map-matching criteria
   odometer,  // walked along the route by the calibrated odometer distance
-  none,      // no position yet (before the first Raw within the gate)
+  none,      // no position yet (before the first accepted epoch)
 };
 std::string_view sourceName(PositionSource s);
 

@@ -49,14 +49,17 @@ struct OdometerCalibrationParams {
   // seconds, so the calibration needs no clock. The default never resets: faithful 6m [P]/[R].
   long reset_after_outage_epochs = std::numeric_limits<long>::max();
   double eps_sum2_m2 = 1e-6;  // sum2 (and gsum2) below this keeps the previous factor, m^2 [R]
-  // Optional robustness guards, off by default for fidelity (ALGORITHMS.md 4.6) [R].
-  bool clamp_factor = false;  // clamp the returned factor f_t into [c_min, c_max]
+  // Robustness guards (ALGORITHMS.md 4.6) [R]. The paper states none; the clamp and the
+  // stationary-sample rule are on by default because a window of samples taken while the bus
+  // creeps (dd of a few quantisation steps against metres of GPS noise) otherwise yields
+  // factors far from 1, even negative, that walk the bus backwards.
+  bool clamp_factor = true;   // clamp the returned factor f_t into [c_min, c_max]
   double c_min = 0.8;         // lower clamp bound, dimensionless [R]
   double c_max = 1.2;         // upper clamp bound, dimensionless [R]
   bool outlier_gate = false;  // drop a sample with |dD - C_hold dd| > max(gate_abs_m, gate_rel dd)
   double gate_abs_m = 2.0;    // absolute part of the outlier gate, m [R]
   double gate_rel = 0.3;      // relative part of the outlier gate, fraction of dd [R]
-  double min_sample_dd_m = 0.0;  // drop samples with dd below this (stationary), m; 0 = off [R]
+  double min_sample_dd_m = 1.0;  // drop samples with dd below this (stationary), m; 0 = off [R]
 };
 
 // Throws InputError naming the offending parameter when a value is out of its range.

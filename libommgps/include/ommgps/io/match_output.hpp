@@ -1,0 +1,44 @@
+#pragma once
+// The outputs of a matched trip, written whole or not at all: a GeoPackage with the layers
+// `positions` (one feature per epoch), `raw_fixes` (one per Raw), `postprocessed` (the
+// forward-backward positions) and `beacons` (accuracy at each beacon), or a CSV of the
+// positions with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv
+// and <stem>-beacons.csv. The column names are a contract (README).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ommgps/engine/epoch_solution.hpp"
+#include "ommgps/evaluation/beacon_evaluation.hpp"
+#include "ommgps/io/vector_writer.hpp"
+
+namespace ommgps::io {
+
+// A positions-table column: its name, type and how an epoch fills it.
+struct EpochColumn {
+  const char* name;
+  FieldType type;
+  FieldValue (*value)(const engine::EpochSolution&);
+};
+const std::vector<EpochColumn>& positionColumns();
+const std::vector<EpochColumn>& rawFixColumns();
+
+class MatchOutput {
+ public:
+  // path ending in .gpkg or .csv (InputError otherwise); crs: the route CRS.
+  MatchOutput(const std::string& path, const std::string& crs);
+  ~MatchOutput();  // without commit() nothing replaces an existing output
+
+  void add(const engine::EpochSolution& epoch);
+  void addPostprocessed(const GpsTime& t, const geo::RoutePosition& p, std::optional<double> z);
+  void addBeacons(const evaluation::BeaconReport& report,
+                  const std::vector<evaluation::Beacon>& beacons);
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ommgps::io

@@ -1,0 +1,21 @@
+#pragma once
+// The report of a matched trip: a JSON document (keys are a contract, see README) and the
+// paper-style tables (Tables 1-3 of Taylor et al. 2006) as text.
+
+#include <string>
+
+#include "ommgps/io/trip_runner.hpp"
+
+namespace ommgps::io {
+
+// Keys: ommgps, ommgps_95, gps_only (each n, mean, sd, range, min, max, in m), epochs
+// (total, gps, odometer, none, ...), truth (mean, p95, ...) when a truth file was given,
+// postprocessed (the same for the forward-backward track), calibration, odometer, defects,
+// notes.
+std::string reportJson(const TripRunReport& report, const RunParameters& params);
+void writeReportJson(const std::string& path, const TripRunReport& report,
+                     const RunParameters& params);
+
+std::string paperTables(const TripRunReport& report);
+
+}  // namespace ommgps::io

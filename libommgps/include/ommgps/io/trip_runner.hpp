@@ -1,0 +1,64 @@
+#pragma once
+// A whole trip from files: the epochs streamed through the OMMGPS engine (and the
+// post-processing bridge), written to the outputs, then evaluated at the beacons and
+// against a truth trajectory. The loop the command line and the plugin share.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ommgps/core/defect_tally.hpp"
+#include "ommgps/evaluation/beacon_evaluation.hpp"
+#include "ommgps/evaluation/trajectory_errors.hpp"
+#include "ommgps/io/run_parameters.hpp"
+#include "ommgps/io/trip_epoch_source.hpp"
+#include "ommgps/io/trip_setup.hpp"
+
+namespace ommgps::io {
+
+struct TripRunOptions {
+  TripStreams streams;
+  std::string beacons;        // beacons CSV, optional
+  std::string truth;          // truth CSV, optional
+  std::string output;         // .gpkg or .csv, optional (nothing written without it)
+  bool postprocess = true;    // also run the forward-backward bridge
+  bool count_unaided = true;  // RINEX mode: also solve without height aiding (Table 1)
+};
+
+struct EpochCounts {
+  long total = 0, gps = 0, odometer = 0, none = 0;
+  long raw = 0;              // epochs with a Raw (SPP solved, or a fix given)
+  long raw_in_gate = 0;      // of those, within the gate
+  long spp_aided = 0;        // RINEX mode: SPP solved with the DTM height row
+  long spp_unaided = 0;      // RINEX mode: SPP solved without it (count_unaided)
+  long vdgps_corrected = 0;  // Cor had virtual-DGPS corrections
+};
+
+// One evaluation of a track (causal OMMGPS, or post-processed).
+struct TrackEvaluation {
+  std::optional<evaluation::BeaconReport> beacons;
+  std::optional<evaluation::TrajectoryErrors> truth;
+};
+
+struct TripRunReport {
+  EpochCounts epochs;
+  TrackEvaluation ommgps, postprocessed;
+  std::vector<evaluation::Beacon> beacons;  // the truth points on the route line
+  odometer::CalibrationStep final_calibration;
+  odometer::CounterEventCounts odometer_events;
+  std::map<std::string, long> reject_reasons;  // epochs with a Raw in the gate, by reason
+  DefectTally defects;
+  std::vector<std::string> notes;
+  double seconds = 0.0;  // wall time of the run
+};
+
+// Called after each epoch; return false to cancel (InputError "cancelled" is not thrown:
+// the run stops, writes nothing and returns an empty optional).
+using EpochProgress = std::function<bool(long epoch, const engine::EpochSolution&)>;
+
+std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& options,
+                                     const RunParameters& params,
+                                     const EpochProgress& progress = nullptr);
+
+}  // namespace ommgps::io

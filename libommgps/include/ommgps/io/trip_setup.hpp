@@ -1,0 +1,54 @@
+#pragma once
+// What a trip needs before its first epoch, loaded from files: the route centre-line and its
+// offset line with DTM heights, the DTM, the frames of the route CRS, and the broadcast
+// navigation data. Owns them for the engine's TripContext.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/geo/frames.hpp"
+#include "ommgps/geo/route.hpp"
+#include "ommgps/geo/terrain.hpp"
+#include "ommgps/gnss/navigation_store.hpp"
+#include "ommgps/io/route_source.hpp"
+
+namespace ommgps::io {
+
+struct TripSetupOptions {
+  std::string route;  // any line layer OGR reads, or a GTFS feed
+  RouteSourceOptions route_options;
+  std::string dtm;                      // optional raster; without it heights are unknown
+  std::vector<std::string> navigation;  // RINEX navigation files (RINEX mode)
+  geo::FramesOptions frames;
+  bool use_3d_distance = true;  // DTM heights on the route line (Algorithm 2) [P]
+};
+
+class TripSetup {
+ public:
+  // InputError naming the file and problem for every unreadable or unsuitable input.
+  TripSetup(const TripSetupOptions& options, const geo::RouteParameters& route_params);
+  ~TripSetup();
+
+  engine::TripContext context() const;
+  const geo::Route& centreline() const { return *centreline_; }
+  const geo::Route& route() const { return *route_; }  // the offset line R
+  const geo::Frames& frames() const { return *frames_; }
+  const geo::Terrain* terrain() const { return terrain_.get(); }
+  const gnss::NavigationStore* navigation() const { return navigation_.get(); }
+  const RouteLine& routeLine() const { return line_; }
+  // What the user should know: CRS picked, geoid used, fallbacks, DTM coverage, nav defects.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  RouteLine line_;
+  std::unique_ptr<geo::Frames> frames_;
+  std::unique_ptr<geo::Terrain> terrain_;
+  std::unique_ptr<geo::Route> centreline_, route_;
+  std::unique_ptr<gnss::NavigationStore> navigation_;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace ommgps::io

@@ -1,0 +1,290 @@
+#include "ommgps/io/match_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/io/atomic_output.hpp"
+
+namespace ommgps::io {
+namespace {
+
+using engine::EpochSolution;
+
+FieldValue real(double v) {
+  return std::isfinite(v) ? FieldValue(v) : FieldValue();
+}
+FieldValue real(const std::optional<double>& v) {
+  return v ? real(*v) : FieldValue();
+}
+FieldValue integer(long v) {
+  return FieldValue(static_cast<std::int64_t>(v));
+}
+FieldValue text(std::string_view s) {
+  return FieldValue(std::string(s));
+}
+FieldValue check(const matching::CriterionCheck& c) {
+  return c.evaluated ? real(c.value) : FieldValue();
+}
+
+const std::vector<EpochColumn> kPositionColumns = {
+    {"time", FieldType::kTime, [](const EpochSolution& e) { return text(e.time.iso()); }},
+    {"x", FieldType::kReal,
+     [](const EpochSolution& e) {
+       return e.position ? real(e.position->point.x()) : FieldValue();
+     }},
+    {"y", FieldType::kReal,
+     [](const EpochSolution& e) {
+       return e.position ? real(e.position->point.y()) : FieldValue();
+     }},
+    {"z", FieldType::kReal, [](const EpochSolution& e) { return real(e.height_m); }},
+    {"chainage", FieldType::kReal,
+     [](const EpochSolution& e) { return e.position ? real(e.position->s2) : FieldValue(); }},
+    {"chainage_3d", FieldType::kReal,
+     [](const EpochSolution& e) { return e.position ? real(e.position->s3) : FieldValue(); }},
+    {"source", FieldType::kString,
+     [](const EpochSolution& e) { return text(engine::sourceName(e.source)); }},
+    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); }},
+    {"reject_reason", FieldType::kString,
+     [](const EpochSolution& e) {
+       return e.accepted ? FieldValue() : text(matching::reasonName(e.reject));
+     }},
+    {"no_raw_reason", FieldType::kString,
+     [](const EpochSolution& e) {
+       return e.no_raw_reason.empty() ? FieldValue() : text(e.no_raw_reason);
+     }},
+    {"raw_x", FieldType::kReal,
+     [](const EpochSolution& e) { return e.raw ? real(e.raw->en.x()) : FieldValue(); }},
+    {"raw_y", FieldType::kReal,
+     [](const EpochSolution& e) { return e.raw ? real(e.raw->en.y()) : FieldValue(); }},
+    {"raw_h", FieldType::kReal,
+     [](const EpochSolution& e) { return e.raw ? real(e.raw->h_ellipsoidal) : FieldValue(); }},
+    {"raw_distance_m", FieldType::kReal,
+     [](const EpochSolution& e) {
+       return e.raw ? real(e.raw->centreline_distance_m) : FieldValue();
+     }},
+    {"distance_error_m", FieldType::kReal,
+     [](const EpochSolution& e) { return check(e.criteria.distance_error); }},
+    {"bearing_error_deg", FieldType::kReal,
+     [](const EpochSolution& e) {
+       const auto& c = e.criteria.bearing_error;
+       return c.evaluated ? real(c.value * 180.0 / 3.14159265358979323846) : FieldValue();
+     }},
+    {"cdop_residual_m", FieldType::kReal,
+     [](const EpochSolution& e) { return check(e.criteria.cdop_residual); }},
+    {"centreline_distance_m", FieldType::kReal,
+     [](const EpochSolution& e) { return check(e.criteria.centreline_distance); }},
+    {"nsat_change", FieldType::kReal,
+     [](const EpochSolution& e) { return check(e.criteria.satellite_count); }},
+    {"cdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.cdop); }},
+    {"nsat", FieldType::kInteger,
+     [](const EpochSolution& e) {
+       return e.raw && e.raw->nsat >= 0 ? integer(e.raw->nsat) : FieldValue();
+     }},
+    {"pdop", FieldType::kReal,
+     [](const EpochSolution& e) { return e.raw ? real(e.raw->pdop) : FieldValue(); }},
+    {"height_aided", FieldType::kInteger,
+     [](const EpochSolution& e) { return e.raw ? integer(e.raw->height_aided) : FieldValue(); }},
+    {"cor_corrected", FieldType::kInteger,
+     [](const EpochSolution& e) { return e.cor ? integer(e.cor_corrected) : FieldValue(); }},
+    {"longtrack_shift_m", FieldType::kReal,
+     [](const EpochSolution& e) { return e.accepted ? real(e.longtrack_shift_m) : FieldValue(); }},
+    {"odometer_step_m", FieldType::kReal, [](const EpochSolution& e) { return real(e.dd_m); }},
+    {"gps_step_m", FieldType::kReal, [](const EpochSolution& e) { return real(e.dD_m); }},
+    {"factor", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.factor); }},
+    {"C", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c_global); }},
+    {"Ct", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.ct); }},
+    {"C0", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c0); }},
+    {"branch", FieldType::kString,
+     [](const EpochSolution& e) { return text(odometer::branchName(e.calibration.branch)); }},
+};
+
+const std::vector<EpochColumn> kRawColumns = {
+    {"time", FieldType::kTime, [](const EpochSolution& e) { return text(e.time.iso()); }},
+    {"x", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->en.x()); }},
+    {"y", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->en.y()); }},
+    {"h", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->h_ellipsoidal); }},
+    {"nsat", FieldType::kInteger,
+     [](const EpochSolution& e) { return e.raw->nsat >= 0 ? integer(e.raw->nsat) : FieldValue(); }},
+    {"pdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->pdop); }},
+    {"hdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->hdop); }},
+    {"height_aided", FieldType::kInteger,
+     [](const EpochSolution& e) { return integer(e.raw->height_aided); }},
+    {"centreline_distance_m", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.raw->centreline_distance_m); }},
+    {"within_gate", FieldType::kInteger,
+     [](const EpochSolution& e) { return integer(e.raw->within_gate); }},
+    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); }},
+    {"reject_reason", FieldType::kString,
+     [](const EpochSolution& e) {
+       return e.accepted ? FieldValue() : text(matching::reasonName(e.reject));
+     }},
+};
+
+const std::vector<FieldDef> kPostprocessedFields = {
+    {"time", FieldType::kTime}, {"x", FieldType::kReal},        {"y", FieldType::kReal},
+    {"z", FieldType::kReal},    {"chainage", FieldType::kReal}, {"chainage_3d", FieldType::kReal}};
+
+const std::vector<FieldDef> kBeaconFields = {
+    {"id", FieldType::kString},        {"time", FieldType::kTime},
+    {"x", FieldType::kReal},           {"y", FieldType::kReal},
+    {"chainage", FieldType::kReal},    {"est_x", FieldType::kReal},
+    {"est_y", FieldType::kReal},       {"error_m", FieldType::kReal},
+    {"along_m", FieldType::kReal},     {"cross_m", FieldType::kReal},
+    {"source", FieldType::kString},    {"gps_error_m", FieldType::kReal},
+    {"gps_method", FieldType::kString}};
+
+std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns) {
+  std::vector<FieldDef> f;
+  for (const auto& c : columns) f.push_back({c.name, c.type});
+  return f;
+}
+
+std::vector<FieldValue> valuesOf(const std::vector<EpochColumn>& columns, const EpochSolution& e) {
+  std::vector<FieldValue> v;
+  v.reserve(columns.size());
+  for (const auto& c : columns) v.push_back(c.value(e));
+  return v;
+}
+
+// A table as CSV text, written through a temporary file.
+class CsvTableOutput {
+ public:
+  CsvTableOutput(const std::filesystem::path& path, const std::vector<FieldDef>& fields)
+      : output_(path), out_(output_.tempPath()) {
+    if (!out_) throw InputError(path.string(), "cannot create the output file");
+    for (size_t i = 0; i < fields.size(); ++i) out_ << (i ? "," : "") << fields[i].name;
+    out_ << "\n";
+  }
+  void row(const std::vector<FieldValue>& values) {
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (i) out_ << ',';
+      if (const auto* d = std::get_if<double>(&values[i])) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.10g", *d);
+        out_ << buf;
+      } else if (const auto* n = std::get_if<std::int64_t>(&values[i])) {
+        out_ << *n;
+      } else if (const auto* s = std::get_if<std::string>(&values[i])) {
+        out_ << (s->find_first_of(",\"\n") == std::string::npos ? *s : quote(*s));
+      }
+    }
+    out_ << '\n';
+  }
+  void commit() {
+    out_.close();
+    if (!out_) throw InputError(output_.finalPath().string(), "writing the output failed");
+    output_.commit();
+  }
+
+ private:
+  static std::string quote(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
+  AtomicOutput output_;
+  std::ofstream out_;
+};
+
+enum Table { kPositions, kRaw, kPostprocessed, kBeacons, kTables };
+
+}  // namespace
+
+const std::vector<EpochColumn>& positionColumns() {
+  return kPositionColumns;
+}
+const std::vector<EpochColumn>& rawFixColumns() {
+  return kRawColumns;
+}
+
+struct MatchOutput::Impl {
+  std::unique_ptr<VectorWriter> gpkg;
+  int layers[kTables] = {-1, -1, -1, -1};
+  std::filesystem::path csv_path;
+  std::unique_ptr<CsvTableOutput> csv[kTables];
+
+  void row(Table t, const Vec3& xyz, const std::vector<FieldValue>& values,
+           const std::vector<FieldDef>& fields, const char* suffix) {
+    if (gpkg) return gpkg->addPoint(layers[t], xyz, values);
+    if (!csv[t]) {
+      auto p = csv_path;
+      if (suffix[0]) p.replace_filename(csv_path.stem().string() + "-" + suffix + ".csv");
+      csv[t] = std::make_unique<CsvTableOutput>(p, fields);
+    }
+    csv[t]->row(values);
+  }
+};
+
+MatchOutput::MatchOutput(const std::string& path, const std::string& crs)
+    : impl_(std::make_unique<Impl>()) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".gpkg") {
+    impl_->gpkg = std::make_unique<VectorWriter>(path, crs);
+    impl_->layers[kPositions] =
+        impl_->gpkg->addLayer("positions", GeometryType::kPoint25D, fieldsOf(kPositionColumns));
+    impl_->layers[kRaw] =
+        impl_->gpkg->addLayer("raw_fixes", GeometryType::kPoint25D, fieldsOf(kRawColumns));
+    impl_->layers[kPostprocessed] =
+        impl_->gpkg->addLayer("postprocessed", GeometryType::kPoint25D, kPostprocessedFields);
+    impl_->layers[kBeacons] = impl_->gpkg->addLayer("beacons", GeometryType::kPoint, kBeaconFields);
+  } else if (ext == ".csv") {
+    impl_->csv_path = path;
+    impl_->csv[kPositions] = std::make_unique<CsvTableOutput>(path, fieldsOf(kPositionColumns));
+  } else {
+    throw InputError(path, "unknown output format: expected a .gpkg or .csv file name");
+  }
+}
+
+MatchOutput::~MatchOutput() = default;
+
+void MatchOutput::add(const EpochSolution& e) {
+  if (e.position) {
+    const Vec3 xyz(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
+    impl_->row(kPositions, xyz, valuesOf(kPositionColumns, e), {}, "");
+  } else if (!impl_->gpkg) {
+    impl_->row(kPositions, Vec3::Zero(), valuesOf(kPositionColumns, e), {}, "");
+  }
+  if (e.raw) {
+    const Vec3 xyz(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
+    impl_->row(kRaw, xyz, valuesOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
+  }
+}
+
+void MatchOutput::addPostprocessed(const GpsTime& t, const geo::RoutePosition& p,
+                                   std::optional<double> z) {
+  const Vec3 xyz(p.point.x(), p.point.y(), z.value_or(0.0));
+  impl_->row(kPostprocessed, xyz,
+             {text(t.iso()), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)},
+             kPostprocessedFields, "postprocessed");
+}
+
+void MatchOutput::addBeacons(const evaluation::BeaconReport& report,
+                             const std::vector<evaluation::Beacon>& beacons) {
+  static const char* kSource[] = {"gps", "odometer", "mixed"};
+  static const char* kGpsMethod[] = {"none", "interpolated", "nearest"};
+  for (size_t i = 0; i < report.beacons.size() && i < beacons.size(); ++i) {
+    const auto& b = report.beacons[i];
+    const auto& truth = beacons[i];
+    const Vec3 xyz(truth.truth.x(), truth.truth.y(), 0.0);
+    impl_->row(
+        kBeacons, xyz,
+        {text(b.id), text(b.t.iso()), real(truth.truth.x()), real(truth.truth.y()),
+         real(truth.chainage_m), b.estimate ? real(b.estimate->x()) : FieldValue(),
+         b.estimate ? real(b.estimate->y()) : FieldValue(), real(b.error_m), real(b.along_m),
+         real(b.cross_m), b.estimate ? text(kSource[static_cast<int>(b.source)]) : FieldValue(),
+         real(b.gps_error_m), text(kGpsMethod[static_cast<int>(b.gps_method)])},
+        kBeaconFields, "beacons");
+  }
+}
+
+void MatchOutput::commit() {
+  if (impl_->gpkg) return impl_->gpkg->commit();
+  for (auto& t : impl_->csv) {
+    if (t) t->commit();
+  }
+}
+
+}  // namespace ommgps::io

@@ -1,0 +1,172 @@
+#include "ommgps/io/match_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/io/atomic_output.hpp"
+
+namespace ommgps::io {
+namespace {
+
+using nlohmann::json;
+
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+json stats(const evaluation::ErrorStatistics& s) {
+  return {{"n", s.n},
+          {"mean", number(s.mean)},
+          {"sd", number(s.sd)},
+          {"range", number(s.range)},
+          {"min", number(s.min)},
+          {"max", number(s.max)}};
+}
+
+json beaconsJson(const evaluation::BeaconReport& b) {
+  json list = json::array();
+  for (const auto& e : b.beacons) {
+    list.push_back({{"id", e.id},
+                    {"time", e.t.iso()},
+                    {"error_m", number(e.error_m)},
+                    {"along_m", number(e.along_m)},
+                    {"cross_m", e.cross_m ? number(*e.cross_m) : json(nullptr)},
+                    {"gps_error_m", number(e.gps_error_m)}});
+  }
+  return list;
+}
+
+json truthJson(const evaluation::TrajectoryErrors& t) {
+  return {{"n", t.epochs.size()},
+          {"unmatched", t.unmatched},
+          {"mean", number(t.total.mean)},
+          {"p95", number(t.p95_total_m)},
+          {"max", number(t.total.max)},
+          {"along_mean", number(t.along.mean)},
+          {"cross_mean", number(t.cross.mean)},
+          {"p95_abs_along", number(t.p95_abs_along_m)},
+          {"p95_abs_cross", number(t.p95_abs_cross_m)}};
+}
+
+// The keys of one evaluated track at the top level (causal) or under "postprocessed".
+void addTrack(json& j, const TrackEvaluation& e) {
+  if (e.beacons) {
+    const auto& b = *e.beacons;
+    j["ommgps"] = stats(b.ommgps);
+    j["ommgps_95"] = stats(b.ommgps_cutoff.kept);
+    j["ommgps_95"]["rule"] = b.ommgps_cutoff.rule_text;
+    j["ommgps_95"]["threshold_m"] = number(b.ommgps_cutoff.threshold_m);
+    j["ommgps_95"]["dropped"] = b.ommgps_cutoff.dropped;
+    j["gps_only"] = stats(b.gps_only);
+    j["beacons"] = {{"no_estimate", b.no_estimate}, {"no_gps", b.no_gps},
+                    {"from_gps", b.from_gps},       {"from_odometer", b.from_odometer},
+                    {"from_mixed", b.from_mixed},   {"list", beaconsJson(b)}};
+  }
+  if (e.truth) j["truth"] = truthJson(*e.truth);
+}
+
+std::string fmt(double v, const char* f = "%.1f") {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string reportJson(const TripRunReport& r, const RunParameters& params) {
+  json j;
+  addTrack(j, r.ommgps);
+  const auto& c = r.epochs;
+  j["epochs"] = {{"total", c.total},
+                 {"gps", c.gps},
+                 {"odometer", c.odometer},
+                 {"none", c.none},
+                 {"raw", c.raw},
+                 {"raw_in_gate", c.raw_in_gate},
+                 {"spp_height_aided", c.spp_aided},
+                 {"spp_unaided", c.spp_unaided},
+                 {"vdgps_corrected", c.vdgps_corrected},
+                 {"by_reason", r.reject_reasons}};
+  if (r.postprocessed.beacons || r.postprocessed.truth) {
+    json pp;
+    addTrack(pp, r.postprocessed);
+    j["postprocessed"] = pp;
+  }
+  const auto& cal = r.final_calibration;
+  j["calibration"] = {
+      {"algorithm",
+       params.engine.calibration.algorithm == odometer::CalibrationAlgorithm::alg6m ? "6m" : "6"},
+      {"C", number(cal.c_global)},
+      {"Ct", cal.ct ? number(*cal.ct) : json(nullptr)},
+      {"factor", number(cal.factor)}};
+  const auto& ev = r.odometer_events;
+  j["odometer"] = {{"wraps", ev.wraps}, {"resets", ev.resets}, {"reversals", ev.reversals}};
+  json defects = json::object();
+  for (const auto& [kind, e] : r.defects.entries()) defects[kind] = e.count;
+  j["defects"] = defects;
+  j["notes"] = r.notes;
+  j["seconds"] = r.seconds;
+  return j.dump(2);
+}
+
+void writeReportJson(const std::string& path, const TripRunReport& r, const RunParameters& p) {
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.tempPath());
+    f << reportJson(r, p) << "\n";
+    if (!f) throw InputError(path, "writing the report failed");
+  }
+  out.commit();
+}
+
+std::string paperTables(const TripRunReport& r) {
+  std::ostringstream o;
+  const auto& c = r.epochs;
+  const double pct = c.total ? 100.0 / c.total : 0.0;
+  o << "Epochs: " << c.total << " (GPS " << c.gps << " = " << fmt(c.gps * pct) << " %, odometer "
+    << c.odometer << " = " << fmt(c.odometer * pct) << " %, none " << c.none << ")\n";
+  if (c.spp_unaided || c.spp_aided) {
+    o << "Table 1  GPS positions computed: GPS only " << c.spp_unaided << ", GPS + height aiding "
+      << c.spp_aided << "\n";
+  }
+  const auto table2 = [&](const char* title, const TrackEvaluation& e) {
+    if (!e.beacons) return;
+    const auto& b = *e.beacons;
+    const auto& all = b.ommgps;
+    const auto& cut = b.ommgps_cutoff.kept;
+    o << title << " (" << all.n << " beacons; cut-off: " << b.ommgps_cutoff.rule_text << ", "
+      << b.ommgps_cutoff.dropped << " dropped)\n"
+      << "                      Error 100% (m)  Error cut-off (m)  GPS only (m)\n";
+    const auto row = [&](const char* name, double a, double k, double g) {
+      char line[128];
+      std::snprintf(line, sizeof line, "  %-20s%14s %18s %13s\n", name, fmt(a).c_str(),
+                    fmt(k).c_str(), fmt(g).c_str());
+      o << line;
+    };
+    row("Mean", all.mean, cut.mean, b.gps_only.mean);
+    row("Standard deviation", all.sd, cut.sd, b.gps_only.sd);
+    row("Range", all.range, cut.range, b.gps_only.range);
+    row("Minimum", all.min, cut.min, b.gps_only.min);
+    row("Maximum", all.max, cut.max, b.gps_only.max);
+    o << "  beacons from GPS " << b.from_gps << ", odometer " << b.from_odometer << ", mixed "
+      << b.from_mixed << "; no estimate " << b.no_estimate << "; GPS only at " << b.gps_only.n
+      << " of " << b.beacons.size() << "\n";
+  };
+  table2("Table 2  OMMGPS at the beacons", r.ommgps);
+  table2("         post-processed (forward-backward)", r.postprocessed);
+  const auto truth = [&](const char* title, const TrackEvaluation& e) {
+    if (!e.truth) return;
+    o << title << ": mean " << fmt(e.truth->total.mean, "%.2f") << " m, 95th percentile "
+      << fmt(e.truth->p95_total_m, "%.2f") << " m over " << e.truth->epochs.size() << " epochs\n";
+  };
+  truth("Per-epoch error against the truth, OMMGPS", r.ommgps);
+  truth("Per-epoch error against the truth, post-processed", r.postprocessed);
+  return o.str();
+}
+
+}  // namespace ommgps::io

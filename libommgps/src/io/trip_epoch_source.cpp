@@ -1,0 +1,132 @@
+#include "ommgps/io/trip_epoch_source.hpp"
+
+#include <cmath>
+
+#include "ommgps/core/input_error.hpp"
+
+namespace ommgps::io {
+namespace {
+
+constexpr double kSameEpochS = 1e-3;  // GNSS and odometer times this close are one epoch
+
+struct CleanReading {
+  GpsTime t;
+  double distance_m = 0.0;  // cleaned cumulative distance
+};
+
+}  // namespace
+
+struct TripEpochSource::Impl {
+  explicit Impl(const TripStreams& s) : streams(s), counter(counterParams(s)) {}
+
+  static odometer::OdometerCounterParams counterParams(const TripStreams& s) {
+    auto p = s.counter;
+    if (s.pulses_per_metre > 0.0) p.metres_per_count = 1.0 / s.pulses_per_metre;
+    return p;
+  }
+
+  TripStreams streams;
+  std::unique_ptr<gnss::RinexObservationReader> obs;
+  std::unique_ptr<FixSource> fixes;
+  std::unique_ptr<OdometerCsvReader> odo;
+  odometer::OdometerCounter counter;
+
+  // One GNSS epoch read ahead, and the odometer readings around the current time.
+  gnss::ObservationEpoch obs_next, obs_current;
+  gnss::PositionFix fix_next, fix_current;
+  bool gnss_pending = false;
+  std::optional<CleanReading> odo_prev, odo_next;
+
+  void readGnss() {
+    gnss_pending = obs ? obs->next(obs_next) : fixes ? fixes->next(fix_next) : false;
+  }
+  GpsTime gnssTime() const { return obs ? obs_next.time : fix_next.time; }
+
+  void readOdometer() {
+    OdometerReading r;
+    odo_next.reset();
+    if (!odo || !odo->next(r)) return;
+    counter.next(r.value);
+    odo_next = CleanReading{r.time + streams.odo_time_offset_s, counter.distance()};
+  }
+
+  void takeGnss(engine::EpochInput& e) {
+    if (obs) {
+      std::swap(obs_current, obs_next);
+      e.observations = &obs_current;
+    } else {
+      fix_current = fix_next;
+      e.fix = &fix_current;
+    }
+    readGnss();
+  }
+
+  // The cleaned distance at t, between the readings around it if they are close enough.
+  std::optional<double> interpolate(const GpsTime& t) const {
+    if (!odo_prev || !odo_next) return std::nullopt;
+    const double span = odo_next->t - odo_prev->t;
+    if (span > streams.counter.max_interp_gap_s || span <= 0.0) return std::nullopt;
+    const double w = (t - odo_prev->t) / span;
+    return odo_prev->distance_m + w * (odo_next->distance_m - odo_prev->distance_m);
+  }
+};
+
+TripEpochSource::TripEpochSource(const TripStreams& s) : impl_(std::make_unique<Impl>(s)) {
+  if (!s.observations.empty()) {
+    impl_->obs = std::make_unique<gnss::RinexObservationReader>(s.observations);
+  } else if (!s.fixes.empty()) {
+    impl_->fixes = openFixSource(s.fixes, s.fix_time_field);
+  }
+  if (!s.odometer.empty()) {
+    impl_->odo = std::make_unique<OdometerCsvReader>(s.odometer);
+    if (impl_->odo->unit() == OdometerCsvReader::Unit::Pulses && s.pulses_per_metre <= 0.0 &&
+        s.counter.metres_per_count == 1.0) {
+      throw InputError(s.odometer,
+                       "the odometer gives pulse counts (column 'count'): expected "
+                       "--pulses-per-metre or the parameter odo_m_per_count");
+    }
+  }
+  impl_->readGnss();
+  impl_->readOdometer();
+}
+
+TripEpochSource::~TripEpochSource() = default;
+
+bool TripEpochSource::next(engine::EpochInput& e) {
+  Impl& m = *impl_;
+  e = engine::EpochInput{};
+  const bool have_odo = m.odo_next.has_value();
+  if (!m.gnss_pending && !have_odo) return false;
+  const double dt = m.gnss_pending && have_odo ? m.gnssTime() - m.odo_next->t : 0.0;
+  if (m.gnss_pending && (!have_odo || dt < -kSameEpochS)) {  // GNSS epoch between readings
+    e.time = m.gnssTime();
+    e.odometer_m = m.interpolate(e.time);
+    m.takeGnss(e);
+    return true;
+  }
+  // An odometer reading, with the GNSS epoch of the same time if there is one.
+  e.time = m.odo_next->t;
+  e.odometer_m = m.odo_next->distance_m;
+  if (m.gnss_pending && std::fabs(dt) <= kSameEpochS) m.takeGnss(e);
+  m.odo_prev = m.odo_next;
+  m.readOdometer();
+  return true;
+}
+
+const odometer::CounterEventCounts& TripEpochSource::odometerEvents() const {
+  return impl_->counter.counts();
+}
+
+DefectTally TripEpochSource::defects() const {
+  DefectTally all;
+  if (impl_->obs) all.merge(impl_->obs->defects(), "observations: ");
+  if (impl_->fixes) all.merge(impl_->fixes->defects(), "fixes: ");
+  if (impl_->odo) all.merge(impl_->odo->defects(), "odometer: ");
+  return all;
+}
+
+const gnss::RinexObservationReader* TripEpochSource::observationReader() const {
+  return impl_->obs.get();
+}
+
+}  // namespace ommgps::io

@@ -1,0 +1,23 @@
+#pragma once
+// Command-line options shared by the commands that run a trip (match, demo).
+
+#include <vector>
+
+#include "cli_args.hpp"
+#include "ommgps/io/run_parameters.hpp"
+#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/io/trip_setup.hpp"
+
+namespace ommgps::cli {
+
+std::vector<OptionSpec> routeOptionSpecs();  // --route --layer --shape-id --reverse --crs --dtm ...
+std::vector<OptionSpec> parameterOptionSpecs();  // --config --param
+
+io::TripSetupOptions setupOptions(const CliArgs& args);
+io::RunParameters runParameters(const CliArgs& args);
+
+// Runs the trip, showing progress on a terminal, and prints the paper-style tables.
+io::TripRunReport runWithProgress(const io::TripSetup& setup, const io::TripRunOptions& options,
+                                  const io::RunParameters& params, bool quiet);
+
+}  // namespace ommgps::cli
