@@ -86,12 +86,32 @@ Piece orientAlong(Geos& geos, const GEOSGeometry* centre, Polyline v) {
   if (s_next < s_mid) std::reverse(v.begin(), v.end());
   return {v, geos.project(centre, v.front())};
 }
-}  // namespace
 
-Polyline offsetLeft(const Polyline& line, double left_m, const OffsetOptions& options) {
-  if (line.size() < 2 || length2d(line) <= 0.0) {
-    throw std::invalid_argument("an offset needs a line with 2 distinct vertices");
+// GEOS builds an offset curve from a buffer, which drops the parts of a route that come back
+// within the offset distance of themselves (a bus doubling back along a street). Offsetting
+// short runs separately keeps them; the runs are cut at segment midpoints, where consecutive
+// offsets meet exactly.
+constexpr std::size_t kRunSegments = 8;
+
+std::vector<Polyline> runs(const Polyline& line) {
+  std::vector<Polyline> out;
+  Polyline run{line.front()};
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const bool cut = (k + 1) % kRunSegments == 0 && k + 2 < line.size();
+    if (!cut) {
+      run.push_back(line[k + 1]);
+      continue;
+    }
+    const Vec2 mid = 0.5 * (line[k] + line[k + 1]);
+    run.push_back(mid);
+    out.push_back(std::move(run));
+    run = {mid, line[k + 1]};
   }
+  out.push_back(std::move(run));
+  return out;
+}
+
+Polyline offsetRun(const Polyline& line, double left_m, const OffsetOptions& options) {
   Geos geos;
   GEOSGeometry* centre = geos.line(line);
   GEOSGeometry* offset =
@@ -103,11 +123,26 @@ Polyline offsetLeft(const Polyline& line, double left_m, const OffsetOptions& op
     Polyline v = geos.vertices(GEOSGetGeometryN_r(geos.handle(), offset, i));
     if (v.size() >= 2 && length2d(v) > 0.0) pieces.push_back(orientAlong(geos, centre, v));
   }
-  if (pieces.empty()) throw std::invalid_argument("GEOS returned an empty offset line");
   std::sort(pieces.begin(), pieces.end(),
             [](const Piece& a, const Piece& b) { return a.chainage < b.chainage; });
   Polyline out;
   for (const auto& p : pieces) out.insert(out.end(), p.vertices.begin(), p.vertices.end());
+  return out;
+}
+}  // namespace
+
+Polyline offsetLeft(const Polyline& line, double left_m, const OffsetOptions& options) {
+  if (line.size() < 2 || length2d(line) <= 0.0) {
+    throw std::invalid_argument("an offset needs a line with 2 distinct vertices");
+  }
+  Polyline out;
+  for (const auto& run : runs(line)) {
+    if (length2d(run) <= 0.0) continue;
+    for (const auto& p : offsetRun(run, left_m, options)) {
+      if (out.empty() || (p - out.back()).norm() > 1e-6) out.push_back(p);
+    }
+  }
+  if (out.size() < 2) throw std::invalid_argument("GEOS returned an empty offset line");
   return out;
 }
 

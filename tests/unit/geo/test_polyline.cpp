@@ -72,14 +72,21 @@ TEST(OffsetLeft, TightCornerLeavesNoLoop) {
 }
 
 TEST(OffsetLeft, CircleShrinksByTheOffset) {
-  // Counter-clockwise: the centre is on the left. A regular n-gon offset inwards by d has its
-  // vertices at (R cos(pi/n) - d) / cos(pi/n) from the centre.
+  // Counter-clockwise: the centre is on the left. Offsetting a regular n-gon inwards by d,
+  // mitred vertices lie at a / cos(pi/n) from the centre (a = R cos(pi/n) - d is the offset
+  // apothem), cuts between offset runs (segment midpoints) at a, and the open seam at the
+  // start/end vertex at hypot(a, R sin(pi/n)).
   const int n = 72;
-  const double r = 200.0, d = 5.0;
+  const double r = 200.0, d = 5.0, t = kPi / n;
   const Polyline off = offsetLeft(circle(r, n), d);
-  const double expected = (r * std::cos(kPi / n) - d) / std::cos(kPi / n);
-  for (const auto& p : off) EXPECT_NEAR(p.norm(), expected, 1e-6);
-  EXPECT_NEAR(length2d(off), 2 * n * expected * std::sin(kPi / n), 1e-6);
+  const double a = r * std::cos(t) - d;
+  for (const auto& p : off) {
+    const double q = p.norm();
+    EXPECT_TRUE(std::fabs(q - a / std::cos(t)) < 1e-6 || std::fabs(q - a) < 1e-6 ||
+                std::fabs(q - std::hypot(a, r * std::sin(t))) < 1e-6)
+        << q;
+  }
+  EXPECT_NEAR(length2d(off), 2 * (n - 1) * a * std::tan(t) + 2 * r * std::sin(t), 1e-6);
   // Still counter-clockwise (travel order kept): the signed area is positive.
   double area = 0.0;
   for (std::size_t k = 0; k + 1 < off.size(); ++k)
@@ -90,4 +97,36 @@ TEST(OffsetLeft, CircleShrinksByTheOffset) {
 TEST(OffsetLeft, RefusesDegenerateLines) {
   EXPECT_THROW(offsetLeft({{1, 1}}, 5.0), std::invalid_argument);
   EXPECT_THROW(offsetLeft({{1, 1}, {1, 1}}, 5.0), std::invalid_argument);
+}
+
+TEST(OffsetLeft, KeepsBothLegsOfARouteThatDoublesBack) {
+  // East 500 m and straight back: the two legs' left sides are 10 m apart, on either side.
+  const Polyline off = offsetLeft({{0, 0}, {100, 0}, {500, 0}, {100, 0}, {0, 0}}, 5.0);
+  double east = 0.0, west = 0.0;
+  for (std::size_t k = 0; k + 1 < off.size(); ++k) {
+    const Vec2 d = off[k + 1] - off[k];
+    if (std::fabs(off[k].y() - 5.0) < 1e-6 && d.x() > 0) east += d.norm();
+    if (std::fabs(off[k].y() + 5.0) < 1e-6 && d.x() < 0) west += d.norm();
+  }
+  EXPECT_NEAR(east, 500.0, 5.0 + 1e-6);  // up to the turn's bevel
+  EXPECT_NEAR(west, 500.0, 5.0 + 1e-6);
+}
+
+TEST(OffsetLeft, LongRoutesAreOffsetRunByRunWithoutGaps) {
+  // 40 segments of a gentle arc (radius 1000 m, left-curving): offset radius 995 m, joined.
+  Polyline arc;
+  for (int k = 0; k <= 40; ++k)
+    arc.emplace_back(1000 * std::sin(k * 0.01), 1000 - 1000 * std::cos(k * 0.01));
+  const Polyline off = offsetLeft(arc, 5.0);
+  // Mitred vertices lie at (R cos(a/2) - d) / cos(a/2), the cuts between runs (segment
+  // midpoints) at R cos(a/2) - d, the two open ends at hypot(R cos(a/2) - d, R sin(a/2)).
+  const double mitre = (1000 * std::cos(0.005) - 5.0) / std::cos(0.005);
+  const double cut = 1000 * std::cos(0.005) - 5.0;
+  for (const auto& p : off) {
+    const double r = (p - Vec2(0, 1000)).norm();
+    EXPECT_TRUE(std::fabs(r - mitre) < 1e-6 || std::fabs(r - cut) < 1e-6 ||
+                std::fabs(r - std::hypot(cut, 1000 * std::sin(0.005))) < 1e-6)
+        << r;
+  }
+  for (std::size_t k = 0; k + 1 < off.size(); ++k) EXPECT_LT((off[k + 1] - off[k]).norm(), 12.0);
 }
