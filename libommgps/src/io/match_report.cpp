@@ -130,9 +130,9 @@ std::string paperTables(const TripRunReport& r) {
   const double pct = c.total ? 100.0 / c.total : 0.0;
   o << "Epochs: " << c.total << " (GPS " << c.gps << " = " << fmt(c.gps * pct) << " %, odometer "
     << c.odometer << " = " << fmt(c.odometer * pct) << " %, none " << c.none << ")\n";
-  if (c.spp_unaided || c.spp_aided) {
+  if (c.spp_unaided) {
     o << "Table 1  GPS positions computed: GPS only " << c.spp_unaided << ", GPS + height aiding "
-      << c.spp_aided << "\n";
+      << c.raw << " (" << c.spp_aided << " with the DTM height row)\n";
   }
   const auto table2 = [&](const char* title, const TrackEvaluation& e) {
     if (!e.beacons) return;
