@@ -6,15 +6,18 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 timings=()
+trap 'printf "test.sh: %s\n" "${timings[@]}"' EXIT  # also when a step fails
 step() {
-  local name=$1 start=$SECONDS
+  local name=$1 start=$SECONDS rc=0
   shift
-  "$@"
-  timings+=("$(printf '%-10s %5d s' "$name" $((SECONDS - start)))")
+  "$@" || rc=$?
+  local status=""
+  [ "$rc" -eq 0 ] || status=" (failed, exit $rc)"
+  timings+=("$(printf '%-10s %5d s%s' "$name" $((SECONDS - start)) "$status")")
+  return "$rc"
 }
 step bootstrap "$root/tools/bootstrap.sh"
 step build "$root/tools/build.sh"
 step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
 step sanitize "$root/tools/sanitize.sh"
 step fuzz "$root/tools/fuzz.sh" "${FUZZ_SECONDS:-15}"
-printf 'test.sh: %s\n' "${timings[@]}"

@@ -39,6 +39,12 @@ bool FixCsvReader::next(gnss::PositionFix& out) {
     out.lon = lon * kDegToRad;
     out.height = h_col_ ? table_.optionalNumber(*h_col_) : std::nullopt;
     const auto nsat = nsat_col_ ? table_.optionalNumber(*nsat_col_) : std::nullopt;
+    if (nsat && !(*nsat >= 0.0 && *nsat < 1000.0)) {  // checked before the cast to int
+      throw InputError(table_.path(), table_.line(),
+                       "column '" + table_.header()[*nsat_col_] +
+                           "': expected a satellite count from 0 to 999, found '" +
+                           table_.field(*nsat_col_) + "'");
+    }
     out.nsat = nsat ? static_cast<int>(*nsat) : -1;
     out.pdop =
         (pdop_col_ ? table_.optionalNumber(*pdop_col_) : std::nullopt).value_or(std::nan(""));

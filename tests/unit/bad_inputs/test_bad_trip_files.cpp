@@ -118,6 +118,10 @@ TEST(BadTripFiles, HugeInfiniteAndNanNumbers) {
   const auto fixes = badInput("fixes_huge_latitude.csv");
   EXPECT_EQ((errorOf<io::FixCsvReader, gnss::PositionFix>(fixes)),
             fixes + ":2: lat/lon out of range: expected degrees, lat within +-90");
+  // Fuzzing found this count cast to int unchecked (undefined behaviour).
+  const auto nsat = badInput("fixes_huge_satellite_count.csv");
+  EXPECT_EQ((errorOf<io::FixCsvReader, gnss::PositionFix>(nsat)),
+            nsat + ":3: column 'nsat': expected a satellite count from 0 to 999, found '7.7e42'");
   const auto truth = badInput("truth_huge_year.csv");
   EXPECT_EQ((errorOf<io::TruthCsvReader, io::TruthSample>(truth)),
             truth +
