@@ -227,6 +227,10 @@ void NavigationFileReader::decode(const Record& record) {
   if (static_cast<int>(record.lines.size()) < needed)
     return defects_.add(rinex_defect::kTruncatedNavigationRecord, at);
   if (!values(record, v)) return defects_.add(rinex_defect::kBadNavigationRecord, at);
+  // The reference time (Kepler toe, GLONASS tk) is seconds of a week or day: beyond two
+  // weeks it is no such time, and nearest() would turn one period at a time for hours.
+  if (!(std::fabs(v[glonass ? 2 : 11]) <= 2.0 * kWeek))
+    return defects_.add(rinex_defect::kBadNavigationRecord, at);
   if (glonass)
     decodeGlonass(sat, toc, v);
   else

@@ -76,6 +76,13 @@ TEST(BadRinex, NavigationRecordCutIsSkippedAndCounted) {
   EXPECT_EQ(defects.summary(), "1 truncated navigation record (first at line 17)");
 }
 
+TEST(BadRinex, NavigationReferenceTimeOfOneQuadrillionSecondsIsSkipped) {
+  // Fuzzing found a toe of 1e15 s turning nearest() week by week for hours (a hang).
+  DefectTally defects;
+  EXPECT_TRUE(gnss::readRinexNavigation(badInput("nav_huge_toe.21n"), &defects).kepler.empty());
+  EXPECT_EQ(defects.summary(), "1 bad navigation record (first at line 9)");
+}
+
 TEST(BadRinex, TenMegabyteSingleLine) {
   const auto f = longLineFile("long.obs", "", 'x', kTenMegabytes);
   EXPECT_EQ(observationError(f),
