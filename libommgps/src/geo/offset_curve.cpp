@@ -135,6 +135,7 @@ Polyline offsetLeft(const Polyline& line, double left_m, const OffsetOptions& op
   if (line.size() < 2 || length2d(line) <= 0.0) {
     throw std::invalid_argument("an offset needs a line with 2 distinct vertices");
   }
+  if (left_m == 0.0) return line;  // the centre-line itself (GEOS returns nothing for 0)
   Polyline out;
   for (const auto& run : runs(line)) {
     if (length2d(run) <= 0.0) continue;

@@ -94,6 +94,15 @@ Trip loadTrip() {
   OMMGPS_REQUIRE_SHARED(std::string(kDir) + "/Berlin_Potsdamer_Platz_Input.txt"); \
   OMMGPS_REQUIRE_SHARED(std::string(kDir) + "/Berlin_Potsdamer_Platz_GT.txt")
 
+// The paper's estimator as printed: without the engine's robustness guards, so that the
+// global C equals the closed-form least squares over every sample.
+OdometerCalibrationParams paperLiteral() {
+  OdometerCalibrationParams p;
+  p.clamp_factor = false;
+  p.min_sample_dd_m = 0.0;
+  return p;
+}
+
 }  // namespace
 
 TEST(SmartLocCalibration, WheelOdometerScaleAgainstTheReference) {
@@ -102,7 +111,7 @@ TEST(SmartLocCalibration, WheelOdometerScaleAgainstTheReference) {
   ASSERT_EQ(trip.last, 282);
   EXPECT_EQ(trip.counts.gaps, 0);
   EXPECT_EQ(trip.counts.reversals, 0);
-  OdometerCalibration cal{OdometerCalibrationParams{}};
+  OdometerCalibration cal{paperLiteral()};
   double sum_dd_dD = 0.0, sum_dd2 = 0.0, raw = 0.0, calibrated = 0.0, true_m = 0.0;
   std::vector<CalibrationSample> samples;
   for (int s = 1; s <= trip.last; ++s) {
@@ -141,7 +150,7 @@ TEST(SmartLocCalibration, WheelOdometerScaleAgainstTheReference) {
 TEST(SmartLocCalibration, HeldFactorBridgesOutages) {
   REQUIRE_SMARTLOC();
   const Trip trip = loadTrip();
-  OdometerCalibration cal{OdometerCalibrationParams{}};
+  OdometerCalibration cal{paperLiteral()};
   double raw_err = 0.0, held_err = 0.0, bridged = 0.0;
   for (int s = 1; s <= trip.last; ++s) {
     const double dd = trip.dd[s], dD = trip.dD[s];

@@ -59,7 +59,7 @@ struct OdometerCalibrationParams {
   bool outlier_gate = false;  // drop a sample with |dD - C_hold dd| > max(gate_abs_m, gate_rel dd)
   double gate_abs_m = 2.0;    // absolute part of the outlier gate, m [R]
   double gate_rel = 0.3;      // relative part of the outlier gate, fraction of dd [R]
-  double min_sample_dd_m = 1.0;  // drop samples with dd below this (stationary), m; 0 = off [R]
+  double min_sample_dd_m = 0.2;  // drop samples with dd below this (stationary), m; 0 = off [R]
 };
 
 // Throws InputError naming the offending parameter when a value is out of its range.
