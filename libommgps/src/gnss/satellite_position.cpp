@@ -38,12 +38,19 @@ std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
   return s;
 }
 
-SatelliteAtTransmission fromGlonass(const GlonassEphemeris& eph, const GpsTime& signal_time,
-                                    const SatelliteModel& model) {
+// A GLONASS clock offset beyond this is no clock (tau_n is under a millisecond): a record
+// claiming one would send the orbit integration arbitrarily far from tb.
+constexpr double kMaxGlonassClockOffset_s = 1.0;
+
+std::optional<SatelliteAtTransmission> fromGlonass(const GlonassEphemeris& eph,
+                                                   const GpsTime& signal_time,
+                                                   const SatelliteModel& model) {
   SatelliteAtTransmission s;
   s.sat = eph.sat;
   s.transmission_time =
       transmissionTime(signal_time, [&](const GpsTime& t) { return glonassClock(eph, t); });
+  if (!(std::fabs(s.transmission_time - signal_time) <= kMaxGlonassClockOffset_s))
+    return std::nullopt;
   const EphemerisState state = glonassState(eph, s.transmission_time);
   s.position = state.position;
   s.clock_s = state.clock_s;

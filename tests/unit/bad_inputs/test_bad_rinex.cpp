@@ -5,6 +5,7 @@
 #include "bad_input_files.hpp"
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
 
 namespace ommgps::test {
 namespace {
@@ -81,6 +82,22 @@ TEST(BadRinex, NavigationReferenceTimeOfOneQuadrillionSecondsIsSkipped) {
   DefectTally defects;
   EXPECT_TRUE(gnss::readRinexNavigation(badInput("nav_huge_toe.21n"), &defects).kepler.empty());
   EXPECT_EQ(defects.summary(), "1 bad navigation record (first at line 9)");
+}
+
+TEST(BadRinex, GlonassRecordWithAHugeClockOffsetIsNotUsed) {
+  // Fuzzing found tau_n = 1e15 s sending the RK4 orbit integration 1e15 s from tb in 60 s
+  // steps (a hang). A record whose clock is off by more than 1 s gives no satellite.
+  gnss::GlonassEphemeris g;
+  g.sat = {gnss::System::Glonass, 3};
+  g.toe = GpsTime::fromCalendar({2021, 4, 28, 18, 0, 0.0});
+  g.pos = {1.0e7, 2.0e7, 0.0};
+  g.vel = {0.0, 0.0, 3.0e3};
+  gnss::NavigationData data;
+  data.glonass.push_back(g);
+  const GpsTime receive = g.toe + 60.0;
+  EXPECT_TRUE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), g.sat, receive, 2.2e7));
+  data.glonass[0].tau_n = 1e15;
+  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), g.sat, receive, 2.2e7));
 }
 
 TEST(BadRinex, TenMegabyteSingleLine) {
