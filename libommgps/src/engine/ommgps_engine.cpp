@@ -314,7 +314,23 @@ void OmmgpsEngine::State::remember(const EpochSolution& out, const EpochInput& i
   prev = std::move(p);
 }
 
+namespace {
+// Values no reader delivers but an API caller might: refused before they reach PROJ.
+void checkInput(const EpochInput& in) {
+  const std::string where = "epoch " + in.time.iso();
+  if (in.odometer_m && !std::isfinite(*in.odometer_m)) {
+    throw InputError(where, "the odometer distance is not a finite number");
+  }
+  if (in.fix &&
+      (!std::isfinite(in.fix->lat) || !std::isfinite(in.fix->lon) ||
+       std::fabs(in.fix->lat) > kPi / 2 || (in.fix->height && !std::isfinite(*in.fix->height)))) {
+    throw InputError(where, "the fix has no finite latitude, longitude and height");
+  }
+}
+}  // namespace
+
 EpochSolution OmmgpsEngine::State::push(const EpochInput& in) {
+  checkInput(in);
   if (prev && in.time <= prev->time) {
     throw InputError("epoch " + in.time.iso(),
                      "epochs must come in increasing time; the previous was " + prev->time.iso());

@@ -227,6 +227,8 @@ void addRoute(TableBuilder& t) {
          FIELD(engine.route.chainage_window_ahead_m), 0.0);
   t.real("miter_limit", "", "offset-line mitre joins longer than this x offset are bevelled",
          FIELD(engine.route.offset.miter_limit), 1.0);
+  t.real("beacon_max_offset_m", "m", "a beacon farther from the route line is an input error",
+         FIELD(engine.route.beacon_max_offset_m), 0.0);
   t.real("init_chainage_m", "m", "3D chainage of the start when known (negative: unknown)",
          FIELD(engine.init_chainage_m));
   t.integer("reacquire_after_epochs", "epochs", "drop the snap window after this many far Raws",

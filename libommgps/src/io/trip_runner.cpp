@@ -64,7 +64,14 @@ std::vector<evaluation::Beacon> beaconTruth(const std::string& path, const geo::
       s_pred = after->chainage_m;
       window = rp.windowAround(*s_pred);
     }
-    const geo::Snap snap = route.snap(b.position, window, s_pred);
+    geo::Snap snap = route.snap(b.position, window, s_pred);
+    if (snap.distance > rp.beacon_max_offset_m) snap = route.snap(b.position);  // track far off
+    if (snap.distance > rp.beacon_max_offset_m) {
+      throw InputError(path, b.line,
+                       "beacon '" + b.id + "' is " + std::to_string(snap.distance) +
+                           " m from the route line: expected at most " +
+                           std::to_string(rp.beacon_max_offset_m) + " m (wrong CRS or route?)");
+    }
     out.push_back({b.id, b.time, snap.at.point, snap.at.s2, snap.tangent});
   }
   return out;

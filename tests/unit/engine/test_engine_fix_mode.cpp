@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/ommgps_engine.hpp"
 #include "ommgps/geo/polyline.hpp"
 
@@ -122,4 +123,18 @@ TEST(EngineFixMode, FarFixesAreOutsideTheGate) {
   EXPECT_EQ(e.reject, matching::RejectReason::no_raw);
   EXPECT_EQ(e.source, engine::PositionSource::odometer);
   EXPECT_LT(r.errors[12], 4.0);
+}
+
+TEST(EngineFixMode, NonFiniteInputsAreInputErrors) {
+  const Trip trip;
+  engine::OmmgpsEngine engine({trip.centreline, trip.route, trip.frames}, {});
+  gnss::PositionFix f = trip.fix(0.0);
+  engine::EpochInput in;
+  in.time = f.time;
+  in.fix = &f;
+  in.odometer_m = NAN;
+  EXPECT_THROW(engine.push(in), InputError);
+  in.odometer_m = 0.0;
+  f.lat = INFINITY;
+  EXPECT_THROW(engine.push(in), InputError);
 }

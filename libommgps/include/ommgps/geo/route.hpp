@@ -41,6 +41,7 @@ struct RouteParameters {
   double chainage_window_back_m = 50.0;    // m, snap window behind s_pred [R] §1.3 step 1
   double chainage_window_ahead_m = 200.0;  // m, snap window ahead of s_pred [R] §1.3 step 1
   OffsetOptions offset;                    // mitre limit of the offset line [R] §1.3
+  double beacon_max_offset_m = 50.0;       // m, a beacon farther from R is an input error [R]
 
   ChainageWindow windowAround(double s_pred) const {
     return {s_pred - chainage_window_back_m, s_pred + chainage_window_ahead_m};
