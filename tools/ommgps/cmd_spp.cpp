@@ -1,5 +1,5 @@
 // ommgps spp: height-aided single point positioning of a RINEX observation file, one row
-// per epoch (issue 3). The DTM-to-h_aid glue lives here: the gnss module knows no terrain.
+// per epoch (issue 3). The file loop and the DTM height aid are io::SppRun's.
 
 #include <cmath>
 #include <cstdint>
@@ -13,18 +13,11 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/geo/crs_transform.hpp"
-#include "ommgps/geo/terrain.hpp"
-#include "ommgps/gnss/rinex_navigation_reader.hpp"
-#include "ommgps/gnss/rinex_observation_reader.hpp"
-#include "ommgps/gnss/spp_solver.hpp"
+#include "ommgps/io/spp_run.hpp"
 #include "ommgps/io/vector_writer.hpp"
 
 namespace ommgps::cli {
 namespace {
-
-// An a priori position older than this is not trusted for the mask and the aid point [R].
-constexpr double kAprioriMaxAgeS = 60.0;
 
 const std::vector<OptionSpec> kSpecs = {
     {"obs", "OBS", "RINEX 2/3 observation file (plain, gzip or Hatanaka)"},
@@ -72,37 +65,12 @@ gnss::SppOptions sppOptions(const CliArgs& args) {
   return o;
 }
 
-// h_aid = DTM height + geoid undulation + antenna height at a horizontal position (7.8).
-class HeightAid {
- public:
-  HeightAid(const CliArgs& args)
-      : terrain_(args.require("dtm"), args.require("dtm-crs")),
-        to_dtm_("EPSG:4326", args.require("dtm-crs")),
-        offset_m_(args.number("geoid", 0.0) + args.number("antenna-height", 0.0)) {}
-
-  // Where the DTM has no height at the aid point (outside it, NODATA) the last height found
-  // is used: the terrain is continuous where the vehicle drives. NaN before any was found.
-  double at(const Vec3& ecef) {
-    const Geodetic g = ecefToGeodetic(ecef);
-    const auto en = to_dtm_.forward(Vec2(g.lon * kRadToDeg, g.lat * kRadToDeg));
-    const auto h = en ? terrain_.height(*en) : std::nullopt;
-    if (h) last_ = *h + offset_m_;
-    return last_;
-  }
-
- private:
-  geo::Terrain terrain_;
-  geo::CrsTransform to_dtm_;
-  double offset_m_;
-  double last_ = NAN;
-};
-
 // One row per epoch, to CSV or (by the .gpkg extension) a GeoPackage point layer in
 // EPSG:4979 (lon, lat, ellipsoidal h); failed epochs keep their row, empty coordinates.
 class EpochWriter {
  public:
   virtual ~EpochWriter() = default;
-  virtual void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) = 0;
+  virtual void add(const GpsTime& time, const gnss::SppSolution& s) = 0;
   virtual void finish() = 0;
 };
 
@@ -112,8 +80,8 @@ class CsvEpochWriter : public EpochWriter {
     if (!out_) throw InputError(path, "cannot create the output file");
     out_ << "time,x,y,z,lat,lon,h,nsat,pdop,status\n";
   }
-  void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) override {
-    out_ << epoch.time.iso(3) << ',';
+  void add(const GpsTime& time, const gnss::SppSolution& s) override {
+    out_ << time.iso(3) << ',';
     if (s.ok()) {
       const Geodetic g = ecefToGeodetic(s.position);
       char buf[160];
@@ -155,7 +123,7 @@ class GpkgEpochWriter : public EpochWriter {
                                {"pdop", FieldType::kReal},
                                {"status", FieldType::kString}});
   }
-  void add(const gnss::ObservationEpoch& epoch, const gnss::SppSolution& s) override {
+  void add(const GpsTime& time, const gnss::SppSolution& s) override {
     const auto real = [&](double v) -> io::FieldValue {
       if (s.ok() && std::isfinite(v)) return v;
       return std::monostate{};
@@ -164,9 +132,9 @@ class GpkgEpochWriter : public EpochWriter {
     const Vec3 point =
         s.ok() ? Vec3(g.lon * kRadToDeg, g.lat * kRadToDeg, g.h) : Vec3::Constant(NAN);
     writer_.addPoint(layer_, point,
-                     {epoch.time.iso(3), real(s.position.x()), real(s.position.y()),
-                      real(s.position.z()), real(g.lat * kRadToDeg), real(g.lon * kRadToDeg),
-                      real(g.h), static_cast<std::int64_t>(s.nsat), real(s.dop.pdop),
+                     {time.iso(3), real(s.position.x()), real(s.position.y()), real(s.position.z()),
+                      real(g.lat * kRadToDeg), real(g.lon * kRadToDeg), real(g.h),
+                      static_cast<std::int64_t>(s.nsat), real(s.dop.pdop),
                       std::string(gnss::toString(s.status))});
   }
   void finish() override { writer_.commit(); }
@@ -203,58 +171,27 @@ int runSpp(int argc, char** argv) {
     return 0;
   }
   const std::string out_path = args.require("out");
-  const gnss::SppOptions options = sppOptions(args);
-  const gnss::SppSolver solver(options);
-  std::unique_ptr<gnss::SppSolver> seeder;
-  if (options.max_satellites > 0) {
-    gnss::SppOptions full = options;
-    full.max_satellites = 0;
-    seeder = std::make_unique<gnss::SppSolver>(full);
+  io::SppRunOptions options;
+  options.spp = sppOptions(args);
+  options.navigation = args.all("nav");
+  if (options.navigation.empty()) throw UsageError("missing required option '--nav'");
+  if (args.has("dtm")) {
+    options.dtm = args.require("dtm");
+    options.dtm_crs = args.require("dtm-crs");
+    options.geoid_m = args.number("geoid", options.geoid_m);
+    options.antenna_height_m = args.number("antenna-height", options.antenna_height_m);
   }
-  gnss::NavigationStore nav;
-  for (const auto& path : args.all("nav")) nav.add(gnss::readRinexNavigation(path));
-  if (args.all("nav").empty()) throw UsageError("missing required option '--nav'");
-  std::unique_ptr<HeightAid> height;
-  if (args.has("dtm")) height = std::make_unique<HeightAid>(args);
-  gnss::SppAiding aid;
-  aid.sigma_h_m = args.number("sigma-h", aid.sigma_h_m);
-
-  gnss::RinexObservationReader reader(args.require("obs"));
+  options.sigma_h_m = args.number("sigma-h", options.sigma_h_m);
+  options.observations = args.require("obs");
+  io::SppRun run(options);
   const auto out = epochWriter(out_path);
-  std::optional<Vec3> last;
-  GpsTime last_time;
-  if (height && reader.header().approx_position) last = reader.header().approx_position;
-  gnss::ObservationEpoch epoch;
-  long solved = 0, epochs = 0;
-  while (reader.next(epoch)) {
-    if (last && !height && epoch.time - last_time > kAprioriMaxAgeS) last.reset();
-    const bool with_apriori = last.has_value();
-    aid.apriori_ecef = Vec3::Zero();
-    if (with_apriori) {
-      aid.apriori_ecef = *last;
-      aid.height_m = height ? height->at(*last) : NAN;
-    }
-    if (!with_apriori && seeder) {
-      // Start-up of a reduced-set run: a full-set solution seeds the a priori (7.8).
-      const gnss::SppSolution seed = seeder->solve(epoch, nav);
-      if (seed.ok()) {
-        aid.apriori_ecef = seed.position;
-        aid.height_m = height ? height->at(seed.position) : NAN;
-      }
-    }
-    const bool aided = with_apriori || aid.apriori_ecef.norm() > 0.0;
-    const gnss::SppSolution s = solver.solve(epoch, nav, aided ? &aid : nullptr);
-    if (s.ok()) {
-      last = s.position;
-      last_time = epoch.time;
-      ++solved;
-    }
-    ++epochs;
-    out->add(epoch, s);
-  }
+  const io::SppRunSummary summary = run.run([&](const GpsTime& t, const gnss::SppSolution& s) {
+    out->add(t, s);
+    return true;
+  });
   out->finish();
-  std::cerr << "ommgps spp: " << solved << " of " << epochs << " epochs solved -> " << out_path
-            << "\n";
+  std::cerr << "ommgps spp: " << summary.solved << " of " << summary.epochs << " epochs solved -> "
+            << out_path << "\n";
   return 0;
 }
 
