@@ -13,12 +13,8 @@
 #include <cpl_conv.h>
 #include <gdal.h>
 #include <ogr_srs_api.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -29,14 +25,19 @@
 #include <string>
 #include <vector>
 
+#include "child_process.hpp"
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
 #include "ommgps/geo/crs_transform.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "rnx2rtkp.hpp"
 
 namespace fs = std::filesystem;
 using ommgps::GpsTime;
 using ommgps::Vec3;
+using ommgps::bench::Process;
+using ommgps::bench::runChild;
+using ommgps::bench::runRnx2rtkpSpp;
 
 namespace {
 
@@ -51,35 +52,6 @@ struct Fix {
   GpsTime t;
   Vec3 x;
 };
-
-struct Process {
-  double seconds = 0.0;
-  double peak_mb = 0.0;
-  int exit_code = -1;
-};
-
-// Runs argv with stdout/stderr to `log`, measuring wall time and peak RSS of the child.
-Process run(const std::vector<std::string>& argv, const fs::path& log) {
-  std::fflush(stdout);  // the child must not inherit (and print again) our buffered rows
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  Process p;
-  p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  p.peak_mb = usage.ru_maxrss / 1024.0;
-  p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return p;
-}
 
 std::optional<GpsTime> parseTime(std::string text) {
   std::replace(text.begin(), text.end(), '/', '-');
@@ -205,24 +177,6 @@ struct Case {
   bool compare_rtklib = true;
 };
 
-int rtklibNavsys(const std::string& systems) {
-  int mask = 0;
-  for (char c : systems) {
-    mask |= c == 'G' ? 1 : c == 'R' ? 4 : c == 'E' ? 8 : c == 'J' ? 16 : c == 'C' ? 32 : 0;
-  }
-  return mask;
-}
-
-fs::path rtklibConfig(const fs::path& work, const std::string& systems) {
-  const fs::path conf = work / ("rnx2rtkp_" + std::to_string(rtklibNavsys(systems)) + ".conf");
-  std::ofstream(conf) << "pos1-posmode=single\npos1-frequency=l1\npos1-elmask=15\n"
-                         "pos1-ionoopt=brdc\npos1-tropopt=saas\npos1-navsys="
-                      << rtklibNavsys(systems)
-                      << "\npos1-raimfde=off\nout-solformat=xyz\nout-timesys=gpst\n"
-                         "out-timeform=hms\nout-timendec=3\nout-outhead=on\n";
-  return conf;
-}
-
 void printHeader() {
   std::printf("%-28s %-18s %6s %6s %6s %8s %8s | %6s %8s %8s | %9s %7s\n", "case", "tool", "epochs",
               "solved", "share", "med_h", "p95_h", "common", "med_h", "p95_h", "epochs/s",
@@ -243,12 +197,7 @@ void runCase(const Case& c, const Reference& ref, const fs::path& work, const st
   Process pr;
   if (c.compare_rtklib) {
     const fs::path pos = work / (c.name + ".pos");
-    std::vector<std::string> rtk = {"rnx2rtkp",    "-k", rtklibConfig(work, c.systems).string(),
-                                    "-p",          "0",  "-m",
-                                    "15",          "-o", pos.string(),
-                                    c.obs.string()};
-    for (const auto& n : c.navs) rtk.push_back(n.string());
-    pr = run(rtk, work / (c.name + ".rnx2rtkp.log"));
+    pr = runRnx2rtkpSpp(c.obs, c.navs, c.systems, pos, work, c.name);
     rtk_fixes = readRtklib(pos);
   }
   for (const auto& v : c.variants) {
@@ -258,7 +207,7 @@ void runCase(const Case& c, const Reference& ref, const fs::path& work, const st
                                      "--systems", c.systems, "--out", csv.string()};
     for (const auto& n : c.navs) ours.insert(ours.end(), {"--nav", n.string()});
     ours.insert(ours.end(), v.options.begin(), v.options.end());
-    const Process po = run(ours, work / (stem + ".ommgps.log"));
+    const Process po = runChild(ours, work / (stem + ".ommgps.log"));
     long epochs = 0;
     const std::vector<Fix> fixes = readOurs(csv, &epochs);
     const Result ro = evaluate(fixes, rtk_fixes, epochs, ref, po);

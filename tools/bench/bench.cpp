@@ -1,0 +1,264 @@
+// ommgps-bench: throughput and peak memory of OMMGPS against rnx2rtkp (issue 7, Performance).
+//
+// For simulated 1 Hz bus trips of growing length (the first 1, 2, 4, 8 and 24 h of one long
+// simulated trip on a back-and-forth route, so that every length shares the route, DTM and
+// navigation file) and for the real 24 h ESBC station file, it runs as separate child
+// processes: (a) parsing the RINEX observations alone, (b) `ommgps spp`, (c) the whole
+// `ommgps match` pipeline (simulated trips only: the station has no route or odometer), and
+// rnx2rtkp's SPP of the same files with the same models. Each row gives epochs per second
+// (epochs of the file / CPU time of the whole process, start-up included; --clock wall for
+// wall time, which on a shared machine also counts waiting for a core) and peak resident
+// memory (the child's rusage), and the ratios ours / rnx2rtkp.
+//
+// Usage: ommgps-bench [--ommgps PATH] [--data DIR] [--work DIR] [--hours 1,2,4,8,24]
+//                     [--preset NAME] [--repeat N] [--clock cpu|wall]
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "child_process.hpp"
+#include "ommgps/core/gps_time.hpp"
+#include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "ommgps/simulation/trip_simulator.hpp"
+#include "rnx2rtkp.hpp"
+#include "trip_cut.hpp"
+
+namespace fs = std::filesystem;
+using ommgps::GpsTime;
+using ommgps::bench::Process;
+using ommgps::sim::TripFiles;
+
+namespace {
+
+constexpr double kLegM = 3000.0;        // m, one east-west leg of the bench route
+constexpr double kLegSpacingM = 150.0;  // m, between legs: passes never share a street
+constexpr double kPlanSpeedMps = 5.0;   // m/s, above any preset's mean speed: enough legs
+const char* kParseOnly = "--parse-only";
+
+std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (argv[i] == "--" + name) return argv[i + 1];
+  }
+  return fallback;
+}
+
+// (a) of the table, run as a child of this program: read every epoch, print the count.
+int parseOnly(const std::string& obs) {
+  ommgps::gnss::RinexObservationReader reader(obs);
+  ommgps::gnss::ObservationEpoch epoch;
+  long epochs = 0;
+  while (reader.next(epoch)) ++epochs;
+  std::printf("epochs %ld\n", epochs);
+  return 0;
+}
+
+// A lawnmower route in EPSG:27700: `legs` parallel legs joined at alternate ends.
+void writeRoute(const fs::path& path, int legs) {
+  std::ofstream out(path);
+  out << "{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\",\"properties\":"
+         "{\"name\":\"urn:ogc:def:crs:EPSG::27700\"}},\"features\":[{\"type\":\"Feature\","
+         "\"properties\":{},\"geometry\":{\"type\":\"LineString\",\"coordinates\":[";
+  const double x0 = 527000.0, y0 = 180000.0;
+  for (int i = 0; i < legs; ++i) {
+    const double y = y0 + i * kLegSpacingM;
+    const double a = i % 2 ? x0 + kLegM : x0, b = i % 2 ? x0 : x0 + kLegM;
+    out << (i ? "," : "") << "[" << a << "," << y << "],[" << b << "," << y << "]";
+  }
+  out << "]}}]}\n";
+}
+
+std::vector<double> parseHours(const std::string& list) {
+  std::vector<double> hours;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) hours.push_back(std::stod(item));
+  return hours;
+}
+
+struct Settings {
+  std::string ommgps;
+  fs::path data, work;
+  std::vector<double> hours;
+  std::string preset;
+  int repeat = 1;
+  bool wall_clock = false;  // rates from wall time rather than the child's CPU time
+};
+
+// Runs `run` `repeat` times: the fastest wall time, the largest peak memory.
+template <class Run>
+Process fastest(int repeat, const Run& run) {
+  Process best;
+  for (int i = 0; i < repeat; ++i) {
+    const Process p = run();
+    if (p.exit_code != 0) return p;
+    best.seconds = i ? std::min(best.seconds, p.seconds) : p.seconds;
+    best.cpu_seconds = i ? std::min(best.cpu_seconds, p.cpu_seconds) : p.cpu_seconds;
+    best.peak_mb = std::max(best.peak_mb, p.peak_mb);
+    best.exit_code = 0;
+  }
+  return best;
+}
+
+Process measured(const Settings& s, const std::vector<std::string>& argv, const fs::path& log) {
+  return fastest(s.repeat, [&] { return ommgps::bench::runChild(argv, log); });
+}
+
+// The simulated trip all lengths are cut from, made once per preset and route.
+fs::path simulateLongTrip(const Settings& s) {
+  const double hours = *std::max_element(s.hours.begin(), s.hours.end());
+  const int legs = static_cast<int>(std::ceil(hours * 3600.0 * kPlanSpeedMps / kLegM)) + 1;
+  const fs::path dir = s.work / ("sim-" + s.preset + "-" + std::to_string(legs) + "legs");
+  if (fs::exists(dir / TripFiles::kTruth)) return dir;
+  const fs::path route = s.work / ("route-" + std::to_string(legs) + "legs.geojson");
+  writeRoute(route, legs);
+  std::printf("simulating a %s trip on %d legs of %.0f m into %s ...\n", s.preset.c_str(), legs,
+              kLegM, dir.c_str());
+  const Process p = ommgps::bench::runChild({s.ommgps, "simulate", "--route", route.string(),
+                                             "--out", dir.string(), "--preset", s.preset},
+                                            s.work / "simulate.log");
+  if (p.exit_code != 0) {
+    throw std::runtime_error("ommgps simulate failed, see " + (s.work / "simulate.log").string());
+  }
+  std::printf("  done in %.0f s\n", p.seconds);
+  return dir;
+}
+
+struct Row {
+  std::string name;
+  long epochs = 0;
+  Process parse, spp, match, rtk;
+  bool has_match = false;
+};
+
+double rate(const Settings& s, long epochs, const Process& p) {
+  const double t = s.wall_clock ? p.seconds : p.cpu_seconds;
+  return p.exit_code == 0 && t > 0 ? epochs / t : NAN;
+}
+
+void printHeader() {
+  std::printf("%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s\n", "case", "epochs",
+              "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "rnx2rtkp/s", "MB", "spp/rtk",
+              "mat/rtk", "MB m/r");
+}
+
+void printRow(const Settings& s, const Row& r) {
+  const double rtk = rate(s, r.epochs, r.rtk);
+  const double match = r.has_match ? rate(s, r.epochs, r.match) : NAN;
+  std::printf(
+      "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %7.2f %7.2f %7.2f\n",
+      r.name.c_str(), r.epochs, rate(s, r.epochs, r.parse), r.parse.peak_mb,
+      rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, rtk,
+      r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk, match / rtk,
+      r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
+  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.rtk}) {
+    if (p->exit_code != 0 && (p != &r.match || r.has_match)) {
+      std::printf("  ^ a child failed (exit %d): see the logs in the work folder\n", p->exit_code);
+    }
+  }
+}
+
+// (a), (b) and rnx2rtkp on one observation file; GPS only for both SPPs.
+Row measureSpp(const Settings& s, const std::string& name, const fs::path& obs,
+               const fs::path& nav) {
+  Row r;
+  r.name = name;
+  const fs::path stem = s.work / name;
+  r.parse = measured(s, {"/proc/self/exe", kParseOnly, obs.string()}, stem.string() + ".parse.log");
+  std::ifstream log(stem.string() + ".parse.log");
+  std::string word;
+  log >> word >> r.epochs;
+  r.spp = measured(s,
+                   {s.ommgps, "spp", "--obs", obs.string(), "--nav", nav.string(), "--systems", "G",
+                    "--out", stem.string() + ".spp.csv"},
+                   stem.string() + ".spp.log");
+  r.rtk = fastest(s.repeat, [&] {
+    return ommgps::bench::runRnx2rtkpSpp(obs, {nav}, "G", stem.string() + ".pos", s.work, name);
+  });
+  return r;
+}
+
+Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pulses_per_metre) {
+  char name[32];
+  std::snprintf(name, sizeof name, "sim-%gh", hours);
+  const fs::path trip = s.work / (s.preset + "-" + name);
+  const std::optional<GpsTime> start =
+      ommgps::gnss::RinexObservationReader((sim / TripFiles::kObservations).string())
+          .header()
+          .first_obs;
+  if (!start) throw std::runtime_error("no TIME OF FIRST OBS in the simulated trip");
+  ommgps::bench::cutTrip(sim, trip, *start + hours * 3600.0);
+  const fs::path obs = trip / TripFiles::kObservations, nav = sim / TripFiles::kNavigation;
+  Row r = measureSpp(s, name, obs, nav);
+  r.has_match = true;
+  r.match = measured(s,
+                     {s.ommgps,
+                      "match",
+                      "--route",
+                      (sim / TripFiles::kRoute).string(),
+                      "--dtm",
+                      (sim / TripFiles::kDtm).string(),
+                      "--obs",
+                      obs.string(),
+                      "--nav",
+                      nav.string(),
+                      "--odometer",
+                      (trip / TripFiles::kOdometer).string(),
+                      "--pulses-per-metre",
+                      std::to_string(pulses_per_metre),
+                      "--beacons",
+                      (trip / TripFiles::kBeacons).string(),
+                      "--truth",
+                      (trip / TripFiles::kTruth).string(),
+                      "--out",
+                      (trip / "match.gpkg").string(),
+                      "--report",
+                      (trip / "report.json").string(),
+                      "--quiet"},
+                     s.work / (std::string(name) + ".match.log"));
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 3 && argv[1] == std::string(kParseOnly)) return parseOnly(argv[2]);
+  Settings s;
+  s.ommgps = option(argc, argv, "ommgps", OMMGPS_CLI_BINARY);
+  s.data = option(argc, argv, "data", OMMGPS_SHARED_DATA);
+  s.work = option(argc, argv, "work", (fs::temp_directory_path() / "ommgps-bench").string());
+  s.hours = parseHours(option(argc, argv, "hours", "1,2,4,8,24"));
+  s.preset = option(argc, argv, "preset", "suburban");
+  s.repeat = std::max(1, std::stoi(option(argc, argv, "repeat", "1")));
+  s.wall_clock = option(argc, argv, "clock", "cpu") == "wall";
+  fs::create_directories(s.work);
+  try {
+    const fs::path sim = simulateLongTrip(s);
+    const double ppm = ommgps::sim::presetParameters(s.preset).odometer.pulses_per_metre;
+    printHeader();
+    for (double h : s.hours) printRow(s, measureTrip(s, sim, h, ppm));
+    const fs::path esbc = s.data / "static/esbc-2020-177";
+    const fs::path obs = esbc / "ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz";
+    if (fs::exists(obs)) {
+      printRow(s, measureSpp(s, "esbc-24h-30s", obs, esbc / "ESBC00DNK_R_20201770000_01D_MN.rnx"));
+    } else {
+      std::printf("esbc: real data set absent (%s), see ../shared/data/README.md\n", obs.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ommgps-bench: " << e.what() << "\n";
+    return 1;
+  }
+  std::printf(
+      "epochs/s: epochs of the file / %s time of the process; MB: peak resident memory of\n"
+      "the process; spp and rnx2rtkp: GPS only, L1, mask 15, broadcast iono, Saastamoinen, no\n"
+      "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, outputs, report).\n"
+      "The station has no route or odometer: parse and SPP only. Work folder: %s\n",
+      s.wall_clock ? "wall" : "CPU (user + system)", s.work.c_str());
+  return 0;
+}

@@ -1,0 +1,17 @@
+#pragma once
+// The first hours of a simulated trip: the files `ommgps simulate` writes, cut at a time,
+// so that trips of every length share one route, DTM and navigation file and differ only
+// in their number of epochs (what "memory flat in trip length" is about).
+
+#include <filesystem>
+
+#include "ommgps/core/gps_time.hpp"
+
+namespace ommgps::bench {
+
+// Copies the epochs before `end` of trip folder `from` into `to`: observations.rnx (RINEX 3,
+// header kept), odometer.csv, beacons.csv and truth.csv (header row kept). The route, DTM
+// and navigation files are not copied. Returns the number of observation epochs kept.
+long cutTrip(const std::filesystem::path& from, const std::filesystem::path& to, GpsTime end);
+
+}  // namespace ommgps::bench
