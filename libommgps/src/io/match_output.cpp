@@ -78,6 +78,8 @@ const std::vector<EpochColumn> kPositionColumns = {
      [](const EpochSolution& e) { return check(e.criteria.centreline_distance); }},
     {"nsat_change", FieldType::kReal,
      [](const EpochSolution& e) { return check(e.criteria.satellite_count); }},
+    {"odometer_step_error_m", FieldType::kReal,
+     [](const EpochSolution& e) { return check(e.criteria.odometer_step); }},
     {"cdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.cdop); }},
     {"nsat", FieldType::kInteger,
      [](const EpochSolution& e) {
@@ -136,19 +138,6 @@ const std::vector<FieldDef> kBeaconFields = {
     {"source", FieldType::kString},    {"gps_error_m", FieldType::kReal},
     {"gps_method", FieldType::kString}};
 
-std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns) {
-  std::vector<FieldDef> f;
-  for (const auto& c : columns) f.push_back({c.name, c.type});
-  return f;
-}
-
-std::vector<FieldValue> valuesOf(const std::vector<EpochColumn>& columns, const EpochSolution& e) {
-  std::vector<FieldValue> v;
-  v.reserve(columns.size());
-  for (const auto& c : columns) v.push_back(c.value(e));
-  return v;
-}
-
 // A table as CSV text, written through a temporary file.
 class CsvTableOutput {
  public:
@@ -200,6 +189,49 @@ const std::vector<EpochColumn>& rawFixColumns() {
   return kRawColumns;
 }
 
+std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns) {
+  std::vector<FieldDef> f;
+  for (const auto& c : columns) f.push_back({c.name, c.type});
+  return f;
+}
+
+std::vector<FieldValue> rowOf(const std::vector<EpochColumn>& columns, const EpochSolution& e) {
+  std::vector<FieldValue> v;
+  v.reserve(columns.size());
+  for (const auto& c : columns) v.push_back(c.value(e));
+  return v;
+}
+const std::vector<FieldDef>& postprocessedFields() {
+  return kPostprocessedFields;
+}
+const std::vector<FieldDef>& beaconFields() {
+  return kBeaconFields;
+}
+
+std::vector<FieldValue> postprocessedRow(const GpsTime& t, const geo::RoutePosition& p,
+                                         std::optional<double> z) {
+  return {text(t.iso()), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)};
+}
+
+std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
+                                  const evaluation::Beacon& truth) {
+  static const char* kSource[] = {"gps", "odometer", "mixed"};
+  static const char* kGpsMethod[] = {"none", "interpolated", "nearest"};
+  return {text(b.id),
+          text(b.t.iso()),
+          real(truth.truth.x()),
+          real(truth.truth.y()),
+          real(truth.chainage_m),
+          b.estimate ? real(b.estimate->x()) : FieldValue(),
+          b.estimate ? real(b.estimate->y()) : FieldValue(),
+          real(b.error_m),
+          real(b.along_m),
+          real(b.cross_m),
+          b.estimate ? text(kSource[static_cast<int>(b.source)]) : FieldValue(),
+          real(b.gps_error_m),
+          text(kGpsMethod[static_cast<int>(b.gps_method)])};
+}
+
 struct MatchOutput::Impl {
   std::unique_ptr<VectorWriter> gpkg;
   int layers[kTables] = {-1, -1, -1, -1};
@@ -243,40 +275,27 @@ MatchOutput::~MatchOutput() = default;
 void MatchOutput::add(const EpochSolution& e) {
   if (e.position) {
     const Vec3 xyz(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
-    impl_->row(kPositions, xyz, valuesOf(kPositionColumns, e), {}, "");
+    impl_->row(kPositions, xyz, rowOf(kPositionColumns, e), {}, "");
   } else if (!impl_->gpkg) {
-    impl_->row(kPositions, Vec3::Zero(), valuesOf(kPositionColumns, e), {}, "");
+    impl_->row(kPositions, Vec3::Zero(), rowOf(kPositionColumns, e), {}, "");
   }
   if (e.raw) {
     const Vec3 xyz(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
-    impl_->row(kRaw, xyz, valuesOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
+    impl_->row(kRaw, xyz, rowOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
   }
 }
 
 void MatchOutput::addPostprocessed(const GpsTime& t, const geo::RoutePosition& p,
                                    std::optional<double> z) {
   const Vec3 xyz(p.point.x(), p.point.y(), z.value_or(0.0));
-  impl_->row(kPostprocessed, xyz,
-             {text(t.iso()), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)},
-             kPostprocessedFields, "postprocessed");
+  impl_->row(kPostprocessed, xyz, postprocessedRow(t, p, z), kPostprocessedFields, "postprocessed");
 }
 
 void MatchOutput::addBeacons(const evaluation::BeaconReport& report,
                              const std::vector<evaluation::Beacon>& beacons) {
-  static const char* kSource[] = {"gps", "odometer", "mixed"};
-  static const char* kGpsMethod[] = {"none", "interpolated", "nearest"};
   for (size_t i = 0; i < report.beacons.size() && i < beacons.size(); ++i) {
-    const auto& b = report.beacons[i];
-    const auto& truth = beacons[i];
-    const Vec3 xyz(truth.truth.x(), truth.truth.y(), 0.0);
-    impl_->row(
-        kBeacons, xyz,
-        {text(b.id), text(b.t.iso()), real(truth.truth.x()), real(truth.truth.y()),
-         real(truth.chainage_m), b.estimate ? real(b.estimate->x()) : FieldValue(),
-         b.estimate ? real(b.estimate->y()) : FieldValue(), real(b.error_m), real(b.along_m),
-         real(b.cross_m), b.estimate ? text(kSource[static_cast<int>(b.source)]) : FieldValue(),
-         real(b.gps_error_m), text(kGpsMethod[static_cast<int>(b.gps_method)])},
-        kBeaconFields, "beacons");
+    const Vec3 xyz(beacons[i].truth.x(), beacons[i].truth.y(), 0.0);
+    impl_->row(kBeacons, xyz, beaconRow(report.beacons[i], beacons[i]), kBeaconFields, "beacons");
   }
 }
 

@@ -123,10 +123,10 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   Tracks tracks;
   engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {
     tracks.postprocessed.push_back(trackEpoch(b.time, b.position, b.anchor));
-    if (output) {
-      const auto z = setup.terrain() ? setup.terrain()->height(b.position.point) : std::nullopt;
-      output->addPostprocessed(b.time, b.position, z);
-    }
+    if (!output && !o.on_postprocessed) return;
+    const auto z = setup.terrain() ? setup.terrain()->height(b.position.point) : std::nullopt;
+    if (output) output->addPostprocessed(b.time, b.position, z);
+    if (o.on_postprocessed) o.on_postprocessed(b.time, b.position, z);
   });
   const gnss::SppSolver unaided(params.engine.spp);  // no aiding given: Table 1's "GPS only"
 

@@ -7,8 +7,10 @@
 namespace ommgps::io {
 
 TripSetup::TripSetup(const TripSetupOptions& o, const geo::RouteParameters& rp)
-    : line_(readRouteLine(o.route, o.route_options)),
-      frames_(std::make_unique<geo::Frames>(line_.crs, o.frames)) {
+    : TripSetup(readRouteLine(o.route, o.route_options), o, rp) {}
+
+TripSetup::TripSetup(RouteLine line, const TripSetupOptions& o, const geo::RouteParameters& rp)
+    : line_(std::move(line)), frames_(std::make_unique<geo::Frames>(line_.crs, o.frames)) {
   notes_ = line_.notes;
   notes_.push_back("route: " + line_.description + ", CRS " + line_.crs_name);
   notes_.push_back("geoid: " + frames_->geoidDescription());
@@ -27,7 +29,7 @@ TripSetup::TripSetup(const TripSetupOptions& o, const geo::RouteParameters& rp)
     centreline_ = build(line_.vertices);
     route_ = build(geo::offsetLeft(line_.vertices, rp.offset_m, rp.offset));
   } catch (const std::invalid_argument& e) {
-    throw InputError(o.route, std::string("unusable route line: ") + e.what());
+    throw InputError(line_.description, std::string("unusable route line: ") + e.what());
   }
   if (terrain_ && route_->segmentsWithout3d() > 0) {
     notes_.push_back("warning: the DTM " + o.dtm + " misses heights on " +

@@ -23,6 +23,17 @@ struct EpochColumn {
 };
 const std::vector<EpochColumn>& positionColumns();
 const std::vector<EpochColumn>& rawFixColumns();
+std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns);
+std::vector<FieldValue> rowOf(const std::vector<EpochColumn>& columns,
+                              const engine::EpochSolution& epoch);
+// The columns of the postprocessed and beacons tables and one row of each, for callers
+// that write the tables elsewhere (the QGIS plugin's sinks).
+const std::vector<FieldDef>& postprocessedFields();
+std::vector<FieldValue> postprocessedRow(const GpsTime& t, const geo::RoutePosition& p,
+                                         std::optional<double> z);
+const std::vector<FieldDef>& beaconFields();
+std::vector<FieldValue> beaconRow(const evaluation::BeaconError& error,
+                                  const evaluation::Beacon& beacon);
 
 class MatchOutput {
  public:

@@ -24,6 +24,10 @@ struct TripRunOptions {
   std::string output;         // .gpkg or .csv, optional (nothing written without it)
   bool postprocess = true;    // also run the forward-backward bridge
   bool count_unaided = true;  // RINEX mode: also solve without height aiding (Table 1)
+  // Called with each post-processed position as the bridge delivers it (z: the DTM height
+  // there, if any), for callers that write their own outputs (the QGIS plugin).
+  std::function<void(const GpsTime&, const geo::RoutePosition&, std::optional<double> z)>
+      on_postprocessed;
 };
 
 struct EpochCounts {

@@ -30,6 +30,10 @@ class TripSetup {
  public:
   // InputError naming the file and problem for every unreadable or unsuitable input.
   TripSetup(const TripSetupOptions& options, const geo::RouteParameters& route_params);
+  // The same for a route line read elsewhere (e.g. a QGIS layer selection); options.route
+  // and options.route_options are not used.
+  TripSetup(RouteLine line, const TripSetupOptions& options,
+            const geo::RouteParameters& route_params);
   ~TripSetup();
 
   engine::TripContext context() const;
