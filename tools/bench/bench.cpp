@@ -193,35 +193,35 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
           .header()
           .first_obs;
   if (!start) throw std::runtime_error("no TIME OF FIRST OBS in the simulated trip");
-  ommgps::bench::cutTrip(sim, trip, *start + hours * 3600.0);
+  const auto cut = ommgps::bench::cutTrip(sim, trip, *start + hours * 3600.0);
   const fs::path obs = trip / TripFiles::kObservations, nav = sim / TripFiles::kNavigation;
   Row r = measureSpp(s, name, obs, nav);
   r.has_match = true;
-  r.match = measured(s,
-                     {s.ommgps,
-                      "match",
-                      "--route",
-                      (sim / TripFiles::kRoute).string(),
-                      "--dtm",
-                      (sim / TripFiles::kDtm).string(),
-                      "--obs",
-                      obs.string(),
-                      "--nav",
-                      nav.string(),
-                      "--odometer",
-                      (trip / TripFiles::kOdometer).string(),
-                      "--pulses-per-metre",
-                      std::to_string(pulses_per_metre),
-                      "--beacons",
-                      (trip / TripFiles::kBeacons).string(),
-                      "--truth",
-                      (trip / TripFiles::kTruth).string(),
-                      "--out",
-                      (trip / "match.gpkg").string(),
-                      "--report",
-                      (trip / "report.json").string(),
-                      "--quiet"},
-                     s.work / (std::string(name) + ".match.log"));
+  const std::string sim_dir = sim.string() + "/", trip_dir = trip.string() + "/";
+  std::vector<std::string> match = {s.ommgps,
+                                    "match",
+                                    "--route",
+                                    sim_dir + TripFiles::kRoute,
+                                    "--dtm",
+                                    sim_dir + TripFiles::kDtm,
+                                    "--obs",
+                                    obs.string(),
+                                    "--nav",
+                                    nav.string(),
+                                    "--odometer",
+                                    trip_dir + TripFiles::kOdometer,
+                                    "--pulses-per-metre",
+                                    std::to_string(pulses_per_metre),
+                                    "--truth",
+                                    trip_dir + TripFiles::kTruth,
+                                    "--out",
+                                    trip_dir + "match.gpkg",
+                                    "--report",
+                                    trip_dir + "report.json",
+                                    "--quiet"};
+  // A short trip may pass no beacon; match refuses an empty beacon file.
+  if (cut.beacons > 0) match.insert(match.end(), {"--beacons", trip_dir + TripFiles::kBeacons});
+  r.match = measured(s, match, s.work / (std::string(name) + ".match.log"));
   return r;
 }
 

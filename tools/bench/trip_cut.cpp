@@ -58,27 +58,35 @@ std::string field(const std::string& row, int column) {
 }
 
 // The header and the rows before `end` of a CSV whose column `time_column` is an ISO time.
-void cutCsv(const fs::path& from, const fs::path& to, int time_column, const GpsTime& end) {
+// Returns the number of rows kept.
+long cutCsv(const fs::path& from, const fs::path& to, int time_column, const GpsTime& end) {
   std::ifstream in = openIn(from);
   std::ofstream out(to);
   std::string line;
   if (std::getline(in, line)) out << line << '\n';
+  long rows = 0;
   while (std::getline(in, line)) {
     const auto t = GpsTime::parseIso(field(line, time_column));
     if (!t) throw std::runtime_error(from.string() + ": no time in row '" + line + "'");
-    if (*t < end) out << line << '\n';
+    if (*t < end) {
+      out << line << '\n';
+      ++rows;
+    }
   }
+  return rows;
 }
 
 }  // namespace
 
-long cutTrip(const fs::path& from, const fs::path& to, GpsTime end) {
+CutCounts cutTrip(const fs::path& from, const fs::path& to, GpsTime end) {
   using sim::TripFiles;
   fs::create_directories(to);
   cutCsv(from / TripFiles::kOdometer, to / TripFiles::kOdometer, 0, end);
   cutCsv(from / TripFiles::kTruth, to / TripFiles::kTruth, 0, end);
-  cutCsv(from / TripFiles::kBeacons, to / TripFiles::kBeacons, 1, end);  // id,time,x,y
-  return cutObservations(from / TripFiles::kObservations, to / TripFiles::kObservations, end);
+  CutCounts n;
+  n.beacons = cutCsv(from / TripFiles::kBeacons, to / TripFiles::kBeacons, 1, end);  // id,time,x,y
+  n.epochs = cutObservations(from / TripFiles::kObservations, to / TripFiles::kObservations, end);
+  return n;
 }
 
 }  // namespace ommgps::bench

@@ -11,7 +11,11 @@ namespace ommgps::bench {
 
 // Copies the epochs before `end` of trip folder `from` into `to`: observations.rnx (RINEX 3,
 // header kept), odometer.csv, beacons.csv and truth.csv (header row kept). The route, DTM
-// and navigation files are not copied. Returns the number of observation epochs kept.
-long cutTrip(const std::filesystem::path& from, const std::filesystem::path& to, GpsTime end);
+// and navigation files are not copied.
+struct CutCounts {
+  long epochs = 0;   // observation epochs kept
+  long beacons = 0;  // beacon rows kept (a short trip may pass none)
+};
+CutCounts cutTrip(const std::filesystem::path& from, const std::filesystem::path& to, GpsTime end);
 
 }  // namespace ommgps::bench
