@@ -1,63 +1,30 @@
 #include "ommgps/evaluation/beacon_evaluation.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 #include "ommgps/evaluation/time_series.hpp"
 #include "ommgps/evaluation/track_geometry.hpp"
 
 namespace ommgps::evaluation {
 namespace {
 
-struct Estimate {
-  Vec2 en;
-  double chainage_m;
-  EstimateSource source;
-};
-
 EstimateSource sourceOf(PositionSource s) {
   return s == PositionSource::gps_anchored ? EstimateSource::gps_anchored
                                            : EstimateSource::odometer;
 }
 
-std::optional<Estimate> trackAt(const std::vector<TrackEpoch>& track, const GpsTime& t,
-                                const EvaluationParams& p) {
-  const auto b = bracketAt(track, t, p.epoch_interval_s);
-  if (!b) return std::nullopt;
-  const TrackEpoch &e0 = track[b->before], &e1 = track[b->after];
-  const EstimateSource source =
-      e0.source == e1.source ? sourceOf(e0.source) : EstimateSource::mixed;
-  return Estimate{lerp(e0.en, e1.en, b->fraction), lerp(e0.chainage_m, e1.chainage_m, b->fraction),
-                  source};
+// The two neighbours of a time (either may be null) and where the time falls between them.
+template <class Record>
+std::optional<double> between(const Record* before, const Record* after, const GpsTime& t,
+                              double max_span_s) {
+  return fractionBetween(before ? &before->t : nullptr, after ? &after->t : nullptr, t, max_span_s);
 }
 
-void gpsOnly(const std::vector<RawFix>& raw, const EvaluationParams& p, const Beacon& beacon,
-             BeaconError& e) {
-  if (const auto b = bracketAt(raw, e.t, p.epoch_interval_s)) {
-    e.gps_method = GpsOnlyMethod::interpolated;
-    e.gps_estimate = lerp(raw[b->before].en, raw[b->after].en, b->fraction);
-  } else if (const auto i = nearestTo(raw, e.t, p.gps_only_max_gap_s)) {
-    e.gps_method = GpsOnlyMethod::nearest;
-    e.gps_estimate = raw[*i].en;
-  } else {
-    return;  // no GPS
-  }
-  e.gps_error_m = (*e.gps_estimate - beacon.truth).norm();
-}
-
-BeaconError evaluateOne(const std::vector<TrackEpoch>& track, const std::vector<RawFix>& raw,
-                        const Beacon& beacon, const EvaluationParams& p) {
-  BeaconError e;
-  e.id = beacon.id;
-  e.t = beacon.t + p.beacon_time_offset_s;
-  if (beacon.tangent) requireUnit(*beacon.tangent, "beacon '" + beacon.id + "'");
-  if (const auto est = trackAt(track, e.t, p)) {
-    e.estimate = est->en;
-    e.source = est->source;
-    const Vec2 d = est->en - beacon.truth;
-    e.error_m = d.norm();
-    e.along_m = est->chainage_m - beacon.chainage_m;
-    if (beacon.tangent) e.cross_m = crossTrack(*beacon.tangent, d);
-  }
-  gpsOnly(raw, p, beacon, e);
-  return e;
+// The record at fraction f between the neighbours, where only the one at an end may exist.
+template <class Record>
+const Record& endOrBefore(const Record* before, const Record* after, double f) {
+  return f == 1.0 ? *after : *before;
 }
 
 void count(const BeaconError& e, BeaconReport& r) {
@@ -75,23 +42,106 @@ void count(const BeaconError& e, BeaconReport& r) {
 
 }  // namespace
 
-BeaconReport evaluateBeacons(const std::vector<TrackEpoch>& track, const std::vector<RawFix>& raw,
-                             const std::vector<Beacon>& beacons, const EvaluationParams& p) {
-  requireTimeOrdered(track, "output track");
-  requireTimeOrdered(raw, "raw fixes");
+BeaconEvaluator::BeaconEvaluator(std::vector<Beacon> beacons, EvaluationParams p)
+    : beacons_(std::move(beacons)), p_(p), errors_(beacons_.size()), order_(beacons_.size()) {
+  for (std::size_t i = 0; i < beacons_.size(); ++i) {
+    const Beacon& b = beacons_[i];
+    if (b.tangent) requireUnit(*b.tangent, "beacon '" + b.id + "'");
+    errors_[i].id = b.id;
+    errors_[i].t = b.t + p_.beacon_time_offset_s;
+  }
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return errors_[a].t < errors_[b].t; });
+}
+
+// Settles the beacons before `incoming` (all of them when it is null: the series ended)
+// from the last record and `incoming`, then keeps `incoming` as the last.
+template <class Record>
+void BeaconEvaluator::add(Series<Record>& s, const Record* incoming, Settle<Record> settle) {
+  if (incoming && s.last) requireAfter(s.last->t, incoming->t, s.what, s.count);
+  for (; s.next_beacon < order_.size(); ++s.next_beacon) {
+    const std::size_t b = order_[s.next_beacon];
+    if (incoming && !(errors_[b].t < incoming->t)) break;
+    (this->*settle)(b, s.last ? &*s.last : nullptr, incoming);
+  }
+  if (incoming) {
+    s.last = *incoming;
+    ++s.count;
+  }
+}
+
+void BeaconEvaluator::settleTrack(std::size_t b, const TrackEpoch* before,
+                                  const TrackEpoch* after) {
+  BeaconError& e = errors_[b];
+  const auto f = between(before, after, e.t, p_.epoch_interval_s);
+  if (!f) return;  // no estimate
+  const Beacon& beacon = beacons_[b];
+  if (*f == 0.0 || *f == 1.0) {
+    const TrackEpoch& at = endOrBefore(before, after, *f);
+    e.estimate = at.en;
+    e.source = sourceOf(at.source);
+    e.along_m = at.chainage_m - beacon.chainage_m;
+  } else {
+    e.estimate = lerp(before->en, after->en, *f);
+    e.source = before->source == after->source ? sourceOf(before->source) : EstimateSource::mixed;
+    e.along_m = lerp(before->chainage_m, after->chainage_m, *f) - beacon.chainage_m;
+  }
+  const Vec2 d = *e.estimate - beacon.truth;
+  e.error_m = d.norm();
+  if (beacon.tangent) e.cross_m = crossTrack(*beacon.tangent, d);
+}
+
+// GPS only: Raw interpolated between the fixes around the time, else the nearer of them
+// within gps_only_max_gap_s.
+void BeaconEvaluator::settleRaw(std::size_t b, const RawFix* before, const RawFix* after) {
+  BeaconError& e = errors_[b];
+  if (const auto f = between(before, after, e.t, p_.epoch_interval_s)) {
+    e.gps_method = GpsOnlyMethod::interpolated;
+    e.gps_estimate = *f == 0.0 || *f == 1.0 ? endOrBefore(before, after, *f).en
+                                            : lerp(before->en, after->en, *f);
+  } else {
+    const double gap = p_.gps_only_max_gap_s + kSameTimeS;
+    const double to_before = before ? e.t - before->t : gap + 1.0;
+    const double to_after = after ? after->t - e.t : gap + 1.0;
+    if (std::min(to_before, to_after) > gap) return;  // no GPS
+    e.gps_method = GpsOnlyMethod::nearest;
+    e.gps_estimate = to_after < to_before ? after->en : before->en;
+  }
+  e.gps_error_m = (*e.gps_estimate - beacons_[b].truth).norm();
+}
+
+void BeaconEvaluator::addTrack(const TrackEpoch& epoch) {
+  add(track_, &epoch, &BeaconEvaluator::settleTrack);
+}
+
+void BeaconEvaluator::addRaw(const RawFix& fix) {
+  add(raw_, &fix, &BeaconEvaluator::settleRaw);
+}
+
+BeaconReport BeaconEvaluator::finish() {
+  add<TrackEpoch>(track_, nullptr, &BeaconEvaluator::settleTrack);
+  add<RawFix>(raw_, nullptr, &BeaconEvaluator::settleRaw);
   BeaconReport r;
   std::vector<double> errors, gps_errors;
-  for (const Beacon& beacon : beacons) {
-    r.beacons.push_back(evaluateOne(track, raw, beacon, p));
-    const BeaconError& e = r.beacons.back();
+  for (const BeaconError& e : errors_) {
     count(e, r);
     if (e.estimate) errors.push_back(e.error_m);
     if (e.gps_estimate) gps_errors.push_back(e.gps_error_m);
   }
-  r.ommgps = errorStatistics(errors, p.sd_mode);
-  r.ommgps_cutoff = applyCutoff(errors, p.cutoff, p.sd_mode);
-  r.gps_only = errorStatistics(gps_errors, p.sd_mode);
+  r.beacons = std::move(errors_);
+  r.ommgps = errorStatistics(errors, p_.sd_mode);
+  r.ommgps_cutoff = applyCutoff(errors, p_.cutoff, p_.sd_mode);
+  r.gps_only = errorStatistics(gps_errors, p_.sd_mode);
   return r;
+}
+
+BeaconReport evaluateBeacons(const std::vector<TrackEpoch>& track, const std::vector<RawFix>& raw,
+                             const std::vector<Beacon>& beacons, const EvaluationParams& p) {
+  BeaconEvaluator evaluator(beacons, p);
+  for (const TrackEpoch& e : track) evaluator.addTrack(e);
+  for (const RawFix& f : raw) evaluator.addRaw(f);
+  return evaluator.finish();
 }
 
 }  // namespace ommgps::evaluation

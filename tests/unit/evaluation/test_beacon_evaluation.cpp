@@ -129,3 +129,45 @@ TEST(BeaconEvaluation, UnorderedInputIsRejected) {
   b.tangent = Vec2(2.0, 0.0);
   EXPECT_THROW(evaluateBeacons(track(), raw(), {b}, {}), InputError);
 }
+
+// The streaming form, fed as a trip delivers: one track epoch and its Raw at a time, the two
+// series interleaved, beacons out of time order. Same hand-computed values as above.
+TEST(BeaconEvaluator, InterleavedStreamGivesTheHandComputedValues) {
+  const std::vector<Beacon> beacons{beacon("late", 9.5, 90.5, 0.0), beacon("b1", 3.0, 10.0, 2.0),
+                                    beacon("interp", 4.25, 18.25, 0.0),
+                                    beacon("near5", 3.6, 0.0, 0.0), beacon("after", 12.5, 0, 0)};
+  BeaconEvaluator evaluator(beacons, {});
+  const auto t = track();
+  const auto f = raw();
+  std::size_t j = 0;
+  for (const TrackEpoch& e : t) {
+    evaluator.addTrack(e);
+    for (; j < f.size() && f[j].t <= e.t; ++j) evaluator.addRaw(f[j]);
+  }
+  for (; j < f.size(); ++j) evaluator.addRaw(f[j]);
+  const BeaconReport r = evaluator.finish();
+  ASSERT_EQ(r.beacons.size(), 5u);
+  EXPECT_EQ(r.beacons[0].id, "late");                               // input order kept
+  EXPECT_DOUBLE_EQ(r.beacons[0].estimate->x(), 81.0 + 0.5 * 19.0);  // epochs 9 and 10
+  EXPECT_EQ(r.beacons[0].source, EstimateSource::mixed);
+  EXPECT_EQ(*r.beacons[1].estimate, Vec2(9.0, 0.0));
+  EXPECT_DOUBLE_EQ(*r.beacons[1].cross_m, -2.0);
+  EXPECT_DOUBLE_EQ(r.beacons[2].estimate->x(), 18.25);
+  EXPECT_EQ(*r.beacons[3].gps_estimate, Vec2(25.0, 3.0));   // nearest Raw, 1.4 s away
+  EXPECT_FALSE(r.beacons[4].estimate.has_value());          // after the last epoch
+  EXPECT_EQ(r.beacons[4].gps_method, GpsOnlyMethod::none);  // 2.5 s after the last Raw
+  EXPECT_EQ(r.no_estimate, 1u);
+  EXPECT_EQ(r.ommgps.n, 4u);
+}
+
+TEST(BeaconEvaluator, AnEpochOutOfOrderNamesItsRecord) {
+  BeaconEvaluator evaluator({beacon("b", 1.0, 1.0, 0.0)}, {});
+  evaluator.addTrack({kT0, Vec2::Zero(), 0.0, PositionSource::odometer});
+  evaluator.addTrack({kT0 + 1.0, Vec2::Zero(), 0.0, PositionSource::odometer});
+  try {
+    evaluator.addTrack({kT0 + 1.0, Vec2::Zero(), 0.0, PositionSource::odometer});
+    FAIL() << "a repeated time was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "output track record 2");
+  }
+}

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ommgps/evaluation/evaluation_params.hpp"
@@ -50,7 +51,46 @@ struct BeaconReport {
   std::size_t from_gps = 0, from_odometer = 0, from_mixed = 0;  // sources of the estimates
 };
 
-// track and raw must be time-ordered (InputError otherwise); beacons may come in any order.
+// The evaluation as the epochs stream by: the beacons are known up front, so only the last
+// epoch of each series is kept and a beacon is settled as soon as an epoch after its time
+// arrives. Memory is flat in the number of epochs.
+class BeaconEvaluator {
+ public:
+  // Beacons in any order (the report keeps it); InputError for a tangent that is not a unit.
+  BeaconEvaluator(std::vector<Beacon> beacons, EvaluationParams p);
+
+  // Each series in time order (InputError otherwise); the two series are independent.
+  void addTrack(const TrackEpoch& epoch);
+  void addRaw(const RawFix& fix);
+
+  // Settles the beacons after the last epochs and computes the statistics; call it once.
+  BeaconReport finish();
+
+ private:
+  template <class Record>
+  struct Series {
+    explicit Series(std::string name) : what(std::move(name)) {}
+    std::string what;             // for the error message
+    std::optional<Record> last;   // the latest record: the "before" of pending beacons
+    std::size_t count = 0;        // records so far
+    std::size_t next_beacon = 0;  // into order_: the first not yet settled
+  };
+  template <class Record>
+  using Settle = void (BeaconEvaluator::*)(std::size_t, const Record*, const Record*);
+  template <class Record>
+  void add(Series<Record>& s, const Record* incoming, Settle<Record> settle);
+  void settleTrack(std::size_t b, const TrackEpoch* before, const TrackEpoch* after);
+  void settleRaw(std::size_t b, const RawFix* before, const RawFix* after);
+
+  std::vector<Beacon> beacons_;
+  EvaluationParams p_;
+  std::vector<BeaconError> errors_;  // as beacons_, filled as the series pass them
+  std::vector<std::size_t> order_;   // beacon indices by detection time
+  Series<TrackEpoch> track_{"output track"};
+  Series<RawFix> raw_{"raw fixes"};
+};
+
+// The same over whole series: track and raw must be time-ordered (InputError otherwise).
 BeaconReport evaluateBeacons(const std::vector<TrackEpoch>& track, const std::vector<RawFix>& raw,
                              const std::vector<Beacon>& beacons, const EvaluationParams& p);
 
