@@ -2,7 +2,8 @@
 # here). Three parts:
 #   processing/  the "ommgps" Processing provider, its algorithms and the layer adapters
 #                (static library, linked by the plugin module and by the plugin tests)
-#   desktop/     the C++ plugin module QGIS loads (libommgpsplugin.so): entry points, panel
+#   desktop/     the C++ plugin module QGIS loads (libommgpsplugin.so): entry points, and
+#                the OMMGPS panel from ui/panel/
 #   python/      the three-file shim that lets qgis_process load the same provider
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Xml Svg)
 include(${PROJECT_SOURCE_DIR}/metadata/plugin_metadata.cmake)
@@ -27,6 +28,15 @@ target_include_directories(ommgps_qgis_processing PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(ommgps_qgis_processing PUBLIC ommgps::ommgps ommgps_qgis
                       PRIVATE ommgps_warnings)
 
+# The OMMGPS panel (ui/panel/): the dock, its plots and tables and the trip run, linked by
+# the plugin module and by the panel's test.
+file(GLOB panel_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/panel/*.cpp)
+add_library(ommgps_qgis_panel STATIC ${panel_sources})
+set_target_properties(ommgps_qgis_panel PROPERTIES AUTOMOC ON)
+target_include_directories(ommgps_qgis_panel PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+target_link_libraries(ommgps_qgis_panel PUBLIC ommgps::ommgps ommgps_qgis
+                      PRIVATE ommgps_warnings)
+
 file(GLOB desktop_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/desktop/*.cpp)
 add_library(ommgpsplugin MODULE ${desktop_sources})
 set_target_properties(ommgpsplugin PROPERTIES AUTOMOC ON CXX_VISIBILITY_PRESET hidden
@@ -34,7 +44,8 @@ set_target_properties(ommgpsplugin PROPERTIES AUTOMOC ON CXX_VISIBILITY_PRESET h
 # Export only the plugin entry points, not the static libraries' symbols, so nothing of
 # libommgps can clash with a symbol of QGIS or of another plugin.
 target_link_options(ommgpsplugin PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
-target_link_libraries(ommgpsplugin PRIVATE ommgps_qgis_processing ommgps_warnings)
+target_link_libraries(ommgpsplugin PRIVATE ommgps_qgis_panel ommgps_qgis_processing
+                      ommgps_warnings)
 
 # The Python shim, assembled in the build tree exactly as it is installed.
 file(RELATIVE_PATH OMMGPS_SHIM_TO_NATIVE ${CMAKE_INSTALL_PREFIX}/share/qgis/python/plugins/ommgps

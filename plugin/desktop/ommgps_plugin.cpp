@@ -1,11 +1,23 @@
+// libommgps first (through the panel): Qt's `signals` macro would rewrite a gnss member.
+#include "panel/ommgps_dock.hpp"
+
 #include "desktop/ommgps_plugin.hpp"
 
+#include <qgisinterface.h>
 #include <qgsmessagelog.h>
+#include <qgsproject.h>
+
+#include <QAction>
+#include <QMainWindow>
 
 #include "plugin_metadata.hpp"
 #include "processing/provider_registration.hpp"
 
 namespace ommgps::plugin {
+
+namespace {
+const QString kMenu = QStringLiteral("&OMMGPS");
+}
 
 OmmgpsPlugin::OmmgpsPlugin(QgisInterface* iface)
     : QgisPlugin(metadata::kName, metadata::kDescription, metadata::kCategory, metadata::kVersion,
@@ -18,11 +30,37 @@ void OmmgpsPlugin::initGui() {
     QgsMessageLog::logMessage(QObject::tr("the OMMGPS Processing provider could not be added"),
                               QString::fromUtf8(metadata::kName), Qgis::MessageLevel::Critical);
   }
+  if (iface_) addPanel();
 }
 
 void OmmgpsPlugin::unload() {
+  removePanel();
   if (registered_) unregisterProvider();
   registered_ = false;
+}
+
+// The dock starts hidden; the checkable action (toolbar and menu) shows and hides it.
+void OmmgpsPlugin::addPanel() {
+  dock_ = new OmmgpsDock(QgsProject::instance(), iface_->mapCanvas(), iface_->mainWindow());
+  iface_->addDockWidget(Qt::RightDockWidgetArea, dock_);
+  dock_->hide();
+  action_ = new QAction(QIcon(QString::fromUtf8(metadata::kIconResource)),
+                        QObject::tr("OMMGPS panel"), iface_->mainWindow());
+  action_->setObjectName(QStringLiteral("OmmgpsPanelAction"));
+  action_->setToolTip(QObject::tr("Position a bus on its route from GPS and odometer (OMMGPS)"));
+  dock_->setToggleVisibilityAction(action_);
+  iface_->addToolBarIcon(action_);
+  iface_->addPluginToMenu(kMenu, action_);
+}
+
+void OmmgpsPlugin::removePanel() {
+  if (action_ && iface_) {
+    iface_->removeToolBarIcon(action_);
+    iface_->removePluginMenu(kMenu, action_);
+  }
+  if (dock_ && iface_) iface_->removeDockWidget(dock_);
+  delete dock_;
+  delete action_;
 }
 
 }  // namespace ommgps::plugin

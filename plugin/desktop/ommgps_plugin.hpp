@@ -1,12 +1,18 @@
 #pragma once
-// The C++ plugin object QGIS creates through classFactory(): it registers the Processing
-// provider while the plugin is loaded.
+// The C++ plugin object QGIS creates through classFactory(): while the plugin is loaded it
+// registers the Processing provider and offers the OMMGPS panel (a toolbar button and a
+// Plugins menu entry that show or hide the dock).
 
 #include <qgisplugin.h>
 
+#include <QPointer>
+
+class QAction;
 class QgisInterface;
 
 namespace ommgps::plugin {
+
+class OmmgpsDock;
 
 class OmmgpsPlugin : public QgisPlugin {
  public:
@@ -16,8 +22,13 @@ class OmmgpsPlugin : public QgisPlugin {
   void unload() override;
 
  private:
+  void addPanel();
+  void removePanel();
+
   QgisInterface* iface_;
   bool registered_ = false;
+  QPointer<QAction> action_;
+  QPointer<OmmgpsDock> dock_;
 };
 
 }  // namespace ommgps::plugin

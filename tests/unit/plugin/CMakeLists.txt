@@ -26,5 +26,8 @@ ommgps_plugin_test(test_plugin_processing
           test_simulate_trip.cpp
   LIBS ommgps_qgis_processing GDAL::GDAL)
 
+ommgps_plugin_test(test_panel SOURCES test_panel.cpp
+  LIBS ommgps_qgis_panel ommgps_qgis_processing)
+
 # Real QGIS (Xvfb) and qgis_process: tests/desktop, built only with the plugin.
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/desktop ${PROJECT_BINARY_DIR}/tests/desktop)

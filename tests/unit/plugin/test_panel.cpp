@@ -1,0 +1,374 @@
+// The OMMGPS panel (ui/panel/): the plot geometry, the series read from a positions layer,
+// the tables filled from a statistics layer, a click on a plot selecting its epoch, and a
+// whole run of the dock on a simulated trip through the provider's algorithms.
+
+// libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/io/route_source.hpp"
+#include "ommgps/simulation/trip_simulator.hpp"
+#include "panel/ommgps_dock.hpp"
+#include "panel/plot_widget.hpp"
+
+#include <gtest/gtest.h>
+#include <qgsapplication.h>
+#include <qgsdoublespinbox.h>
+#include <qgsfieldcombobox.h>
+#include <qgsfilewidget.h>
+#include <qgsmapcanvas.h>
+#include <qgsmaplayercombobox.h>
+#include <qgsprocessingregistry.h>
+#include <qgsproject.h>
+#include <qgsrasterlayer.h>
+#include <qgsrenderer.h>
+
+#include <QEventLoop>
+#include <QMouseEvent>
+#include <QTableWidget>
+#include <QTimer>
+
+#include "../../test_support.hpp"
+#include "processing/provider_registration.hpp"
+
+namespace {
+
+using ommgps::plugin::EpochCounts;
+using ommgps::plugin::OmmgpsDock;
+using ommgps::plugin::PlotFrame;
+using ommgps::plugin::PlotPoint;
+using ommgps::plugin::PlotSeries;
+using ommgps::plugin::PlotWidget;
+
+QgsVectorLayer* memoryLayer(const QString& uri, const QString& name) {
+  auto* layer = new QgsVectorLayer(uri, name, QStringLiteral("memory"));
+  EXPECT_TRUE(layer->isValid()) << uri.toStdString();
+  QgsProject::instance()->addMapLayer(layer);
+  return layer;
+}
+
+QgsFeatureId addFeature(QgsVectorLayer* layer, const QString& wkt, const QVariantList& values) {
+  QgsFeature f(layer->fields());
+  if (!wkt.isEmpty()) f.setGeometry(QgsGeometry::fromWkt(wkt));
+  f.setAttributes(QgsAttributes(values.toVector()));
+  EXPECT_TRUE(layer->dataProvider()->addFeature(f));
+  return f.id();
+}
+
+const QVariant kNull = QVariant(QVariant::Double);
+
+// Five epochs a second apart, not in chainage order (the bus may report out of order
+// nowhere, but the series must not depend on the layer's order): two GPS, two odometer
+// (one without a raw fix), one without position.
+struct Positions {
+  QgsVectorLayer* layer;
+  QgsFeatureId gps1, odo1, gps2, none, odo2;
+};
+Positions positionsLayer() {
+  Positions p;
+  p.layer = memoryLayer(
+      "Point?crs=EPSG:27700&field=time:string&field=chainage:double&field=source:string&"
+      "field=raw_distance_m:double&field=C:double&field=Ct:double",
+      "positions");
+  p.gps1 = addFeature(p.layer, "Point(530010 180000)",
+                      {"2024-03-12T09:00:00", 10.0, "gps", 2.5, 1.00, 1.02});
+  p.odo1 = addFeature(p.layer, "Point(530030 180000)",
+                      {"2024-03-12T09:00:01", 30.0, "odometer", 12.0, 1.01, kNull});
+  p.gps2 = addFeature(p.layer, "Point(530020 180000)",
+                      {"2024-03-12T09:00:02", 20.0, "gps", 4.0, 1.02, 0.98});
+  p.none = addFeature(p.layer, "", {"2024-03-12T09:00:03", kNull, "none", kNull, kNull, kNull});
+  p.odo2 = addFeature(p.layer, "Point(530040 180000)",
+                      {"2024-03-12T09:00:04", 40.0, "odometer", kNull, 1.03, 1.05});
+  return p;
+}
+
+QgsVectorLayer* beaconLayer() {
+  QgsVectorLayer* layer = memoryLayer(
+      "Point?crs=EPSG:27700&field=id:string&field=time:string&field=error_m:double", "beacons");
+  addFeature(layer, "Point(530030 180003)", {"B2", "2024-03-12T09:00:01.400", 3.5});
+  addFeature(layer, "Point(530010 180003)", {"B1", "2024-03-12T09:00:00.200", 1.5});
+  return layer;
+}
+
+// The paper's Table 2 (trip 4) as OMMGPS and 95 % rows, and a GPS-only row with a NULL sd.
+QgsVectorLayer* statisticsLayer() {
+  QgsVectorLayer* layer = memoryLayer(
+      "None?field=set:string&field=n:integer&field=mean:double&field=sd:double&"
+      "field=range:double&field=min:double&field=max:double",
+      "statistics");
+  addFeature(layer, "", {"gps_only", 1, 53.7, kNull, 0.0, 53.7, 53.7});
+  addFeature(layer, "", {"ommgps", 13, 8.8, 6.6, 18.7, 0.9, 19.6});
+  addFeature(layer, "", {"ommgps_95", 12, 5.2, 3.6, 11.2, 0.9, 12.2});
+  return layer;
+}
+
+QVector<double> xs(const PlotSeries& s) {
+  QVector<double> v;
+  for (const PlotPoint& p : s.points) v << p.x;
+  return v;
+}
+QVector<QgsFeatureId> fids(const PlotSeries& s) {
+  QVector<QgsFeatureId> v;
+  for (const PlotPoint& p : s.points) v << p.fid;
+  return v;
+}
+
+void click(QWidget* widget, const QPointF& at) {
+  QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(widget, &press);
+}
+
+class PanelTest : public ::testing::Test {
+ protected:
+  void TearDown() override { QgsProject::instance()->removeAllMapLayers(); }
+};
+
+TEST(PlotFrame, TicksAreOneTwoFiveTimesAPowerOfTenAndCoverTheData) {
+  EXPECT_EQ(ommgps::plugin::niceTicks(0.0, 97.0),
+            QVector<double>({0, 20, 40, 60, 80, 100}));             // 97/5 = 19.4 -> step 20
+  const QVector<double> c = ommgps::plugin::niceTicks(0.93, 1.07);  // 0.028 -> step 0.05
+  ASSERT_EQ(c.size(), 5);
+  EXPECT_NEAR(c.front(), 0.90, 1e-12);
+  EXPECT_NEAR(c[1] - c[0], 0.05, 1e-12);
+  EXPECT_NEAR(c.back(), 1.10, 1e-12);
+  // One value: widened by 1 each side, then 2 / 5 = 0.4 -> step 0.5.
+  EXPECT_EQ(ommgps::plugin::niceTicks(5.0, 5.0), QVector<double>({4.0, 4.5, 5.0, 5.5, 6.0}));
+}
+
+TEST(PlotFrame, MapsTheTickRangeOntoThePlotArea) {
+  // x 0..97 -> ticks 0..100, y 0..10 -> ticks 0..10 (step 2); the area is 200 x 100 px.
+  const PlotFrame f(QRectF(50, 10, 200, 100), 0.0, 97.0, 0.0, 10.0);
+  EXPECT_EQ(f.toPixel(0, 0), QPointF(50, 110));
+  EXPECT_EQ(f.toPixel(100, 10), QPointF(250, 10));
+  EXPECT_EQ(f.toPixel(50, 5), QPointF(150, 60));
+}
+
+TEST_F(PanelTest, RawDistanceSeriesAreInChainageOrderAndColouredBySource) {
+  const Positions p = positionsLayer();
+  const QVector<PlotSeries> s = ommgps::plugin::rawDistanceAlongChainage(*p.layer);
+  ASSERT_EQ(s.size(), 2);
+  EXPECT_EQ(xs(s[0]), QVector<double>({10.0, 20.0}));
+  EXPECT_EQ(fids(s[0]), QVector<QgsFeatureId>({p.gps1, p.gps2}));
+  EXPECT_EQ(s[0].points[1].y, 4.0);
+  EXPECT_EQ(s[0].color, QColor(46, 158, 68));    // the GPS colour of ui/styles/positions.qml
+  EXPECT_EQ(xs(s[1]), QVector<double>({30.0}));  // the odometer epoch without a fix is left out
+  EXPECT_EQ(fids(s[1]), QVector<QgsFeatureId>({p.odo1}));
+  EXPECT_EQ(s[1].color, QColor(31, 120, 180));  // odometer
+  EXPECT_NE(s[0].color, s[1].color);
+}
+
+TEST_F(PanelTest, BeaconErrorsSitAtTheChainageOfTheNearestEpoch) {
+  const Positions p = positionsLayer();
+  const PlotSeries s = ommgps::plugin::beaconErrorsAlongChainage(*beaconLayer(), *p.layer);
+  EXPECT_EQ(xs(s), QVector<double>({10.0, 30.0}));  // 09:00:00.2 -> epoch 0, 01.4 -> epoch 1
+  EXPECT_EQ(fids(s), QVector<QgsFeatureId>({p.gps1, p.odo1}));
+  EXPECT_EQ(s.points[0].y, 1.5);
+  EXPECT_EQ(s.points[1].y, 3.5);
+}
+
+TEST_F(PanelTest, CorrectionFactorsAgainstSecondsSinceTheFirstEpoch) {
+  const Positions p = positionsLayer();
+  const QVector<PlotSeries> s = ommgps::plugin::correctionFactorOverTime(*p.layer);
+  ASSERT_EQ(s.size(), 2);
+  EXPECT_EQ(xs(s[0]), QVector<double>({0.0, 1.0, 2.0, 4.0}));  // C; the epoch at 3 s has none
+  EXPECT_EQ(s[0].points[3].y, 1.03);
+  EXPECT_EQ(xs(s[1]), QVector<double>({0.0, 2.0, 4.0}));  // Ct
+  EXPECT_EQ(fids(s[1]), QVector<QgsFeatureId>({p.gps1, p.gps2, p.odo2}));
+}
+
+TEST_F(PanelTest, ALayerWithoutTheFieldsIsNamedNotPlotted) {
+  QgsVectorLayer* wrong = memoryLayer("Point?crs=EPSG:27700&field=time:string", "not positions");
+  try {
+    ommgps::plugin::rawDistanceAlongChainage(*wrong);
+    FAIL() << "no error";
+  } catch (const ommgps::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'not positions'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'chainage'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PanelTest, TablesShowTheStatisticsAndTheEpochs) {
+  OmmgpsDock dock(QgsProject::instance(), nullptr);
+  const Positions p = positionsLayer();
+  dock.showResults(p.layer, beaconLayer(), statisticsLayer(), EpochCounts{600, 300, 100, 1000});
+  EXPECT_TRUE(dock.status().isEmpty()) << dock.status().toStdString();
+  const QTableWidget& a = *dock.accuracyTable();
+  ASSERT_EQ(a.rowCount(), 6);
+  ASSERT_EQ(a.columnCount(), 3);
+  const char* expected[6][3] = {{"13", "12", "1"},      {"8.8", "5.2", "53.7"},
+                                {"6.6", "3.6", "–"},    {"18.7", "11.2", "0.0"},
+                                {"0.9", "0.9", "53.7"}, {"19.6", "12.2", "53.7"}};
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(a.item(r, c)->text(), QString::fromUtf8(expected[r][c])) << r << "," << c;
+    }
+  }
+  EXPECT_EQ(a.horizontalHeaderItem(1)->text(), "OMMGPS, 95 % cut-off");
+  const QTableWidget& e = *dock.epochTable();
+  ASSERT_EQ(e.rowCount(), 4);
+  EXPECT_EQ(e.item(0, 0)->text(), "600");
+  EXPECT_EQ(e.item(0, 1)->text(), "60.0");
+  EXPECT_EQ(e.item(1, 1)->text(), "30.0");
+  EXPECT_EQ(e.item(2, 0)->text(), "100");
+  EXPECT_EQ(e.item(3, 0)->text(), "1000");
+  EXPECT_EQ(dock.errorPlot()->series().size(), 3);  // GPS, odometer, beacons
+}
+
+TEST_F(PanelTest, ClickingAPlotPointSelectsItsEpochAndPansTheMap) {
+  QgsMapCanvas canvas;
+  canvas.resize(300, 300);
+  canvas.setDestinationCrs(QgsCoordinateReferenceSystem("EPSG:27700"));
+  canvas.setExtent(QgsRectangle(529000, 179000, 529100, 179100));
+  OmmgpsDock dock(QgsProject::instance(), &canvas);
+  const Positions p = positionsLayer();
+  dock.showResults(p.layer, nullptr, nullptr, EpochCounts());
+  PlotWidget* plot = dock.errorPlot();
+  plot->resize(400, 250);
+  const PlotPoint target = plot->series()[0].points[1];  // the GPS epoch at chainage 20
+  ASSERT_EQ(target.fid, p.gps2);
+  const QPointF at = plot->pixelOf(target);
+  click(plot, at + QPointF(2, -2));  // within the pick radius
+  EXPECT_EQ(p.layer->selectedFeatureIds(), QgsFeatureIds({p.gps2}));
+  EXPECT_NEAR(canvas.center().x(), 530020.0, 1e-6);
+  EXPECT_NEAR(canvas.center().y(), 180000.0, 1e-6);
+  click(plot, QPointF(1, 1));  // in the margin: nothing changes
+  EXPECT_EQ(p.layer->selectedFeatureIds(), QgsFeatureIds({p.gps2}));
+
+  PlotWidget* factor = dock.factorPlot();  // the C plot picks an epoch by time
+  factor->resize(400, 250);
+  click(factor, factor->pixelOf(factor->series()[0].points[3]));
+  EXPECT_EQ(p.layer->selectedFeatureIds(), QgsFeatureIds({p.odo2}));
+}
+
+// --- A whole run through the provider on a simulated trip ---
+
+template <typename T>
+T* child(const OmmgpsDock& dock, const char* name) {
+  T* widget = dock.findChild<T*>(QString::fromLatin1(name));
+  EXPECT_NE(widget, nullptr) << name;
+  return widget;
+}
+
+bool hasAlgorithm(const char* id) {
+  EXPECT_TRUE(ommgps::plugin::registerProvider());
+  return QgsApplication::processingRegistry()->algorithmById(id) != nullptr;
+}
+
+// The sample route driven under open sky by the simulator, picked in the dock's widgets as
+// a user would, with the output into a GeoPackage.
+class PanelRunTest : public PanelTest {
+ protected:
+  void SetUp() override {
+    if (!hasAlgorithm("ommgps:matchtrip")) GTEST_SKIP() << "ommgps:matchtrip is not available";
+    const auto route_file = ommgps::test::sourceDir() / "data" / "sample-route.geojson";
+    dir_ = ommgps::test::scratchDir("panel-run");
+    auto scenario = ommgps::sim::presetParameters("open-sky");
+    scenario.seed = 3;
+    summary_ = ommgps::sim::simulateTrip(
+        scenario, ommgps::io::readRouteLine(route_file.string(), {}), std::nullopt, dir_ / "trip");
+    auto* route = new QgsVectorLayer(QString::fromStdString(route_file.string()), "route", "ogr");
+    auto* dtm = new QgsRasterLayer(file(Files::kDtm), "dtm", "gdal");
+    ASSERT_TRUE(route->isValid() && dtm->isValid());
+    QgsProject::instance()->addMapLayers({route, dtm});
+
+    dock_ = std::make_unique<OmmgpsDock>(QgsProject::instance(), nullptr);
+    child<QgsMapLayerComboBox>(*dock_, "route")->setLayer(route);
+    child<QgsMapLayerComboBox>(*dock_, "dtm")->setLayer(dtm);
+    child<QgsFileWidget>(*dock_, "observations")->setFilePath(file(Files::kObservations));
+    child<QgsFileWidget>(*dock_, "navigation")->setFilePath(file(Files::kNavigation));
+    child<QgsFileWidget>(*dock_, "odometer")->setFilePath(file(Files::kOdometer));
+    child<QgsDoubleSpinBox>(*dock_, "pulses_per_metre")
+        ->setValue(scenario.odometer.pulses_per_metre);
+    child<QgsFileWidget>(*dock_, "output")
+        ->setFilePath(QString::fromStdString((dir_ / "result.gpkg").string()));
+  }
+
+  using Files = ommgps::sim::TripFiles;
+  QString file(const char* name) const {
+    return QString::fromStdString((dir_ / "trip" / name).string());
+  }
+
+  // Presses Run (then Cancel at once if asked), checks it returned with the task running,
+  // and waits: whether the run succeeded, or nothing if it did not end in time.
+  std::optional<bool> pressRun(bool then_cancel = false) {
+    std::optional<bool> outcome;
+    QEventLoop loop;
+    QObject::connect(dock_.get(), &OmmgpsDock::runFinished, &loop, [&](bool success) {
+      outcome = success;
+      loop.quit();
+    });
+    QTimer::singleShot(280000, &loop, &QEventLoop::quit);
+    dock_->runTrip();
+    EXPECT_TRUE(dock_->tripRun()->running()) << dock_->status().toStdString();
+    if (then_cancel) dock_->cancelTrip();
+    if (dock_->tripRun()->running()) loop.exec();
+    return outcome;
+  }
+  bool runAndWait() {
+    const std::optional<bool> outcome = pressRun();
+    EXPECT_TRUE(outcome.has_value()) << "the run did not finish in time";
+    EXPECT_TRUE(outcome.value_or(false)) << dock_->status().toStdString();
+    return outcome.value_or(false);
+  }
+
+  void expectPositionsShown() {
+    const auto& r = dock_->tripRun()->results();
+    ASSERT_TRUE(r.positions);
+    EXPECT_EQ(QgsProject::instance()->mapLayer(r.positions->id()), r.positions.data());
+    EXPECT_EQ(r.positions->featureCount(), summary_.epochs);
+    EXPECT_EQ(r.match.value("TOTAL_EPOCHS").toLongLong(), summary_.epochs);
+    EXPECT_EQ(r.positions->renderer()->type(), "categorizedSymbol");  // styled by the algorithm
+    const QTableWidget& epochs = *dock_->epochTable();
+    EXPECT_EQ(epochs.item(3, 0)->text(), QString::number(summary_.epochs));
+    EXPECT_EQ(epochs.item(0, 0)->text(), r.match.value("GPS_EPOCHS").toString());
+    EXPECT_EQ(epochs.item(1, 0)->text(), r.match.value("ODOMETER_EPOCHS").toString());
+    const auto& series = dock_->errorPlot()->series();
+    ASSERT_GE(series.size(), 2);
+    EXPECT_GT(series[0].points.size(), summary_.epochs / 2);  // open sky: GPS most of the time
+    EXPECT_LE(series[0].points.size(), r.match.value("GPS_EPOCHS").toInt());
+    EXPECT_EQ(dock_->factorPlot()->series().size(), 2);
+  }
+
+  std::filesystem::path dir_;
+  ommgps::sim::TripSummary summary_;
+  std::unique_ptr<OmmgpsDock> dock_;
+};
+
+TEST_F(PanelRunTest, WithoutBeaconsMatchesTheTripAndShowsItsEpochs) {
+  ASSERT_TRUE(runAndWait());
+  expectPositionsShown();
+  EXPECT_EQ(dock_->errorPlot()->series().size(), 2);  // no beacon series
+  EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(), "–");
+}
+
+TEST_F(PanelRunTest, WithBeaconsAlsoEvaluatesAndFillsTheTables) {
+  if (!hasAlgorithm("ommgps:evaluatebeacons")) {
+    GTEST_SKIP() << "ommgps:evaluatebeacons is not available";
+  }
+  child<QgsFileWidget>(*dock_, "beacons")->setFilePath(file(Files::kBeacons));
+  ASSERT_TRUE(runAndWait());
+  expectPositionsShown();
+  const auto& r = dock_->tripRun()->results();
+  ASSERT_TRUE(r.statistics && r.beacon_accuracy);
+  EXPECT_EQ(QgsProject::instance()->mapLayer(r.statistics->id()), r.statistics.data());
+  EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(),
+            QString::number(r.evaluation.value("MEAN_ERROR").toDouble(), 'f', 1));
+  EXPECT_EQ(dock_->accuracyTable()->item(1, 2)->text(),
+            QString::number(r.evaluation.value("GPS_ONLY_MEAN_ERROR").toDouble(), 'f', 1));
+  const auto& series = dock_->errorPlot()->series();
+  ASSERT_EQ(series.size(), 3);
+  EXPECT_EQ(series[2].points.size(), r.beacon_accuracy->featureCount());
+}
+
+TEST_F(PanelRunTest, CancelStopsTheRunAndSaysSo) {
+  EXPECT_EQ(pressRun(true), std::optional<bool>(false));
+  EXPECT_TRUE(dock_->status().contains("cancel")) << dock_->status().toStdString();
+  EXPECT_FALSE(dock_->tripRun()->running());
+}
+
+TEST_F(PanelRunTest, AMissingInputIsRefusedBeforeAnyTaskStarts) {
+  child<QgsFileWidget>(*dock_, "odometer")->setFilePath(QString());
+  dock_->runTrip();
+  EXPECT_FALSE(dock_->tripRun()->running());
+  EXPECT_TRUE(dock_->status().contains("ODOMETER")) << dock_->status().toStdString();
+}
+
+}  // namespace

@@ -1,0 +1,161 @@
+#include "panel/plot_series.hpp"
+
+#include "ommgps/core/input_error.hpp"
+
+#include <qgsfeatureiterator.h>
+#include <qgsfeaturerequest.h>
+#include <qgsvectorlayer.h>
+
+#include <QDateTime>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace ommgps::plugin {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The indices of `names` in the layer's fields; throws naming the layer and the field.
+QVector<int> requireFields(const QgsVectorLayer& layer, const QStringList& names) {
+  QVector<int> indices;
+  for (const QString& name : names) {
+    const int index = layer.fields().lookupField(name);
+    if (index < 0) {
+      throw InputError("layer '" + layer.name().toStdString() + "'",
+                       "has no field '" + name.toStdString() + "' (expected an output of " +
+                           "the OMMGPS algorithms)");
+    }
+    indices << index;
+  }
+  return indices;
+}
+
+double number(const QVariant& value) {
+  bool ok = false;
+  const double v = value.isNull() ? kNaN : value.toDouble(&ok);
+  return ok ? v : kNaN;
+}
+
+// Calls fn(feature) for every feature of the layer, attributes only.
+template <typename Fn>
+void forEachFeature(const QgsVectorLayer& layer, Fn fn) {
+  QgsFeature feature;
+  QgsFeatureIterator it =
+      layer.getFeatures(QgsFeatureRequest().setFlags(QgsFeatureRequest::NoGeometry));
+  while (it.nextFeature(feature)) fn(feature);
+}
+
+void sortByX(PlotSeries& series) {
+  std::stable_sort(series.points.begin(), series.points.end(),
+                   [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
+}
+
+// Adds (x, y) to the series when both are finite.
+void addPoint(PlotSeries& series, double x, double y, QgsFeatureId fid) {
+  if (std::isfinite(x) && std::isfinite(y)) series.points.push_back({x, y, fid});
+}
+
+struct Epoch {
+  QgsFeatureId fid;
+  double chainage;
+};
+
+// The positions epochs by time (s), for finding the epoch of a beacon detection.
+std::map<double, Epoch> epochsByTime(const QgsVectorLayer& positions) {
+  const QVector<int> f = requireFields(positions, {"time", "chainage"});
+  std::map<double, Epoch> epochs;
+  QgsFeature feature;
+  QgsFeatureIterator it =
+      positions.getFeatures(QgsFeatureRequest().setFlags(QgsFeatureRequest::NoGeometry));
+  while (it.nextFeature(feature)) {
+    const double t = timeSeconds(feature.attribute(f[0]));
+    if (std::isfinite(t)) epochs[t] = {feature.id(), number(feature.attribute(f[1]))};
+  }
+  return epochs;
+}
+
+const Epoch* nearest(const std::map<double, Epoch>& epochs, double t) {
+  if (epochs.empty() || !std::isfinite(t)) return nullptr;
+  auto after = epochs.lower_bound(t);
+  if (after == epochs.end()) return &std::prev(after)->second;
+  if (after == epochs.begin()) return &after->second;
+  auto before = std::prev(after);
+  return (t - before->first <= after->first - t) ? &before->second : &after->second;
+}
+
+}  // namespace
+
+QColor sourceColor(const QString& source) {
+  if (source == QLatin1String("gps")) return QColor(46, 158, 68);
+  if (source == QLatin1String("odometer")) return QColor(31, 120, 180);
+  return QColor(158, 158, 158);
+}
+
+double timeSeconds(const QVariant& value) {
+  if (value.isNull()) return kNaN;
+  QDateTime time = value.toDateTime();
+  if (value.type() == QVariant::String) {
+    time = QDateTime::fromString(value.toString(), Qt::ISODateWithMs);
+    if (!time.isValid()) return number(value);
+  }
+  if (!time.isValid()) return number(value);
+  time.setTimeSpec(Qt::UTC);  // GPS time without a zone: only differences matter here
+  return time.toMSecsSinceEpoch() / 1000.0;
+}
+
+QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions) {
+  const QVector<int> f = requireFields(positions, {"chainage", "raw_distance_m", "source"});
+  PlotSeries gps{QObject::tr("Raw fix to route, GPS epochs"), sourceColor("gps")};
+  PlotSeries odometer{QObject::tr("Raw fix to route, odometer epochs"), sourceColor("odometer")};
+  forEachFeature(positions, [&](const QgsFeature& feature) {
+    const QString source = feature.attribute(f[2]).toString();
+    PlotSeries* series = source == QLatin1String("gps")        ? &gps
+                         : source == QLatin1String("odometer") ? &odometer
+                                                               : nullptr;
+    if (series) {
+      addPoint(*series, number(feature.attribute(f[0])), number(feature.attribute(f[1])),
+               feature.id());
+    }
+  });
+  sortByX(gps);
+  sortByX(odometer);
+  return {gps, odometer};
+}
+
+PlotSeries beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
+                                     const QgsVectorLayer& positions) {
+  const QVector<int> f = requireFields(beacons, {"time", "error_m"});
+  const std::map<double, Epoch> epochs = epochsByTime(positions);
+  PlotSeries series{QObject::tr("Beacon error (OMMGPS)"), QColor(20, 20, 20),
+                    PlotSeries::Style::kDiamonds};
+  forEachFeature(beacons, [&](const QgsFeature& feature) {
+    if (const Epoch* epoch = nearest(epochs, timeSeconds(feature.attribute(f[0])))) {
+      addPoint(series, epoch->chainage, number(feature.attribute(f[1])), epoch->fid);
+    }
+  });
+  sortByX(series);
+  return series;
+}
+
+QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions) {
+  const QVector<int> f = requireFields(positions, {"time", "C", "Ct"});
+  PlotSeries c{QObject::tr("C (global factor)"), QColor(200, 40, 40), PlotSeries::Style::kLine};
+  PlotSeries ct{QObject::tr("Ct (moving-window factor)"), QColor(240, 150, 30)};
+  double first = std::numeric_limits<double>::infinity();
+  forEachFeature(positions, [&](const QgsFeature& feature) {
+    const double t = timeSeconds(feature.attribute(f[0]));
+    if (std::isfinite(t)) first = std::min(first, t);
+    addPoint(c, t, number(feature.attribute(f[1])), feature.id());
+    addPoint(ct, t, number(feature.attribute(f[2])), feature.id());
+  });
+  for (PlotSeries* s : {&c, &ct}) {
+    for (PlotPoint& p : s->points) p.x -= first;
+    sortByX(*s);
+  }
+  return {c, ct};
+}
+
+}  // namespace ommgps::plugin

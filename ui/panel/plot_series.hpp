@@ -1,0 +1,56 @@
+#pragma once
+// What the panel plots, read from the algorithms' output layers: each point keeps the id
+// of its epoch's feature in the positions layer, so a click on the plot can select it.
+// Reading only: every number comes from the layers Match trip and Evaluate beacons wrote.
+
+#include <limits>  // before qgsfeatureid.h: its FID_NULL needs it and it does not include it
+
+#include <qgsfeatureid.h>
+
+#include <QColor>
+#include <QString>
+#include <QVector>
+
+class QgsVectorLayer;
+
+namespace ommgps::plugin {
+
+struct PlotPoint {
+  double x = 0.0;
+  double y = 0.0;
+  QgsFeatureId fid = FID_NULL;  // the epoch's feature in the positions layer
+};
+
+struct PlotSeries {
+  enum class Style { kDots, kLine, kDiamonds };
+  PlotSeries() = default;
+  PlotSeries(const QString& label_, const QColor& color_, Style style_ = Style::kDots)
+      : label(label_), color(color_), style(style_) {}
+
+  QString label;  // the legend entry
+  QColor color;
+  Style style = Style::kDots;
+  QVector<PlotPoint> points;  // in ascending x
+};
+
+// The colours of the positions style (ui/styles/positions.qml), by the field "source".
+QColor sourceColor(const QString& source);
+
+// Per epoch, the distance of the raw GPS fix from the route (raw_distance_m) against
+// chainage: one series for GPS epochs and one for odometer epochs; epochs without either
+// value are left out. Throws InputError if the layer lacks a field.
+QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions);
+
+// The beacon errors (error_m of the beacon accuracy layer) against the chainage of the
+// positions epoch nearest in time to each beacon's detection. Throws InputError as above.
+PlotSeries beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
+                                     const QgsVectorLayer& positions);
+
+// The odometer correction factors, C (global) and Ct (moving window; ALGORITHMS.md §4.1),
+// against seconds since the first epoch.
+QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions);
+
+// A time attribute (QDateTime, ISO 8601 text or seconds) in seconds; NaN if it is none.
+double timeSeconds(const QVariant& value);
+
+}  // namespace ommgps::plugin

@@ -1,0 +1,187 @@
+#include "panel/plot_widget.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ommgps::plugin {
+
+namespace {
+
+constexpr double kPickRadiusPx = 6.0;  // how near a click must be to pick a point
+constexpr double kMarkerPx = 3.0;      // marker half-size
+// Margins around the plot area, in pixels: room for tick labels and axis titles.
+constexpr int kLeft = 58, kRight = 12, kTop = 10, kBottom = 40;
+
+QString tickLabel(double value, const QVector<double>& ticks) {
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return QString::number(std::abs(value) < step * 1e-9 ? 0.0 : value, 'f', decimals);
+}
+
+void drawMarker(QPainter& painter, const QPointF& p, PlotSeries::Style style) {
+  if (style == PlotSeries::Style::kDiamonds) {
+    const double r = kMarkerPx + 1.5;
+    QPainterPath diamond;
+    diamond.moveTo(p.x(), p.y() - r);
+    diamond.lineTo(p.x() + r, p.y());
+    diamond.lineTo(p.x(), p.y() + r);
+    diamond.lineTo(p.x() - r, p.y());
+    diamond.closeSubpath();
+    painter.drawPath(diamond);
+  } else {
+    painter.drawEllipse(p, kMarkerPx - 0.5, kMarkerPx - 0.5);
+  }
+}
+
+}  // namespace
+
+PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent) {
+  setBackgroundRole(QPalette::Base);
+  setAutoFillBackground(true);
+}
+
+void PlotWidget::setAxisLabels(const QString& x_label, const QString& y_label) {
+  x_label_ = x_label;
+  y_label_ = y_label;
+  update();
+}
+
+void PlotWidget::setSeries(const QVector<PlotSeries>& series) {
+  series_ = series;
+  update();
+}
+
+PlotFrame PlotWidget::frame() const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double x_lo = inf, x_hi = -inf, y_lo = inf, y_hi = -inf;
+  for (const PlotSeries& s : series_) {
+    for (const PlotPoint& p : s.points) {
+      x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
+      y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+    }
+  }
+  const QRectF area(kLeft, kTop, std::max(1, width() - kLeft - kRight),
+                    std::max(1, height() - kTop - kBottom));
+  return PlotFrame(area, x_lo, x_hi, y_lo, y_hi);
+}
+
+QPointF PlotWidget::pixelOf(const PlotPoint& point) const {
+  return frame().toPixel(point.x, point.y);
+}
+
+std::optional<PlotPoint> PlotWidget::pointAt(const QPointF& pixel) const {
+  const PlotFrame f = frame();
+  std::optional<PlotPoint> best;
+  double best_distance = kPickRadiusPx;
+  for (const PlotSeries& s : series_) {
+    for (const PlotPoint& p : s.points) {
+      const QPointF d = f.toPixel(p.x, p.y) - pixel;
+      const double distance = std::hypot(d.x(), d.y());
+      if (distance <= best_distance) best = p, best_distance = distance;
+    }
+  }
+  return best;
+}
+
+void PlotWidget::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
+  if (const auto point = pointAt(event->localPos())) emit pointClicked(point->fid);
+}
+
+void PlotWidget::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const PlotFrame f = frame();
+  drawAxes(painter, f);
+  painter.save();
+  painter.setClipRect(
+      f.area().adjusted(-kMarkerPx - 2, -kMarkerPx - 2, kMarkerPx + 2, kMarkerPx + 2));
+  for (const PlotSeries& s : series_) drawSeries(painter, f, s);
+  painter.restore();
+  drawLegend(painter, f);
+}
+
+void PlotWidget::drawAxes(QPainter& painter, const PlotFrame& f) const {
+  const QRectF& a = f.area();
+  const QFontMetrics metrics = painter.fontMetrics();
+  const QColor grid = palette().color(QPalette::Mid).lighter(140);
+  painter.setPen(palette().color(QPalette::Text));
+  for (double t : f.xTicks()) {
+    const double x = f.toPixel(t, 0).x();
+    painter.setPen(grid);
+    painter.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
+    painter.setPen(palette().color(QPalette::Text));
+    painter.drawLine(QPointF(x, a.bottom()), QPointF(x, a.bottom() + 4));
+    const QString label = tickLabel(t, f.xTicks());
+    painter.drawText(
+        QPointF(x - metrics.horizontalAdvance(label) / 2.0, a.bottom() + 6 + metrics.ascent()),
+        label);
+  }
+  for (double t : f.yTicks()) {
+    const double y = f.toPixel(0, t).y();
+    painter.setPen(grid);
+    painter.drawLine(QPointF(a.left(), y), QPointF(a.right(), y));
+    painter.setPen(palette().color(QPalette::Text));
+    painter.drawLine(QPointF(a.left() - 4, y), QPointF(a.left(), y));
+    const QString label = tickLabel(t, f.yTicks());
+    painter.drawText(
+        QPointF(a.left() - 6 - metrics.horizontalAdvance(label), y + metrics.ascent() / 2.0 - 1),
+        label);
+  }
+  painter.drawRect(a);
+  painter.drawText(QRectF(a.left(), height() - metrics.height() - 2, a.width(), metrics.height()),
+                   Qt::AlignHCenter, x_label_);
+  painter.save();
+  painter.translate(2, a.center().y());
+  painter.rotate(-90);
+  painter.drawText(QRectF(-a.height() / 2, 0, a.height(), metrics.height()), Qt::AlignHCenter,
+                   y_label_);
+  painter.restore();
+}
+
+void PlotWidget::drawSeries(QPainter& painter, const PlotFrame& f, const PlotSeries& s) const {
+  painter.setPen(QPen(s.color, 1.2));
+  if (s.style == PlotSeries::Style::kLine) {
+    QPolygonF line;
+    for (const PlotPoint& p : s.points) line << f.toPixel(p.x, p.y);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPolyline(line);
+    return;
+  }
+  painter.setBrush(s.color);
+  for (const PlotPoint& p : s.points) drawMarker(painter, f.toPixel(p.x, p.y), s.style);
+}
+
+void PlotWidget::drawLegend(QPainter& painter, const PlotFrame& f) const {
+  const QFontMetrics metrics = painter.fontMetrics();
+  int widest = 0;
+  for (const PlotSeries& s : series_) widest = std::max(widest, metrics.horizontalAdvance(s.label));
+  const double row = metrics.height() + 2;
+  const QRectF box(f.area().right() - widest - 30, f.area().top() + 4, widest + 26,
+                   row * series_.size() + 4);
+  if (series_.isEmpty()) return;
+  painter.setPen(palette().color(QPalette::Mid));
+  QColor fill = palette().color(QPalette::Base);
+  fill.setAlpha(220);
+  painter.setBrush(fill);
+  painter.drawRect(box);
+  for (int i = 0; i < series_.size(); ++i) {
+    const PlotSeries& s = series_[i];
+    const QPointF mark(box.left() + 11, box.top() + 2 + row * (i + 0.5));
+    painter.setPen(QPen(s.color, 1.2));
+    painter.setBrush(s.color);
+    if (s.style == PlotSeries::Style::kLine) {
+      painter.drawLine(mark - QPointF(7, 0), mark + QPointF(7, 0));
+    } else {
+      drawMarker(painter, mark, s.style);
+    }
+    painter.setPen(palette().color(QPalette::Text));
+    painter.drawText(QPointF(box.left() + 22, mark.y() + metrics.ascent() / 2.0 - 1), s.label);
+  }
+}
+
+}  // namespace ommgps::plugin
