@@ -7,5 +7,6 @@ namespace ommgps::plugin {
 
 QgsProcessingAlgorithm* newBuildOffsetRoute();
 QgsProcessingAlgorithm* newSimulateTrip();
+QgsProcessingAlgorithm* newMatchTrip();
 
 }  // namespace ommgps::plugin

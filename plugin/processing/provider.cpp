@@ -43,6 +43,7 @@ QString Provider::svgIconPath() const {
 void Provider::loadAlgorithms() {
   addAlgorithm(newBuildOffsetRoute());
   addAlgorithm(newSimulateTrip());
+  addAlgorithm(newMatchTrip());
 }
 
 }  // namespace ommgps::plugin

@@ -1,0 +1,363 @@
+// libommgps first: Qt's `signals` keyword macro would rewrite a member named so in the
+// gnss headers that the trip runner's header brings in.
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/io/match_report.hpp"
+#include "ommgps/io/trip_runner.hpp"
+
+#include "processing/algorithm.hpp"
+#include "processing/algorithms.hpp"
+
+#include <qgspoint.h>
+#include <qgsprocessingoutputs.h>
+#include <qgsprocessingparameters.h>
+#include <qgsprocessingutils.h>
+#include <qgsrasterlayer.h>
+
+#include <QFile>
+#include <cmath>
+#include <optional>
+
+#include "processing/feedback_progress.hpp"
+#include "processing/fix_layer.hpp"
+#include "processing/output_style.hpp"
+#include "processing/raster_layer.hpp"
+#include "processing/route_layer.hpp"
+#include "processing/run_parameter_inputs.hpp"
+#include "processing/table_fields.hpp"
+
+namespace ommgps::plugin {
+
+namespace {
+
+const char* const kEpochOutputs[][2] = {{"TOTAL_EPOCHS", "Epochs"},
+                                        {"GPS_EPOCHS", "Epochs positioned by GPS"},
+                                        {"ODOMETER_EPOCHS", "Epochs positioned by the odometer"},
+                                        {"NONE_EPOCHS", "Epochs without a position"}};
+
+QgsGeometry pointZ(const Vec3& xyz) {
+  return QgsGeometry(new QgsPoint(xyz.x(), xyz.y(), xyz.z()));
+}
+
+// Where an optional output was asked for: an optional sink or file left empty is skipped.
+bool isRequested(const QVariant& value) {
+  QVariant sink = value;
+  if (value.canConvert<QgsProcessingOutputLayerDefinition>()) {
+    sink = value.value<QgsProcessingOutputLayerDefinition>().sink.staticValue();
+  }
+  return sink.isValid() && !sink.isNull() && !sink.toString().isEmpty();
+}
+
+// The odometer's data rows: one per second on a bus, so about the number of epochs, for
+// the progress bar only (a RINEX file would have to be read twice to count its epochs).
+long odometerRows(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return 0;
+  long rows = -1;  // the header
+  while (!file.atEnd()) rows += !file.readLine().trimmed().isEmpty();
+  return rows;
+}
+
+// The features of one output, kept until the run has finished: a canceled or failed run
+// writes nothing.
+struct PendingTable {
+  QgsFields fields;
+  QgsFeatureList features;
+  void add(const std::vector<io::FieldValue>& row, const QgsGeometry& geometry) {
+    features << tableFeature(fields, row, geometry);
+  }
+};
+
+// Processing algorithm "Match trip to route (OMMGPS)": a whole trip through libommgps's
+// io::runTrip (the loop of `ommgps match`), from QGIS layers and files to QGIS sinks.
+class MatchTrip : public Algorithm {
+ public:
+  MatchTrip()
+      : Algorithm({Group::kPositioning, "matchtrip",
+                   QT_TRANSLATE_NOOP("ommgps", "Match trip to route (OMMGPS)"),
+                   QT_TRANSLATE_NOOP("ommgps",
+                                     "map matching,gps,odometer,calibration,bus,route,rinex,"
+                                     "positioning,accuracy,ommgps")}) {}
+  QgsProcessingAlgorithm* createInstance() const override { return new MatchTrip; }
+  void initAlgorithm(const QVariantMap& configuration) override;
+
+ protected:
+  QString helpSummary() const override;
+  QVariantMap run(const QVariantMap& parameters, QgsProcessingContext& context,
+                  QgsProcessingFeedback* feedback) override;
+
+ private:
+  void addInputParameters();
+  void addOutputParameters();
+  io::TripRunOptions runOptions(const QVariantMap& parameters, QgsProcessingContext& context,
+                                FeedbackProgress& progress) const;
+  QString writeTable(const QVariantMap& parameters, const QString& name,
+                     QgsProcessingContext& context, const PendingTable& table,
+                     QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs,
+                     std::optional<OutputStyle> style, const FeedbackProgress& progress) const;
+};
+
+}  // namespace
+
+QString MatchTrip::helpSummary() const {
+  return QObject::tr(
+      "<p>Positions a vehicle on its known route every epoch from GPS and its odometer, and "
+      "tells which GPS fixes were accurate: each GPS position (single point positioning from "
+      "RINEX, aided by the DTM height, or fixes another receiver computed) is map-matched to "
+      "the route and accepted by the paper's five criteria; accepted fixes calibrate the "
+      "odometer, which positions the vehicle in between. The same run as <code>ommgps "
+      "match</code>: the outputs have its columns and the report is its JSON.</p>"
+      "<p>Give either OBSERVATIONS with NAVIGATION, or FIXES with their time field. Every "
+      "engine parameter of <code>ommgps params</code> is a parameter here, named by its group "
+      "and name joined by an underscore and upper-cased (matching / gate_dist_m is "
+      "MATCHING_GATE_DIST_M); the rarely tuned ones are under Advanced.</p>"
+      "<p>Positions has one feature per epoch (no geometry where there was no position). "
+      "Cancel stops the run and writes nothing.</p>");
+}
+
+void MatchTrip::initAlgorithm(const QVariantMap&) {
+  addInputParameters();
+  const io::ParameterRegistry registry;
+  for (RunParameterInput& input : runParameterInputs(registry)) {
+    QgsProcessingParameterDefinition* d = input.definition.release();
+    addDocumented(d, d->help(), input.advanced);
+  }
+  addOutputParameters();
+}
+
+void MatchTrip::addInputParameters() {
+  addRouteParameters(
+      QObject::tr("Line layer of the road centre-line, in a projected CRS in metres; its "
+                  "features (or the selected ones) are joined end to end in travel order. The "
+                  "outputs are in its CRS."));
+  addDtmParameter(
+      QObject::tr("Terrain raster (any CRS): heights for the SPP height aid and the 3D "
+                  "route chainage (Algorithm 2). Without it neither is used."));
+  addDocumented(new QgsProcessingParameterFile(
+                    QStringLiteral("OBSERVATIONS"), QObject::tr("RINEX observations"),
+                    QgsProcessingParameterFile::File, QString(), QVariant(), true,
+                    QObject::tr("RINEX observations (*.obs *.rnx *.crx *.*o *.*d *.gz);;All "
+                                "files (*)")),
+                QObject::tr("RINEX 2/3 observation file (plain, gzip or Hatanaka). Needs "
+                            "NAVIGATION; not with FIXES."));
+  addDocumented(new QgsProcessingParameterMultipleLayers(QStringLiteral("NAVIGATION"),
+                                                         QObject::tr("RINEX navigation files"),
+                                                         QgsProcessing::TypeFile, QVariant(), true),
+                QObject::tr("Broadcast ephemerides for OBSERVATIONS; several files are merged."));
+  addDocumented(new QgsProcessingParameterFeatureSource(
+                    QStringLiteral("FIXES"), QObject::tr("GPS fixes (point layer)"),
+                    {QgsProcessing::TypeVectorPoint}, QVariant(), true),
+                QObject::tr("Positions another receiver computed, instead of RINEX: one point "
+                            "per fix in increasing time (the selected ones only where asked); "
+                            "fields nsat (or sat), hdop, pdop are used when present."));
+  addDocumented(new QgsProcessingParameterField(QStringLiteral("FIX_TIME_FIELD"),
+                                                QObject::tr("Time field of the fixes"),
+                                                QStringLiteral("time"), QStringLiteral("FIXES"),
+                                                QgsProcessingParameterField::Any, false, true),
+                QObject::tr("Date-time field, or ISO 8601 text (GPS time when it has no zone)."));
+  addDocumented(new QgsProcessingParameterFile(
+                    QStringLiteral("ODOMETER"), QObject::tr("Odometer (CSV)"),
+                    QgsProcessingParameterFile::File, QStringLiteral("csv"), QVariant(), false,
+                    QObject::tr("CSV files (*.csv);;All files (*)")),
+                QObject::tr("Columns time and distance_m (cumulative metres) or count "
+                            "(cumulative pulses)."));
+  addDocumented(new QgsProcessingParameterNumber(
+                    QStringLiteral("PULSES_PER_METRE"), QObject::tr("Odometer pulses per metre"),
+                    QgsProcessingParameterNumber::Double, 0.0, false, 0.0),
+                QObject::tr("For a count odometer; 0: from ODOMETER_ODO_M_PER_COUNT."), true);
+  addDocumented(
+      new QgsProcessingParameterFile(
+          QStringLiteral("BEACONS"), QObject::tr("Beacons (CSV)"), QgsProcessingParameterFile::File,
+          QStringLiteral("csv"), QVariant(), true, QObject::tr("CSV files (*.csv);;All files (*)")),
+      QObject::tr("Columns id, time, x, y (route CRS): accuracy at the beacons "
+                  "(Tables 2-3 of the paper)."));
+  addDocumented(new QgsProcessingParameterFile(
+                    QStringLiteral("TRUTH"), QObject::tr("Truth trajectory (CSV)"),
+                    QgsProcessingParameterFile::File, QStringLiteral("csv"), QVariant(), true,
+                    QObject::tr("CSV files (*.csv);;All files (*)")),
+                QObject::tr("Columns time, x, y[, z] (route CRS): per-epoch errors in the "
+                            "report."));
+  addDocumented(new QgsProcessingParameterBoolean(QStringLiteral("POSTPROCESS"),
+                                                  QObject::tr("Post-process"), true),
+                QObject::tr("Also bridge odometer stretches forward and backward between "
+                            "accepted GPS epochs."));
+}
+
+void MatchTrip::addOutputParameters() {
+  addDocumented(new QgsProcessingParameterFeatureSink(QStringLiteral("OUTPUT"),
+                                                      QObject::tr("Matched positions"),
+                                                      QgsProcessing::TypeVectorPoint),
+                QObject::tr("One point per epoch on the route line, with the columns of "
+                            "ommgps match's positions layer; styled by source."));
+  addDocumented(new QgsProcessingParameterFeatureSink(QStringLiteral("RAW_FIXES"),
+                                                      QObject::tr("Raw GPS fixes"),
+                                                      QgsProcessing::TypeVectorPoint),
+                QObject::tr("One point per GPS position before matching; styled by accepted."));
+  addDocumented(new QgsProcessingParameterFeatureSink(
+                    QStringLiteral("POSTPROCESSED"), QObject::tr("Post-processed positions"),
+                    QgsProcessing::TypeVectorPoint, QVariant(), true, false),
+                QObject::tr("The forward-backward positions (with POSTPROCESS)."));
+  addDocumented(new QgsProcessingParameterFeatureSink(
+                    QStringLiteral("BEACONS_OUTPUT"), QObject::tr("Accuracy at the beacons"),
+                    QgsProcessing::TypeVectorPoint, QVariant(), true, false),
+                QObject::tr("One point per beacon with the OMMGPS and GPS-only errors (with "
+                            "BEACONS); graduated by error."));
+  addDocumented(new QgsProcessingParameterFileDestination(
+                    QStringLiteral("REPORT"), QObject::tr("Report (JSON)"),
+                    QObject::tr("JSON files (*.json)"), QVariant(), true, false),
+                QObject::tr("The statistics, as ommgps match --report writes them."));
+  for (const auto& o : kEpochOutputs)
+    addOutput(new QgsProcessingOutputNumber(o[0], QObject::tr(o[1])));
+  addOutput(new QgsProcessingOutputNumber(QStringLiteral("MEAN_ERROR"),
+                                          QObject::tr("Mean error at the beacons (m)")));
+}
+
+io::TripRunOptions MatchTrip::runOptions(const QVariantMap& parameters,
+                                         QgsProcessingContext& context,
+                                         FeedbackProgress& progress) const {
+  io::TripRunOptions o;
+  o.streams.observations =
+      parameterAsFile(parameters, QStringLiteral("OBSERVATIONS"), context).toStdString();
+  std::unique_ptr<QgsProcessingFeatureSource> fixes(
+      parameterAsSource(parameters, QStringLiteral("FIXES"), context));
+  if (o.streams.observations.empty() == !fixes) {
+    throw InputError("parameters OBSERVATIONS and FIXES",
+                     "give exactly one: RINEX observations (with NAVIGATION) or a layer of GPS "
+                     "fixes");
+  }
+  if (fixes) {
+    const QString time_field =
+        parameterAsString(parameters, QStringLiteral("FIX_TIME_FIELD"), context);
+    const QString copy = QgsProcessingUtils::generateTempFilename(QStringLiteral("fixes.gpkg"));
+    writeFixesForReader(*fixes, time_field.isEmpty() ? QStringLiteral("time") : time_field, copy,
+                        context, progress);
+    o.streams.fixes = copy.toStdString();
+    o.streams.fix_time_field = time_field.isEmpty() ? "time" : time_field.toStdString();
+  }
+  o.streams.odometer =
+      parameterAsFile(parameters, QStringLiteral("ODOMETER"), context).toStdString();
+  if (o.streams.odometer.empty()) {
+    throw InputError("parameter ODOMETER",
+                     "missing: the odometer CSV (time plus distance_m or "
+                     "count) is required");
+  }
+  o.streams.pulses_per_metre =
+      parameterAsDouble(parameters, QStringLiteral("PULSES_PER_METRE"), context);
+  o.beacons = parameterAsFile(parameters, QStringLiteral("BEACONS"), context).toStdString();
+  o.truth = parameterAsFile(parameters, QStringLiteral("TRUTH"), context).toStdString();
+  o.postprocess = parameterAsBool(parameters, QStringLiteral("POSTPROCESS"), context);
+  return o;
+}
+
+QString MatchTrip::writeTable(const QVariantMap& parameters, const QString& name,
+                              QgsProcessingContext& context, const PendingTable& table,
+                              QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs,
+                              std::optional<OutputStyle> style,
+                              const FeedbackProgress& progress) const {
+  OutputSink sink = createSink(parameters, name, context, table.fields, geometry, crs);
+  for (QgsFeature f : table.features) sink.add(f);
+  const QString destination = sink.finish();
+  if (style) styleOutput(destination, *style, context, progress);
+  return destination;
+}
+
+QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& context,
+                           QgsProcessingFeedback* feedback) {
+  FeedbackProgress progress(feedback);
+  const io::ParameterRegistry registry;
+  const io::RunParameters params = runParametersFrom(registry, parameters, *this, context);
+  io::TripRunOptions options = runOptions(parameters, context, progress);
+
+  const std::unique_ptr<QgsProcessingFeatureSource> route_source =
+      requiredSource(parameters, QStringLiteral("INPUT"), context);
+  const QgsCoordinateReferenceSystem crs = route_source->sourceCrs();
+  io::RouteLine route = readRouteLine(
+      *route_source, parameterAsBool(parameters, QStringLiteral("REVERSE"), context), progress);
+  io::TripSetupOptions setup_options;
+  if (const QgsRasterLayer* dtm =
+          parameterAsRasterLayer(parameters, QStringLiteral("DTM"), context)) {
+    setup_options.dtm = gdalSource(*dtm);
+  }
+  for (const QString& nav :
+       parameterAsFileList(parameters, QStringLiteral("NAVIGATION"), context)) {
+    if (!nav.isEmpty()) setup_options.navigation.push_back(nav.toStdString());
+  }
+  progress.throwIfCanceled();
+  const io::TripSetup setup(std::move(route), setup_options, params.engine.route);
+  for (const std::string& note : setup.notes()) progress.info(QString::fromStdString(note));
+
+  PendingTable positions{qgsFields(io::fieldsOf(io::positionColumns())), {}};
+  PendingTable raw{qgsFields(io::fieldsOf(io::rawFixColumns())), {}};
+  PendingTable postprocessed{qgsFields(io::postprocessedFields()), {}};
+  const bool want_postprocessed =
+      options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")));
+  if (want_postprocessed) {
+    options.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p,
+                                   std::optional<double> z) {
+      postprocessed.add(io::postprocessedRow(t, p, z),
+                        pointZ({p.point.x(), p.point.y(), z.value_or(0.0)}));
+    };
+  }
+  const long total = odometerRows(QString::fromStdString(options.streams.odometer));
+  const auto on_epoch = [&](long n, const engine::EpochSolution& e) {
+    if (progress.canceled()) return false;
+    progress.step(std::min(n, total), total);
+    QgsGeometry at;  // none where the epoch has no position
+    if (e.position)
+      at = pointZ({e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0)});
+    positions.add(io::rowOf(io::positionColumns(), e), at);
+    if (e.raw)
+      raw.add(io::rowOf(io::rawFixColumns(), e),
+              pointZ({e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal}));
+    return true;
+  };
+  const std::optional<io::TripRunReport> report = io::runTrip(setup, options, params, on_epoch);
+  if (!report) throw QgsProcessingException(QObject::tr("canceled by the user: nothing written"));
+  if (!report->defects.empty()) {
+    progress.warn(
+        QObject::tr("skipped: %1").arg(QString::fromStdString(report->defects.summary())));
+  }
+
+  QVariantMap results;
+  results.insert(QStringLiteral("OUTPUT"),
+                 writeTable(parameters, QStringLiteral("OUTPUT"), context, positions,
+                            QgsWkbTypes::PointZ, crs, OutputStyle::kPositions, progress));
+  results.insert(QStringLiteral("RAW_FIXES"),
+                 writeTable(parameters, QStringLiteral("RAW_FIXES"), context, raw,
+                            QgsWkbTypes::PointZ, crs, OutputStyle::kRawFixes, progress));
+  if (want_postprocessed) {
+    results.insert(QStringLiteral("POSTPROCESSED"),
+                   writeTable(parameters, QStringLiteral("POSTPROCESSED"), context, postprocessed,
+                              QgsWkbTypes::PointZ, crs, std::nullopt, progress));
+  }
+  const auto& beacons = report->ommgps.beacons;
+  if (beacons && isRequested(parameters.value(QStringLiteral("BEACONS_OUTPUT")))) {
+    PendingTable table{qgsFields(io::beaconFields()), {}};
+    for (size_t i = 0; i < beacons->beacons.size() && i < report->beacons.size(); ++i) {
+      const Vec2& b = report->beacons[i].truth;
+      table.add(io::beaconRow(beacons->beacons[i], report->beacons[i]),
+                QgsGeometry(new QgsPoint(b.x(), b.y())));
+    }
+    results.insert(QStringLiteral("BEACONS_OUTPUT"),
+                   writeTable(parameters, QStringLiteral("BEACONS_OUTPUT"), context, table,
+                              QgsWkbTypes::Point, crs, OutputStyle::kBeaconErrors, progress));
+  }
+  if (isRequested(parameters.value(QStringLiteral("REPORT")))) {
+    const QString path = parameterAsFileOutput(parameters, QStringLiteral("REPORT"), context);
+    io::writeReportJson(path.toStdString(), *report, params);
+    results.insert(QStringLiteral("REPORT"), path);
+  }
+  const io::EpochCounts& c = report->epochs;
+  const long counts[] = {c.total, c.gps, c.odometer, c.none};
+  for (size_t i = 0; i < std::size(counts); ++i) {
+    results.insert(kEpochOutputs[i][0], static_cast<qlonglong>(counts[i]));
+  }
+  const double mean = beacons ? beacons->ommgps.mean : std::nan("");
+  results.insert(QStringLiteral("MEAN_ERROR"), std::isfinite(mean) ? QVariant(mean) : QVariant());
+  return results;
+}
+
+QgsProcessingAlgorithm* newMatchTrip() {
+  return new MatchTrip;
+}
+
+}  // namespace ommgps::plugin

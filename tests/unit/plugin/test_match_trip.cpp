@@ -1,0 +1,331 @@
+// "Match trip to route (OMMGPS)" against libommgps's own io::runTrip on the same simulated
+// trip (the sample route, london-canyon): the same epochs, positions, sources, raw fixes,
+// post-processed positions, beacon errors and report; a registry parameter set through its
+// Processing name; fixes from a point layer (and its selection); cancel; bad inputs; and a
+// run on the dialog's worker thread (QgsProcessingAlgRunnerTask).
+
+// libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
+#include "ommgps/io/match_report.hpp"
+#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/simulation/trip_simulator.hpp"
+
+#include <gtest/gtest.h>
+#include <qgsapplication.h>
+#include <qgsprocessingalgrunnertask.h>
+#include <qgsprocessingregistry.h>
+#include <qgsproject.h>
+#include <qgsproviderregistry.h>
+#include <qgstaskmanager.h>
+
+#include <QEventLoop>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "../../test_support.hpp"
+#include "processing_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ommgps::test::runAlgorithm;
+using Files = ommgps::sim::TripFiles;
+
+const fs::path kRoute = ommgps::test::sourceDir() / "data" / "sample-route.geojson";
+
+struct Direct {  // what io::runTrip gives on the same files
+  std::vector<ommgps::engine::EpochSolution> epochs;
+  long postprocessed = 0;
+  ommgps::io::TripRunReport report;
+};
+
+class MatchTripTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    trip_ = new fs::path(ommgps::test::scratchDir("plugin-match-trip"));
+    auto p = ommgps::sim::presetParameters("london-canyon");
+    p.seed = 3;
+    ommgps::sim::simulateTrip(p, ommgps::io::readRouteLine(kRoute, {}),
+                              (ommgps::test::sourceDir() / "data" / "sample-dtm.tif").string(),
+                              *trip_);
+  }
+  static void TearDownTestSuite() { delete trip_; }
+  void SetUp() override {
+    out_ = ommgps::test::scratchDir(
+        "plugin-match-" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  }
+  void TearDown() override { QgsProject::instance()->removeAllMapLayers(); }
+
+  static QString file(const char* name) { return QString::fromStdString((*trip_ / name).string()); }
+  QString out(const char* name) const { return QString::fromStdString((out_ / name).string()); }
+
+  QVariantMap rinexParameters() const {
+    return {{"INPUT", QString::fromStdString(kRoute.string())},
+            {"DTM", file(Files::kDtm)},
+            {"OBSERVATIONS", file(Files::kObservations)},
+            {"NAVIGATION", QStringList{file(Files::kNavigation)}},
+            {"ODOMETER", file(Files::kOdometer)},
+            {"PULSES_PER_METRE", 4.0},  // the simulator's odometer
+            {"BEACONS", file(Files::kBeacons)},
+            {"OUTPUT", out("positions.gpkg")},
+            {"RAW_FIXES", out("raw.gpkg")},
+            {"POSTPROCESSED", out("postprocessed.gpkg")},
+            {"BEACONS_OUTPUT", out("beacons.gpkg")},
+            {"REPORT", out("report.json")}};
+  }
+
+  static Direct runDirect(const ommgps::io::RunParameters& params,
+                          ommgps::io::TripStreams streams) {
+    ommgps::io::TripSetupOptions so;
+    so.route = kRoute.string();
+    so.dtm = (*trip_ / Files::kDtm).string();
+    so.navigation = {(*trip_ / Files::kNavigation).string()};
+    const ommgps::io::TripSetup setup(so, params.engine.route);
+    ommgps::io::TripRunOptions o;
+    o.streams = std::move(streams);
+    o.streams.odometer = (*trip_ / Files::kOdometer).string();
+    o.streams.pulses_per_metre = 4.0;
+    o.beacons = (*trip_ / Files::kBeacons).string();
+    Direct d;
+    o.on_postprocessed = [&](const auto&, const auto&, auto) { ++d.postprocessed; };
+    d.report = *ommgps::io::runTrip(setup, o, params, [&](long, const auto& e) {
+      d.epochs.push_back(e);
+      return true;
+    });
+    return d;
+  }
+  static Direct runDirectRinex(const ommgps::io::RunParameters& params = {}) {
+    ommgps::io::TripStreams s;
+    s.observations = (*trip_ / Files::kObservations).string();
+    return runDirect(params, s);
+  }
+
+  static fs::path* trip_;
+  fs::path out_;
+};
+fs::path* MatchTripTest::trip_ = nullptr;
+
+std::vector<QgsFeature> features(const QVariant& output) {
+  std::vector<QgsFeature> out;
+  auto layer = ommgps::test::openOutput(output);
+  if (!layer) return out;
+  QgsFeatureIterator it = layer->getFeatures(QgsFeatureRequest().addOrderBy("fid"));
+  for (QgsFeature f; it.nextFeature(f);) out.push_back(f);
+  return out;
+}
+
+void expectSamePositions(const std::vector<QgsFeature>& plugin, const Direct& direct) {
+  ASSERT_EQ(plugin.size(), direct.epochs.size());
+  for (size_t i = 0; i < plugin.size(); ++i) {
+    const auto& e = direct.epochs[i];
+    const QgsFeature& f = plugin[i];
+    ASSERT_EQ(f.attribute("time").toString().toStdString(), e.time.iso()) << i;
+    EXPECT_EQ(f.attribute("source").toString().toStdString(),
+              std::string(ommgps::engine::sourceName(e.source)))
+        << i;
+    // An epoch without a position has no geometry (QGIS writes it to a GeoPackage as EMPTY).
+    ASSERT_EQ(f.hasGeometry() && !f.geometry().isEmpty(), e.position.has_value()) << i;
+    if (!e.position) continue;
+    const QgsPointXY p = f.geometry().asPoint();
+    EXPECT_NEAR(p.x(), e.position->point.x(), 1e-6) << i;
+    EXPECT_NEAR(p.y(), e.position->point.y(), 1e-6) << i;
+    EXPECT_NEAR(f.attribute("chainage").toDouble(), e.position->s2, 1e-6) << i;
+  }
+}
+
+TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
+  const auto run = runAlgorithm("matchtrip", rinexParameters());
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const Direct direct = runDirectRinex();
+  const auto& c = direct.report.epochs;
+  ASSERT_GT(c.gps, 0);  // the trip exercises both sources
+  ASSERT_GT(c.odometer, 0);
+  EXPECT_EQ(run.outputs["TOTAL_EPOCHS"].toLongLong(), c.total);
+  EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), c.gps);
+  EXPECT_EQ(run.outputs["ODOMETER_EPOCHS"].toLongLong(), c.odometer);
+  EXPECT_EQ(run.outputs["NONE_EPOCHS"].toLongLong(), c.none);
+  expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+
+  const auto raw = features(run.outputs["RAW_FIXES"]);
+  ASSERT_EQ(static_cast<long>(raw.size()), c.raw);
+  size_t k = 0;
+  for (const auto& e : direct.epochs) {
+    if (!e.raw) continue;
+    EXPECT_NEAR(raw[k].geometry().asPoint().x(), e.raw->en.x(), 1e-6);
+    EXPECT_EQ(raw[k++].attribute("accepted").toInt(), int(e.accepted));
+  }
+  EXPECT_EQ(static_cast<long>(features(run.outputs["POSTPROCESSED"]).size()), direct.postprocessed);
+
+  const auto& beacons = *direct.report.ommgps.beacons;
+  const auto plugin_beacons = features(run.outputs["BEACONS_OUTPUT"]);
+  ASSERT_EQ(plugin_beacons.size(), beacons.beacons.size());
+  for (size_t i = 0; i < plugin_beacons.size(); ++i) {
+    const double expected = beacons.beacons[i].error_m;
+    const QVariant got = plugin_beacons[i].attribute("error_m");
+    if (std::isfinite(expected))
+      EXPECT_NEAR(got.toDouble(), expected, 1e-9) << i;
+    else
+      EXPECT_TRUE(got.isNull()) << i;
+  }
+  EXPECT_NEAR(run.outputs["MEAN_ERROR"].toDouble(), beacons.ommgps.mean, 1e-9);
+
+  // The report is ommgps match's JSON.
+  QFile report(run.outputs["REPORT"].toString());
+  ASSERT_TRUE(report.open(QIODevice::ReadOnly));
+  QJsonObject got = QJsonDocument::fromJson(report.readAll()).object();
+  QJsonObject expected =
+      QJsonDocument::fromJson(QByteArray::fromStdString(ommgps::io::reportJson(direct.report, {})))
+          .object();
+  for (const char* key : {"seconds", "notes"}) {  // wall time; the route read by QGIS or OGR
+    got.remove(key);
+    expected.remove(key);
+  }
+  EXPECT_GT(got.size(), 5);
+  EXPECT_EQ(got, expected);
+}
+
+TEST_F(MatchTripTest, RegistryParameterIsSetThroughItsProcessingName) {
+  auto p = rinexParameters();
+  p["MATCHING_MAX_DISTANCE_ERROR_M"] = 0.5;  // criterion 1 much tighter than the paper's 5 m
+  p["SPP_SYSTEMS"] = "G";
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  ommgps::io::RunParameters params;
+  const ommgps::io::ParameterRegistry registry;
+  registry.set(params, "max_distance_error_m", "0.5");
+  const Direct direct = runDirectRinex(params);
+  EXPECT_LT(direct.report.epochs.gps, runDirectRinex().report.epochs.gps);
+  EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), direct.report.epochs.gps);
+  expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+}
+
+TEST_F(MatchTripTest, BadRegistryValueNamesTheProcessingParameter) {
+  auto p = rinexParameters();
+  p["SPP_SYSTEMS"] = "X";
+  const auto run = runAlgorithm("matchtrip", p);
+  EXPECT_FALSE(run.ok);
+  EXPECT_TRUE(run.errors.contains("SPP_SYSTEMS")) << run.errors.toStdString();
+}
+
+TEST_F(MatchTripTest, FixesFromAPointLayerAndItsSelection) {
+  const auto first = runAlgorithm("matchtrip", rinexParameters());
+  ASSERT_TRUE(first.ok) << first.errors.toStdString();
+  // The raw fixes of the RINEX run, a point layer with time, nsat, pdop, hdop: as fixes.
+  const QString fixes_path = first.outputs["RAW_FIXES"].toString();
+  auto* fixes = new QgsVectorLayer(fixes_path, "fixes", "ogr");
+  ASSERT_TRUE(fixes->isValid());
+  QgsProject::instance()->addMapLayer(fixes);
+  auto p = rinexParameters();
+  p.remove("OBSERVATIONS");
+  p.remove("NAVIGATION");
+  p["FIXES"] = fixes->id();
+  p["FIX_TIME_FIELD"] = "time";
+  p["RAW_FIXES"] = out("raw_from_fixes.gpkg");  // not over the layer being read
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  ommgps::io::TripStreams s;
+  s.fixes = QgsProviderRegistry::instance()
+                ->decodeUri("ogr", fixes_path)
+                .value("path")
+                .toString()
+                .toStdString();
+  const Direct direct = runDirect({}, s);
+  EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), direct.report.epochs.gps);
+  expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+
+  // Only the selected features: the first 100 fixes give the only raw positions.
+  QgsFeatureIds first_100;
+  QgsFeatureIterator it = fixes->getFeatures(QgsFeatureRequest().addOrderBy("fid").setLimit(100));
+  for (QgsFeature f; it.nextFeature(f);) first_100 << f.id();
+  fixes->selectByIds(first_100);
+  p["FIXES"] = QVariant::fromValue(QgsProcessingFeatureSourceDefinition(fixes->id(), true));
+  p["RAW_FIXES"] = out("raw_selected.gpkg");
+  const auto selected = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(selected.ok) << selected.errors.toStdString();
+  EXPECT_EQ(features(selected.outputs["RAW_FIXES"]).size(), 100u);
+}
+
+TEST_F(MatchTripTest, CancelStopsTheRunAndWritesNothing) {
+  ommgps::test::RecordingFeedback cancel_at_30_percent(30.0);
+  const auto run = runAlgorithm("matchtrip", rinexParameters(), &cancel_at_30_percent);
+  EXPECT_FALSE(run.ok);
+  EXPECT_TRUE(run.errors.contains("canceled")) << run.errors.toStdString();
+  EXPECT_FALSE(fs::exists(out_ / "positions.gpkg"));
+  EXPECT_FALSE(fs::exists(out_ / "report.json"));
+}
+
+TEST_F(MatchTripTest, BadInputsAreNamed) {
+  auto no_odometer = rinexParameters();
+  no_odometer.remove("ODOMETER");
+  auto both = rinexParameters();
+  QgsVectorLayer* points = ommgps::test::addMemoryLayer("Point?crs=EPSG:27700&field=time:string",
+                                                        {"Point(528000 181000)"}, "fixes");
+  both["FIXES"] = points->id();
+  auto neither = rinexParameters();
+  neither.remove("OBSERVATIONS");
+  auto geographic = rinexParameters();
+  geographic["INPUT"] = QString::fromStdString(
+      (ommgps::test::sourceDir() / "tests/desktop/data/route_4326.geojson").string());
+  auto no_navigation = rinexParameters();
+  no_navigation.remove("NAVIGATION");
+  const std::pair<QVariantMap, const char*> cases[] = {{no_odometer, "ODOMETER"},
+                                                       {both, "exactly one"},
+                                                       {neither, "exactly one"},
+                                                       {geographic, "geographic"},
+                                                       {no_navigation, "navigation"}};
+  for (const auto& [parameters, message] : cases) {
+    const auto run = runAlgorithm("matchtrip", parameters);
+    EXPECT_FALSE(run.ok) << message;
+    EXPECT_TRUE(run.errors.contains(message)) << message << ": " << run.errors.toStdString();
+  }
+}
+
+TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
+  runAlgorithm("matchtrip", {});  // registers the provider
+  const QgsProcessingAlgorithm* algorithm =
+      QgsApplication::processingRegistry()->algorithmById("ommgps:matchtrip");
+  ASSERT_NE(algorithm, nullptr);
+  QgsProcessingContext context;
+  context.setProject(QgsProject::instance());
+  QgsProcessingFeedback feedback;
+  auto* task = new QgsProcessingAlgRunnerTask(algorithm, rinexParameters(), context, &feedback);
+  bool successful = false;
+  QVariantMap results;
+  QEventLoop loop;
+  QObject::connect(task, &QgsProcessingAlgRunnerTask::executed, &loop,
+                   [&](bool ok, const QVariantMap& r) {
+                     successful = ok;
+                     results = r;
+                     loop.quit();
+                   });
+  QgsApplication::taskManager()->addTask(task);
+  loop.exec();
+  ASSERT_TRUE(successful);
+  expectSamePositions(features(results["OUTPUT"]), runDirectRinex());
+}
+
+TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
+  runAlgorithm("matchtrip", {});  // registers the provider
+  const QgsProcessingAlgorithm* a =
+      QgsApplication::processingRegistry()->algorithmById("ommgps:matchtrip");
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->group().toStdString(), "Positioning");
+  const ommgps::io::ParameterRegistry registry;
+  for (const auto& info : registry.parameters()) {
+    const QString name = QString::fromStdString(info.group + "_" + info.name).toUpper();
+    const QgsProcessingParameterDefinition* d = a->parameterDefinition(name);
+    ASSERT_NE(d, nullptr) << name.toStdString();
+    EXPECT_TRUE(d->help().contains(QString::fromStdString(info.meaning))) << name.toStdString();
+  }
+  EXPECT_FALSE(a->parameterDefinition("ROUTE_OFFSET_M")->flags() &
+               QgsProcessingParameterDefinition::FlagAdvanced);
+  EXPECT_TRUE(a->parameterDefinition("ODOMETER_K")->flags() &
+              QgsProcessingParameterDefinition::FlagAdvanced);
+  for (const char* output : {"OUTPUT", "RAW_FIXES", "TOTAL_EPOCHS", "GPS_EPOCHS", "ODOMETER_EPOCHS",
+                             "NONE_EPOCHS", "MEAN_ERROR", "REPORT"}) {
+    EXPECT_NE(a->outputDefinition(output), nullptr) << output;
+  }
+}
+
+}  // namespace
