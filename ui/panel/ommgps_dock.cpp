@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -137,20 +138,23 @@ QWidget* OmmgpsDock::buildResults() {
   epoch_table_ = new QTableWidget;
   fillEpochTable(*epoch_table_, EpochCounts());
   error_plot_ = new PlotWidget;
-  error_plot_->setAxisLabels(tr("Chainage (m)"), tr("Error / distance from route (m)"));
+  error_plot_->setAxisLabels(tr("Chainage (m)"), tr("Error, distance (m)"));
   factor_plot_ = new PlotWidget;
-  factor_plot_->setAxisLabels(tr("Time since the first epoch (s)"), tr("Correction factor"));
+  factor_plot_->setAxisLabels(tr("Time since the first epoch (s)"), tr("Factor"));
   auto* page = new QWidget;
   auto* layout = new QVBoxLayout(page);
   layout->addWidget(new QLabel(tr("Accuracy at the beacons (the paper's Tables 2-3)")));
-  layout->addWidget(accuracy_table_, 2);
+  layout->addWidget(accuracy_table_);
   layout->addWidget(new QLabel(tr("Epochs")));
-  layout->addWidget(epoch_table_, 2);
+  layout->addWidget(epoch_table_);
   layout->addWidget(new QLabel(tr("Error along chainage")));
   layout->addWidget(error_plot_, 3);
   layout->addWidget(new QLabel(tr("Correction factor over time")));
   layout->addWidget(factor_plot_, 3);
-  return page;
+  auto* scroll = new QScrollArea;  // a short dock scrolls rather than squeezing the plots
+  scroll->setWidget(page);
+  scroll->setWidgetResizable(true);
+  return scroll;
 }
 
 TripInputs OmmgpsDock::inputs() const {

@@ -13,8 +13,6 @@ namespace {
 
 constexpr double kPickRadiusPx = 6.0;  // how near a click must be to pick a point
 constexpr double kMarkerPx = 3.0;      // marker half-size
-// Margins around the plot area, in pixels: room for tick labels and axis titles.
-constexpr int kLeft = 58, kRight = 12, kTop = 10, kBottom = 40;
 
 QString tickLabel(double value, const QVector<double>& ticks) {
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
@@ -64,8 +62,13 @@ PlotFrame PlotWidget::frame() const {
       y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
     }
   }
-  const QRectF area(kLeft, kTop, std::max(1, width() - kLeft - kRight),
-                    std::max(1, height() - kTop - kBottom));
+  // Margins from the font: room for the tick labels and the axis titles.
+  const QFontMetrics m = fontMetrics();
+  const int left = m.horizontalAdvance(QStringLiteral("-000.00")) + m.height() + 8;
+  const int right = m.horizontalAdvance(QStringLiteral("00000")) / 2 + 4, top = m.height() / 2;
+  const int bottom = 2 * m.height() + 10;
+  const QRectF area(left, top, std::max(1, width() - left - right),
+                    std::max(1, height() - top - bottom));
   return PlotFrame(area, x_lo, x_hi, y_lo, y_hi);
 }
 
@@ -100,7 +103,12 @@ void PlotWidget::paintEvent(QPaintEvent*) {
   painter.save();
   painter.setClipRect(
       f.area().adjusted(-kMarkerPx - 2, -kMarkerPx - 2, kMarkerPx + 2, kMarkerPx + 2));
-  for (const PlotSeries& s : series_) drawSeries(painter, f, s);
+  for (const PlotSeries& s : series_) {  // lines last, over the dots
+    if (s.style != PlotSeries::Style::kLine) drawSeries(painter, f, s);
+  }
+  for (const PlotSeries& s : series_) {
+    if (s.style == PlotSeries::Style::kLine) drawSeries(painter, f, s);
+  }
   painter.restore();
   drawLegend(painter, f);
 }

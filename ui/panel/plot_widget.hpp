@@ -27,7 +27,7 @@ class PlotWidget : public QWidget {
   std::optional<PlotPoint> pointAt(const QPointF& pixel) const;
 
   QSize sizeHint() const override { return {360, 220}; }
-  QSize minimumSizeHint() const override { return {200, 140}; }
+  QSize minimumSizeHint() const override { return {220, 200}; }
 
  signals:
   void pointClicked(QgsFeatureId fid);

@@ -31,7 +31,7 @@ const Statistic kStatistics[] = {
 // The sets, in the columns (Table 3's order: OMMGPS, 95 % cut-off, GPS only).
 const Statistic kSets[] = {
     {"ommgps", QT_TRANSLATE_NOOP("ommgps", "OMMGPS")},
-    {"ommgps_95", QT_TRANSLATE_NOOP("ommgps", "OMMGPS, 95 % cut-off")},
+    {"ommgps_95", QT_TRANSLATE_NOOP("ommgps", "95 % cut-off")},
     {"gps_only", QT_TRANSLATE_NOOP("ommgps", "GPS only")},
 };
 
@@ -47,6 +47,9 @@ void setUp(QTableWidget& table, const QStringList& rows, const QStringList& colu
   table.setHorizontalHeaderLabels(columns);
   table.setEditTriggers(QAbstractItemView::NoEditTriggers);
   table.horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table.verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table.setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  table.setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   for (int r = 0; r < rows.size(); ++r) {
     for (int c = 0; c < columns.size(); ++c) {
       auto* item = new QTableWidgetItem(QStringLiteral("–"));

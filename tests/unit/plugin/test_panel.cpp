@@ -23,6 +23,7 @@
 
 #include <QEventLoop>
 #include <QMouseEvent>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 
@@ -201,7 +202,7 @@ TEST_F(PanelTest, TablesShowTheStatisticsAndTheEpochs) {
       EXPECT_EQ(a.item(r, c)->text(), QString::fromUtf8(expected[r][c])) << r << "," << c;
     }
   }
-  EXPECT_EQ(a.horizontalHeaderItem(1)->text(), "OMMGPS, 95 % cut-off");
+  EXPECT_EQ(a.horizontalHeaderItem(1)->text(), "95 % cut-off");
   const QTableWidget& e = *dock.epochTable();
   ASSERT_EQ(e.rowCount(), 4);
   EXPECT_EQ(e.item(0, 0)->text(), "600");
@@ -332,9 +333,22 @@ class PanelRunTest : public PanelTest {
   std::unique_ptr<OmmgpsDock> dock_;
 };
 
+// The dock after a run as a picture, for the plugin's documentation: only when the
+// environment names a file (OMMGPS_PANEL_SCREENSHOT).
+void saveScreenshot(OmmgpsDock& dock) {
+  const QString path = qEnvironmentVariable("OMMGPS_PANEL_SCREENSHOT");
+  if (path.isEmpty()) return;
+  dock.findChild<QTabWidget*>()->setCurrentIndex(1);
+  dock.resize(460, 980);
+  dock.show();
+  QApplication::processEvents();
+  EXPECT_TRUE(dock.grab().save(path)) << path.toStdString();
+}
+
 TEST_F(PanelRunTest, WithoutBeaconsMatchesTheTripAndShowsItsEpochs) {
   ASSERT_TRUE(runAndWait());
   expectPositionsShown();
+  saveScreenshot(*dock_);
   EXPECT_EQ(dock_->errorPlot()->series().size(), 2);  // no beacon series
   EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(), "–");
 }
