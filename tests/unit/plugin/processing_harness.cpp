@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 #include <ogr_srs_api.h>
 #include <qgsapplication.h>
+#include <qgsprocessingalgrunnertask.h>
 #include <qgsprocessingregistry.h>
 #include <qgsproject.h>
+#include <qgstaskmanager.h>
+
+#include <QEventLoop>
 
 #include <vector>
 
@@ -55,6 +59,32 @@ RunResult runAlgorithm(const QString& name, const QVariantMap& parameters,
   QgsProcessingContext context;
   context.setProject(QgsProject::instance());
   return runAlgorithm(name, parameters, context, feedback);
+}
+
+RunResult runInTask(const QString& name, const QVariantMap& parameters) {
+  runAlgorithm(name, {});  // registers the provider
+  RunResult result;
+  const QgsProcessingAlgorithm* algorithm =
+      QgsApplication::processingRegistry()->algorithmById("ommgps:" + name);
+  if (!algorithm) {
+    ADD_FAILURE() << "no algorithm ommgps:" << name.toStdString();
+    return result;
+  }
+  QgsProcessingContext context;
+  context.setProject(QgsProject::instance());
+  RecordingFeedback feedback;
+  auto* task = new QgsProcessingAlgRunnerTask(algorithm, parameters, context, &feedback);
+  QEventLoop loop;
+  QObject::connect(task, &QgsProcessingAlgRunnerTask::executed, &loop,
+                   [&](bool ok, const QVariantMap& r) {
+                     result.ok = ok;
+                     result.outputs = r;
+                     loop.quit();
+                   });
+  QgsApplication::taskManager()->addTask(task);
+  loop.exec();
+  result.errors = feedback.errors;
+  return result;
 }
 
 QgsVectorLayer* addMemoryLayer(const QString& uri, const QStringList& wkts, const QString& name) {

@@ -38,6 +38,10 @@ RunResult runAlgorithm(const QString& name, const QVariantMap& parameters,
 RunResult runAlgorithm(const QString& name, const QVariantMap& parameters,
                        QgsProcessingContext& context, RecordingFeedback* feedback);
 
+// Runs "ommgps:<name>" as the algorithm dialog does: a QgsProcessingAlgRunnerTask on
+// QGIS's task manager (a worker thread), waiting in an event loop until it has executed.
+RunResult runInTask(const QString& name, const QVariantMap& parameters);
+
 // A memory layer ("LineString?crs=EPSG:27700" style URI) with one feature per WKT, added
 // to QgsProject::instance() so parameters can name it by id.
 QgsVectorLayer* addMemoryLayer(const QString& uri, const QStringList& wkts,

@@ -238,26 +238,9 @@ TEST_F(BuildOffsetRouteTest, CancelStopsWithoutOutput) {
 TEST_F(BuildOffsetRouteTest, RunsThroughTheAlgorithmRunnerTask) {
   QgsVectorLayer* route =
       ommgps::test::addMemoryLayer("LineString?crs=EPSG:27700", {kEastThenNorth});
-  ASSERT_TRUE(runAlgorithm("buildoffsetroute", parameters(route->id(), 5.0)).ok);  // registers
-  const QgsProcessingAlgorithm* algorithm =
-      QgsApplication::processingRegistry()->algorithmById("ommgps:buildoffsetroute");
-  QgsProcessingContext context;
-  context.setProject(QgsProject::instance());
-  QgsProcessingFeedback feedback;
-  auto* task =
-      new QgsProcessingAlgRunnerTask(algorithm, parameters(route->id(), 5.0), context, &feedback);
-  bool successful = false;
-  QVariantMap results;
-  QEventLoop loop;
-  QObject::connect(task, &QgsProcessingAlgRunnerTask::executed, &loop,
-                   [&](bool ok, const QVariantMap& r) {
-                     successful = ok;
-                     results = r;
-                     loop.quit();
-                   });
-  QgsApplication::taskManager()->addTask(task);
-  loop.exec();
-  ASSERT_TRUE(successful);
+  const auto run = ommgps::test::runInTask("buildoffsetroute", parameters(route->id(), 5.0));
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const QVariantMap& results = run.outputs;
   EXPECT_NEAR(results["LENGTH_2D"].toDouble(), 190.0, 1e-6);
   EXPECT_EQ(readSegments(results["OUTPUT"]).size(), 2u);
 }

@@ -282,27 +282,9 @@ TEST_F(MatchTripTest, BadInputsAreNamed) {
 }
 
 TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
-  runAlgorithm("matchtrip", {});  // registers the provider
-  const QgsProcessingAlgorithm* algorithm =
-      QgsApplication::processingRegistry()->algorithmById("ommgps:matchtrip");
-  ASSERT_NE(algorithm, nullptr);
-  QgsProcessingContext context;
-  context.setProject(QgsProject::instance());
-  QgsProcessingFeedback feedback;
-  auto* task = new QgsProcessingAlgRunnerTask(algorithm, rinexParameters(), context, &feedback);
-  bool successful = false;
-  QVariantMap results;
-  QEventLoop loop;
-  QObject::connect(task, &QgsProcessingAlgRunnerTask::executed, &loop,
-                   [&](bool ok, const QVariantMap& r) {
-                     successful = ok;
-                     results = r;
-                     loop.quit();
-                   });
-  QgsApplication::taskManager()->addTask(task);
-  loop.exec();
-  ASSERT_TRUE(successful);
-  expectSamePositions(features(results["OUTPUT"]), runDirectRinex());
+  const auto run = ommgps::test::runInTask("matchtrip", rinexParameters());
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  expectSamePositions(features(run.outputs["OUTPUT"]), runDirectRinex());
 }
 
 TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
