@@ -8,7 +8,8 @@ integrated wheel speed), solves the same RINEX with rnx2rtkp single point positi
 mean horizontal error against the NovAtel reference on the epochs rnx2rtkp solves, for the
 paper mode and the post-processing mode.
 
-Usage: tools/smartloc_compare.py OMMGPS_EXE DATASET_DIR WORK_DIR
+Usage: tools/smartloc_compare.py OMMGPS_EXE DATASET_DIR WORK_DIR [--param NAME=VALUE...]
+(the trailing options are passed on to `ommgps match`)
 """
 
 import os
@@ -27,7 +28,7 @@ def seconds(hms):
     return int(h) * 3600 + int(m) * 60 + float(s) - T0
 
 
-def main(exe, data, work):
+def main(exe, data, work, *match_options):
     here = os.path.dirname(os.path.abspath(__file__))
     subprocess.run([sys.executable, os.path.join(here, "smartloc_convert.py"), data, work], check=True)
     obs = os.path.join(data, "Berlin_Potsdamer_Platz.obs")
@@ -37,7 +38,7 @@ def main(exe, data, work):
                     "--obs", obs, "--nav", navs[0], "--nav", navs[1], "--odometer", j("odometer.csv"),
                     "--beacons", j("beacons.csv"), "--truth", j("truth.csv"), "--param", "offset_m=0",
                     "--param", "antenna_height_m=0", "--param", "systems=G,R", "--out", j("match.gpkg"),
-                    "--report", j("report.json"), "--quiet"], check=True)
+                    "--report", j("report.json"), "--quiet", *match_options], check=True)
     with open(j("spp.conf"), "w") as f:
         f.write("pos1-posmode=single\npos1-elmask=15\npos1-ionoopt=brdc\npos1-tropopt=saas\n"
                 "pos1-navsys=5\nout-solformat=xyz\n")
@@ -80,6 +81,6 @@ def main(exe, data, work):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) < 4:
         sys.exit(__doc__)
     main(*sys.argv[1:])

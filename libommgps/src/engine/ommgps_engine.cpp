@@ -38,6 +38,15 @@ struct PreviousEpoch {
   bool accepted = false;
 };
 
+// The last accepted epoch: where the next calibration sample starts (ALGORITHMS.md 4.6).
+struct AcceptedEpoch {
+  GpsTime time;
+  geo::RoutePosition ref;  // step 5a
+  Vec2 raw_en;
+  std::optional<double> raw_ground_height;
+  double odometer_m;
+};
+
 // Where the vehicle should be now, and the chainage window a snap may use (ALGORITHMS.md 1.3).
 struct Prediction {
   geo::ChainageWindow window;    // the whole route when nothing is known yet
@@ -65,7 +74,9 @@ struct OmmgpsEngine::State {
   double factor;       // the factor of the last odometer walk, for the snap-window prediction
   int far_epochs = 0;  // consecutive Raws in the gate but beyond it from the window's Ref
   bool lost = false;   // the prediction is not trusted: snap on the whole route
+  double unaccepted_m = 0.0;  // odometer distance since the last accepted epoch
   std::optional<PreviousEpoch> prev;
+  std::optional<AcceptedEpoch> last_accepted;  // with an odometer reading
 
   EpochSolution push(const EpochInput& in);
 
@@ -78,9 +89,11 @@ struct OmmgpsEngine::State {
   void correct(const EpochInput& in, const gnss::SppSolution* raw, const gnss::SppAiding* aid,
                EpochSolution& out) const;
   Prediction predict(const std::optional<double>& dd) const;
+  std::optional<double> odometerStep(const std::optional<double>& dd) const;
   void matchAndTest(EpochSolution& out, const Prediction& prediction);
-  std::optional<odometer::CalibrationSample> calibrationSample(const EpochSolution& out) const;
-  void position(EpochSolution& out);
+  std::optional<odometer::CalibrationSample> calibrationSample(
+      const EpochSolution& out, const std::optional<double>& odometer_m) const;
+  void position(EpochSolution& out, const std::optional<double>& odometer_m);
   void remember(const EpochSolution& out, const EpochInput& in);
   Vec3 antennaEcef(const geo::RoutePosition& p) const;
 };
@@ -208,6 +221,17 @@ Prediction OmmgpsEngine::State::predict(const std::optional<double>& dd) const {
   return {params.route.windowAround(s_pred), s_pred};
 }
 
+// The Ref step criterion 6 expects, C dd; within odometer_step_memory_m of driving after an
+// acceptance, plus how far the previous Ref lies from the odometer position (the anchor),
+// so a jump held for several epochs stays rejected, not only its first epoch.
+std::optional<double> OmmgpsEngine::State::odometerStep(const std::optional<double>& dd) const {
+  if (!dd) return std::nullopt;
+  const double step = factor * *dd;
+  const auto from = anchor();
+  if (!from || !prev || !prev->ref || unaccepted_m > params.odometer_step_memory_m) return step;
+  return step + (from->s3 - prev->ref->s3);
+}
+
 // Steps 5a, 7 and 5b: Ref, the CDOP fit of the window of Raw offsets, the criteria.
 void OmmgpsEngine::State::matchAndTest(EpochSolution& out, const Prediction& prediction) {
   const auto& [window, s_pred] = prediction;
@@ -226,7 +250,7 @@ void OmmgpsEngine::State::matchAndTest(EpochSolution& out, const Prediction& pre
   // so a fix near another leg of the route does not pass for this one.
   const double matched_distance = context.centreline.snap(out.raw->en, window, s_pred).distance;
   const matching::MatchedFix fix{out.raw->en, out.ref->at.point, matched_distance,
-                                 out.raw->satellites};
+                                 out.raw->satellites, odometerStep(out.dd_m)};
   out.criteria =
       matching::evaluateCriteria(params.criteria, fix, prev ? prev->fix : std::nullopt, fit);
   out.accepted = out.criteria.accepted;
@@ -242,34 +266,36 @@ void OmmgpsEngine::State::matchAndTest(EpochSolution& out, const Prediction& pre
   }
 }
 
-// Step 3's sample: both epochs accepted, an odometer distance, no gap (ALGORITHMS.md 4.6).
+// Step 3's sample: from the last accepted epoch to this accepted one, both with odometer
+// readings, at most one epoch apart plus calib_allow_gap_s (ALGORITHMS.md 4.6).
 std::optional<odometer::CalibrationSample> OmmgpsEngine::State::calibrationSample(
-    const EpochSolution& out) const {
-  if (!out.accepted || !prev || !prev->accepted || !out.dd_m || !prev->ref) return std::nullopt;
-  if (out.time - prev->time > params.epoch_interval_s * 1.5 + params.calib_allow_gap_s) {
+    const EpochSolution& out, const std::optional<double>& odometer_m) const {
+  if (!out.accepted || !last_accepted || !odometer_m || !out.ref) return std::nullopt;
+  const AcceptedEpoch& from = *last_accepted;
+  if (out.time - from.time > params.epoch_interval_s * 1.5 + params.calib_allow_gap_s) {
     return std::nullopt;
   }
   double dD = 0.0;
   switch (params.calib_distance) {
     case CalibDistanceSource::ref_chainage_3d:
-      dD = out.ref->at.s3 - prev->ref->s3;
+      dD = out.ref->at.s3 - from.ref.s3;
       break;
     case CalibDistanceSource::ref_chainage_2d:
-      dD = out.ref->at.s2 - prev->ref->s2;
+      dD = out.ref->at.s2 - from.ref.s2;
       break;
-    case CalibDistanceSource::raw_3d: {
-      const auto h0 = prev->raw_ground_height, h1 = groundHeight(out.raw->en);
+    case CalibDistanceSource::raw_3d: {  // a straight line: meant for consecutive epochs
+      const auto h0 = from.raw_ground_height, h1 = groundHeight(out.raw->en);
       const double dz = h0 && h1 ? *h1 - *h0 : 0.0;
-      dD = std::hypot((out.raw->en - *prev->raw_en).norm(), dz);
+      dD = std::hypot((out.raw->en - from.raw_en).norm(), dz);
       break;
     }
   }
-  return odometer::CalibrationSample{dD, *out.dd_m};
+  return odometer::CalibrationSample{dD, *odometer_m - from.odometer_m};
 }
 
 // Steps 3, 6 and the output policy.
-void OmmgpsEngine::State::position(EpochSolution& out) {
-  const auto sample = calibrationSample(out);
+void OmmgpsEngine::State::position(EpochSolution& out, const std::optional<double>& odometer_m) {
+  const auto sample = calibrationSample(out, odometer_m);
   if (sample) out.dD_m = sample->dD;
   out.calibration = calibration.update(sample);
   const auto from = anchor();
@@ -292,6 +318,7 @@ void OmmgpsEngine::State::position(EpochSolution& out) {
     if (return_gps && out.ref_adjusted) out.position = out.ref_adjusted;
   }
   if (out.position) out.height_m = groundHeight(out.position->point);
+  unaccepted_m = out.accepted ? 0.0 : unaccepted_m + std::abs(factor * out.dd_m.value_or(0.0));
 }
 
 void OmmgpsEngine::State::remember(const EpochSolution& out, const EpochInput& in) {
@@ -309,9 +336,13 @@ void OmmgpsEngine::State::remember(const EpochSolution& out, const EpochInput& i
     p.ref = out.ref->at;
     p.ref_adjusted = out.ref_adjusted;
     p.fix = matching::MatchedFix{out.raw->en, out.ref->at.point, out.raw->centreline_distance_m,
-                                 out.raw->satellites};
+                                 out.raw->satellites, std::nullopt};
   }
   prev = std::move(p);
+  if (out.accepted && in.odometer_m) {
+    last_accepted = AcceptedEpoch{out.time, out.ref->at, out.raw->en, groundHeight(out.raw->en),
+                                  *in.odometer_m};
+  }
 }
 
 namespace {
@@ -346,7 +377,7 @@ EpochSolution OmmgpsEngine::State::push(const EpochInput& in) {
     correct(in, spp ? &*spp : nullptr, aid_ptr, out);
     matchAndTest(out, predict(out.dd_m));
   }
-  position(out);
+  position(out, in.odometer_m);
   // Step 9: corrections for the next epoch from this epoch's Ref'.
   if (spp && spp->ok() && out.ref_adjusted &&
       (out.accepted || params.vdgps.policy == matching::VdgpsUpdatePolicy::always)) {

@@ -266,6 +266,12 @@ void addMatching(TableBuilder& t) {
             FIELD(engine.criteria.require_same_nsat));
   t.boolean("require_same_satset", "criterion 5 option: identical satellites",
             FIELD(engine.criteria.require_same_satset));
+  t.real("max_odometer_step_error_m", "m",
+         "criterion 6 (beyond the paper): |Ref step - C dd|; inf: off",
+         FIELD(engine.criteria.max_odometer_step_error_m), 0.0);
+  t.real("odometer_step_memory_m", "m",
+         "criterion 6 measures from the odometer position this far after an acceptance",
+         FIELD(engine.odometer_step_memory_m), 0.0);
   t.group("cdop");
   t.real("history_s", "s", "CDOP window: epochs of the last N seconds (the paper's 10)",
          FIELD(engine.cdop.window_s), 1.0);
@@ -337,7 +343,8 @@ void addOdometer(TableBuilder& t) {
        {"ref_chainage_2d", engine::CalibDistanceSource::ref_chainage_2d},
        {"raw_3d", engine::CalibDistanceSource::raw_3d}},
       FIELD(engine.calib_distance));
-  t.real("calib_allow_gap_s", "s", "calibration samples may span this gap",
+  t.real("calib_allow_gap_s", "s",
+         "a calibration sample may start this long before the last epoch (0: consecutive)",
          FIELD(engine.calib_allow_gap_s), 0.0);
   t.choice<engine::OdoAnchor>("odo_anchor", "where the odometer walk starts",
                               {{"prev_ref_if_accepted", engine::OdoAnchor::prev_ref_if_accepted},

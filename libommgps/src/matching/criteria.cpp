@@ -24,6 +24,13 @@ void checkSteps(const MatchingCriteriaParams& p, const MatchedFix& cur, const Ma
                 CriteriaResult& r) {
   const Vec2 raw_step = cur.raw - prev.raw, ref_step = cur.ref - prev.ref;
   r.distance_error = check(std::abs(raw_step.norm() - ref_step.norm()), p.max_distance_error_m);
+  if (cur.odometer_step_m) {
+    r.odometer_step =
+        checkIf(std::isfinite(p.max_odometer_step_error_m),
+                std::abs(ref_step.norm() - *cur.odometer_step_m), p.max_odometer_step_error_m);
+  } else {
+    r.odometer_step.pass = true;  // no odometer reading: nothing to compare with
+  }
   if (raw_step.norm() < p.min_disp_for_bearing_m || ref_step.norm() < p.min_disp_for_bearing_m) {
     r.bearing_skipped = true;  // bus (nearly) stopped: the bearing is noise
     r.bearing_error.pass = p.bearing_undefined_policy == UndefinedBearingPolicy::skip;
@@ -69,6 +76,7 @@ RejectReason firstFailure(const CriteriaResult& r) {
   if (!r.centreline_distance.pass) return RejectReason::centreline_distance;
   if (!r.satellite_count.pass) return RejectReason::satellite_count;
   if (!r.satellite_set.pass) return RejectReason::satellite_set;
+  if (!r.odometer_step.pass) return RejectReason::odometer_step;
   return RejectReason::none;
 }
 
@@ -98,6 +106,8 @@ std::string_view reasonName(RejectReason r) {
       return "satellite_count";
     case RejectReason::satellite_set:
       return "satellite_set";
+    case RejectReason::odometer_step:
+      return "odometer_step";
   }
   return "unknown";
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/ommgps_engine.hpp"
@@ -43,8 +44,8 @@ struct TripRun {
   std::vector<double> errors;  // Out to truth, m
 };
 
-TripRun run(const Trip& trip, double seconds, const std::function<Vec2(double)>& extra) {
-  engine::EngineParameters params;
+TripRun run(const Trip& trip, double seconds, const std::function<Vec2(double)>& extra,
+            const engine::EngineParameters& params = {}) {
   engine::OmmgpsEngine engine({trip.centreline, trip.route, trip.frames}, params);
   TripRun r;
   for (double t = 0.0; t <= seconds; t += 1.0) {
@@ -111,6 +112,26 @@ TEST(EngineFixMode, RejectsAJumpAndBridgesItWithTheOdometer) {
   // fixes are trusted again.
   EXPECT_EQ(r.epochs[40].reject, matching::RejectReason::cdop_residual);
   for (int t = 44; t <= 60; ++t) EXPECT_TRUE(r.epochs[t].accepted) << "t=" << t;
+}
+
+// A reflection along the street moves Raw and Ref alike by 15 m along the road for three
+// epochs: criteria 1-5 see nothing, criterion 6 (Ref step against C dd) sees the jump.
+TEST(EngineFixMode, AnAlongTrackJumpIsCaughtOnlyByTheOdometerStep) {
+  const Trip trip;
+  const auto jump = [](double t) {
+    return t >= 30.0 && t <= 32.0 ? Vec2(0.0, 15.0) : Vec2::Zero();
+  };
+  const TripRun r = run(trip, 40.0, jump);
+  EXPECT_FALSE(r.epochs[30].accepted);
+  EXPECT_EQ(r.epochs[30].reject, matching::RejectReason::odometer_step);
+  EXPECT_NEAR(r.epochs[30].criteria.odometer_step.value, 15.0 - 0.5, 1.5);  // C dd = 10.5 m
+  for (int t = 30; t <= 33; ++t) EXPECT_LT(r.errors[t], 4.0) << "t=" << t;
+
+  engine::EngineParameters paper;
+  paper.criteria.max_odometer_step_error_m = std::numeric_limits<double>::infinity();
+  const TripRun p = run(trip, 40.0, jump, paper);
+  EXPECT_TRUE(p.epochs[30].accepted);
+  EXPECT_GT(p.errors[31], 10.0);  // Out walks on from the accepted, jumped Ref'
 }
 
 TEST(EngineFixMode, FarFixesAreOutsideTheGate) {

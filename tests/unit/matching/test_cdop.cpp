@@ -155,19 +155,24 @@ std::vector<CdopSample> bendWithJump(std::size_t jump_at) {
   return track(az, Vec2(1.0, 2.0), noise);
 }
 
+CdopParams withRobust(bool robust) {
+  CdopParams p;
+  p.robust = robust;
+  return p;
+}
+
 }  // namespace
 
 // Why the robust test is not |r_i| / sigma0: with sigma0 from the same fit that ratio is at
 // most sqrt(dof) = sqrt(8) < 3 in a 10-sample window, whatever the outlier.
 TEST(Cdop, LiteralNormalisedResidualCannotReachThreeInTenSamples) {
-  const CdopResult r = solveCdop(bendWithJump(4), {});
+  const CdopResult r = solveCdop(bendWithJump(4), withRobust(false));
   for (double res : r.residuals) EXPECT_LE(std::abs(res) / *r.sigma0, std::sqrt(8.0) + 1e-12);
 }
 
 TEST(Cdop, RobustOptionDropsAPastJumpButNeverTheCurrentEpoch) {
-  CdopParams p;
-  p.robust = true;
-  const CdopResult plain = solveCdop(bendWithJump(4), {});
+  const CdopParams p = withRobust(true);
+  const CdopResult plain = solveCdop(bendWithJump(4), withRobust(false));
   const CdopResult r = solveCdop(bendWithJump(4), p);
   EXPECT_EQ(r.used_count(), 9u);
   EXPECT_FALSE(r.used[4]);

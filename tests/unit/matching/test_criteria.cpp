@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ommgps/matching/criteria.hpp"
 
@@ -15,10 +16,11 @@ std::vector<gnss::SatId> sats(std::initializer_list<int> prns) {
   return s;
 }
 
-// Heading north at 10 m/s, Raw 5 m east of Ref, both epochs alike: everything passes.
+// Heading north at 10 m/s, Raw 5 m east of Ref, both epochs alike: everything passes. No
+// odometer unless a test gives one, so criterion 6 stays out of the other criteria's tests.
 struct Scenario {
-  MatchedFix prev{{105.0, 200.0}, {100.0, 200.0}, 5.0, sats({1, 2, 3, 5})};
-  MatchedFix cur{{105.0, 210.0}, {100.0, 210.0}, 5.0, sats({1, 2, 3, 5})};
+  MatchedFix prev{{105.0, 200.0}, {100.0, 200.0}, 5.0, sats({1, 2, 3, 5}), std::nullopt};
+  MatchedFix cur{{105.0, 210.0}, {100.0, 210.0}, 5.0, sats({1, 2, 3, 5}), std::nullopt};
   CdopResult cdop;
   MatchingCriteriaParams p;
   Scenario() {
@@ -47,6 +49,7 @@ TEST(MatchingCriteria, ReasonNamesAreStable) {
   EXPECT_EQ(reasonName(RejectReason::centreline_distance), "centreline_distance");
   EXPECT_EQ(reasonName(RejectReason::satellite_count), "satellite_count");
   EXPECT_EQ(reasonName(RejectReason::satellite_set), "satellite_set");
+  EXPECT_EQ(reasonName(RejectReason::odometer_step), "odometer_step");
 }
 
 TEST(MatchingCriteria, ConsistentEpochsAreAccepted) {
@@ -175,6 +178,37 @@ TEST(MatchingCriteria, SatelliteCountAndSet) {
   r = s.run();
   EXPECT_EQ(r.reason, RejectReason::satellite_set);
   EXPECT_DOUBLE_EQ(r.satellite_set.value, 2.0);  // G05 gone, G07 new
+}
+
+// Criterion 6: Raw and Ref agree (a reflection along the street moves both), but the Ref
+// step of 10 m disagrees with the calibrated odometer's; a value equal to its maximum passes.
+TEST(MatchingCriteria, OdometerStepAloneAndItsBoundary) {
+  Scenario s;
+  s.cur.odometer_step_m = 8.0;
+  s.p.max_odometer_step_error_m = 2.0;
+  CriteriaResult r = s.run();
+  EXPECT_TRUE(r.accepted);
+  EXPECT_TRUE(r.odometer_step.evaluated);
+  EXPECT_DOUBLE_EQ(r.odometer_step.value, 2.0);
+  s.cur.odometer_step_m = 7.5;
+  r = s.run();
+  EXPECT_EQ(r.reason, RejectReason::odometer_step);
+  EXPECT_DOUBLE_EQ(r.odometer_step.value, 2.5);
+  EXPECT_TRUE(r.distance_error.pass && r.bearing_error.pass && r.cdop_residual.pass);
+  // Infinity switches it off (the paper's five criteria) but keeps the value.
+  s.p.max_odometer_step_error_m = std::numeric_limits<double>::infinity();
+  r = s.run();
+  EXPECT_TRUE(r.accepted);
+  EXPECT_FALSE(r.odometer_step.evaluated);
+  EXPECT_DOUBLE_EQ(r.odometer_step.value, 2.5);
+  // Stopped: a 0.3 m Ref step against a 0 m odometer step passes, bearing or not.
+  s.p.max_odometer_step_error_m = 2.0;
+  s.cur.ref = s.prev.ref + Vec2(0.0, 0.3);
+  s.rawStep(0.3, 0.0);
+  s.cur.odometer_step_m = 0.0;
+  r = s.run();
+  EXPECT_TRUE(r.accepted);
+  EXPECT_NEAR(r.odometer_step.value, 0.3, 1e-12);
 }
 
 TEST(MatchingCriteria, TheFirstFailureNamesTheRejectionAndAllValuesAreKept) {

@@ -56,8 +56,11 @@ struct EngineParameters {
   OutputPolicy output = OutputPolicy::odometer_always;     // [P] 6m
   OdoAnchor odo_anchor = OdoAnchor::prev_ref_if_accepted;  // [P]/[R]
   CalibDistanceSource calib_distance = CalibDistanceSource::ref_chainage_3d;  // [R]
-  double calib_allow_gap_s = 0.0;  // s, samples may span this much beyond one epoch [R] §4.6
-  double epoch_interval_s = 1.0;   // s, nominal epoch spacing [P] "1 s epochs"
+  // s, a calibration sample runs from the last accepted epoch when at most one epoch plus
+  // this much earlier; 0: consecutive epochs only, as the paper. Long samples (between
+  // acceptances minutes apart) calibrate C far better than 1 s ones in a canyon [R] §4.6
+  double calib_allow_gap_s = 600.0;
+  double epoch_interval_s = 1.0;  // s, nominal epoch spacing [P] "1 s epochs"
   // 3D chainage of the route position at the first epoch when the start is known; negative:
   // unknown, the first accepted epoch seeds the position [R] §7.8 init_chainage_m.
   double init_chainage_m = -1.0;
@@ -65,6 +68,10 @@ struct EngineParameters {
   // still farther than the gate, the window is dropped for the next snap: the predicted
   // position is taken to be lost and the criteria re-acquire it on the whole route [R].
   int reacquire_after_epochs = 10;
+  // m of odometer distance after an accepted epoch during which criterion 6 measures the Ref
+  // step from the odometer position instead of the previous Ref; 0: always the previous Ref.
+  // Longer, and the odometer's own drift would shut out good fixes after an outage [R].
+  double odometer_step_memory_m = 100.0;
 };
 
 }  // namespace ommgps::engine

@@ -28,7 +28,9 @@ struct CdopParams {
   CdopWeights weights = CdopWeights::uniform;  // cdop_weights [R]
   double recency_gamma = 0.8;  // decay per second of the recency weights, 0 < g <= 1 [R]
   double rank_tol = 1e-9;      // rank 1 when lambda_2 <= rank_tol * lambda_1 of N [R]
-  bool robust = false;         // cdop_robust: drop the worst past outlier until none is left [R]
+  // cdop_robust: drop the worst past outlier until none is left; on by default, since one
+  // reflected fix otherwise holds criterion 3 shut for the whole window [R]
+  bool robust = true;
   double robust_max_norm_resid = 3.0;  // outlier: studentised deleted residual above this [R]
   std::size_t robust_min_samples = 3;  // dropping stops at this many samples [R]
 };

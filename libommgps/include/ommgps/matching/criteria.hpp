@@ -34,14 +34,20 @@ struct MatchingCriteriaParams {
   double gate_dist_m = 100.0;            // step 2 gate: farther Raw is no Raw at all, m [P]
   bool require_same_nsat = true;         // criterion 5, satellite count unchanged [P]
   bool require_same_satset = false;      // criterion 5 option, identical satellites [R]
+  // Criterion 6, beyond the paper: |Ref step - C dd|, the snapped GPS step against the
+  // calibrated odometer step, m; infinity: off (the paper's five criteria). It sees the
+  // along-track errors (reflections along a street canyon) that criteria 1-5 cannot, since
+  // Ref follows Raw along the road [R].
+  double max_odometer_step_error_m = 2.0;
 };
 
 // One epoch's positions in the BNG plane (E, N), m.
 struct MatchedFix {
-  Vec2 raw = Vec2::Zero();              // step 2 height-aided SPP
-  Vec2 ref = Vec2::Zero();              // step 5a snapped position
-  double centreline_distance_m = 0.0;   // D_L, Raw to the centre-line L
-  std::vector<gnss::SatId> satellites;  // used in Raw (after mask and FDE)
+  Vec2 raw = Vec2::Zero();                // step 2 height-aided SPP
+  Vec2 ref = Vec2::Zero();                // step 5a snapped position
+  double centreline_distance_m = 0.0;     // D_L, Raw to the centre-line L
+  std::vector<gnss::SatId> satellites;    // used in Raw (after mask and FDE)
+  std::optional<double> odometer_step_m;  // C dd since the previous epoch, m, where known
 };
 
 // First failing criterion, in the order the table of 2.5 lists them. Names are stable.
@@ -57,6 +63,7 @@ enum class RejectReason {
   centreline_distance,
   satellite_count,
   satellite_set,
+  odometer_step,
 };
 std::string_view reasonName(RejectReason r);  // the enumerator's name
 
@@ -76,6 +83,7 @@ struct CriteriaResult {
   CriterionCheck centreline_distance;  // m
   CriterionCheck satellite_count;      // |nsat - previous nsat|
   CriterionCheck satellite_set;        // satellites in one set but not the other
+  CriterionCheck odometer_step;        // m; not evaluated without an odometer step
 };
 
 // A Raw beyond gate_dist_m from the centre-line is discarded in step 2 (have_raw = false).
