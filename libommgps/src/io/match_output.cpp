@@ -238,9 +238,12 @@ struct MatchOutput::Impl {
   std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
 
-  void row(Table t, const Vec3& xyz, const std::vector<FieldValue>& values,
+  // xyz absent: a GeoPackage feature with a NULL geometry (a CSV row has no geometry).
+  void row(Table t, const std::optional<Vec3>& xyz, const std::vector<FieldValue>& values,
            const std::vector<FieldDef>& fields, const char* suffix) {
-    if (gpkg) return gpkg->addPoint(layers[t], xyz, values);
+    if (gpkg) {
+      return xyz ? gpkg->addPoint(layers[t], *xyz, values) : gpkg->addRecord(layers[t], values);
+    }
     if (!csv[t]) {
       auto p = csv_path;
       if (suffix[0]) p.replace_filename(csv_path.stem().string() + "-" + suffix + ".csv");
@@ -273,15 +276,14 @@ MatchOutput::MatchOutput(const std::string& path, const std::string& crs)
 MatchOutput::~MatchOutput() = default;
 
 void MatchOutput::add(const EpochSolution& e) {
+  std::optional<Vec3> at;  // one feature per epoch: without a position, no geometry
   if (e.position) {
-    const Vec3 xyz(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
-    impl_->row(kPositions, xyz, rowOf(kPositionColumns, e), {}, "");
-  } else if (!impl_->gpkg) {
-    impl_->row(kPositions, Vec3::Zero(), rowOf(kPositionColumns, e), {}, "");
+    at = Vec3(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
   }
+  impl_->row(kPositions, at, rowOf(kPositionColumns, e), {}, "");
   if (e.raw) {
-    const Vec3 xyz(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
-    impl_->row(kRaw, xyz, rowOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
+    const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
+    impl_->row(kRaw, raw, rowOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
   }
 }
 

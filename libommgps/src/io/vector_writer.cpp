@@ -149,6 +149,10 @@ void VectorWriter::addPoint(int layer, const Vec3& p, const std::vector<FieldVal
   impl_->add(layer, values, std::move(point));
 }
 
+void VectorWriter::addRecord(int layer, const std::vector<FieldValue>& values) {
+  impl_->add(layer, values, nullptr);
+}
+
 void VectorWriter::addLine(int layer, const std::vector<Vec3>& xyz,
                            const std::vector<FieldValue>& values) {
   const bool z = impl_->hasZ(layer);

@@ -38,6 +38,8 @@ class VectorWriter {
   int addLayer(const std::string& name, GeometryType geometry, const std::vector<FieldDef>& fields);
   // values: one per field of the layer, in order. Z is used by the 2.5D geometry types.
   void addPoint(int layer, const Vec3& xyz, const std::vector<FieldValue>& values);
+  // A feature with a NULL geometry (e.g. an epoch that has no position yet).
+  void addRecord(int layer, const std::vector<FieldValue>& values);
   void addLine(int layer, const std::vector<Vec3>& xyz, const std::vector<FieldValue>& values);
   void commit();  // flushes, closes and renames into place
 
