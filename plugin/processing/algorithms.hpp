@@ -8,5 +8,6 @@ namespace ommgps::plugin {
 QgsProcessingAlgorithm* newBuildOffsetRoute();
 QgsProcessingAlgorithm* newSimulateTrip();
 QgsProcessingAlgorithm* newMatchTrip();
+QgsProcessingAlgorithm* newEvaluateBeacons();
 
 }  // namespace ommgps::plugin

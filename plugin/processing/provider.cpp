@@ -44,6 +44,7 @@ void Provider::loadAlgorithms() {
   addAlgorithm(newBuildOffsetRoute());
   addAlgorithm(newSimulateTrip());
   addAlgorithm(newMatchTrip());
+  addAlgorithm(newEvaluateBeacons());
 }
 
 }  // namespace ommgps::plugin

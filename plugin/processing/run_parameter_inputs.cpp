@@ -87,9 +87,11 @@ QString processingName(const io::ParameterInfo& info) {
   return QString::fromStdString(info.group + "_" + info.name).toUpper();
 }
 
-std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry) {
+std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry,
+                                                  const std::string& group) {
   std::vector<RunParameterInput> out;
   for (const io::ParameterInfo& info : registry.parameters()) {
+    if (!group.empty() && info.group != group) continue;
     std::unique_ptr<QgsProcessingParameterDefinition> d(definitionFor(info));
     d->setHelp(QObject::tr("%1 [%2 %3; default %4]")
                    .arg(QString::fromStdString(info.meaning), QString::fromStdString(info.group),
@@ -107,10 +109,10 @@ io::RunParameters runParametersFrom(const io::ParameterRegistry& registry,
   io::RunParameters p;
   for (const io::ParameterInfo& info : registry.parameters()) {
     const QString name = processingName(info);
+    const QgsProcessingParameterDefinition* definition = algorithm.parameterDefinition(name);
     const QVariant value = parameters.value(name);
-    if (!value.isValid() || value.isNull()) continue;  // not given: the registry's default
-    const std::string text =
-        registryText(info, algorithm.parameterDefinition(name), parameters, context);
+    if (!definition || !value.isValid() || value.isNull()) continue;  // the registry's default
+    const std::string text = registryText(info, definition, parameters, context);
     try {
       registry.set(p, info.name, text);
     } catch (const InputError& e) {

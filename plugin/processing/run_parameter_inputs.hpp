@@ -23,9 +23,12 @@ struct RunParameterInput {
 
 QString processingName(const io::ParameterInfo& info);
 
-std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry);
+// All of them, or those of one group (e.g. "eval").
+std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry,
+                                                  const std::string& group = {});
 
-// The run parameters with every registry parameter present in `parameters` applied.
+// The run parameters with every registry parameter the algorithm has and `parameters`
+// gives applied; the others keep the registry's defaults.
 // InputError naming the Processing parameter for a value the registry refuses.
 io::RunParameters runParametersFrom(const io::ParameterRegistry& registry,
                                     const QVariantMap& parameters,

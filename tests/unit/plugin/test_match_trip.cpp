@@ -287,6 +287,58 @@ TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
   expectSamePositions(features(run.outputs["OUTPUT"]), runDirectRinex());
 }
 
+// "Evaluate accuracy at beacons" on the positions and raw fixes Match trip wrote: the beacon
+// errors runTrip's own evaluation gave, but for the route line it takes from the track
+// (chords between epochs instead of the offset route: on this trip one beacon, at a bend,
+// moves by 0.19 m; hence the tolerance kChord).
+TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
+  const auto match = runAlgorithm("matchtrip", rinexParameters());
+  ASSERT_TRUE(match.ok) << match.errors.toStdString();
+  const QVariantMap p{
+      {"POSITIONS", match.outputs["OUTPUT"]}, {"RAW_FIXES", match.outputs["RAW_FIXES"]},
+      {"BEACONS", file(Files::kBeacons)},     {"OUTPUT", out("accuracy.gpkg")},
+      {"STATISTICS", out("statistics.gpkg")}, {"OUTPUT_HTML", out("report.html")}};
+  const auto run = runAlgorithm("evaluatebeacons", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const Direct direct = runDirectRinex();
+  const auto& expected = *direct.report.ommgps.beacons;
+  const double kChord = 0.25;  // m
+  const auto got = features(run.outputs["OUTPUT"]);
+  ASSERT_EQ(got.size(), expected.beacons.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    const auto& b = expected.beacons[i];
+    EXPECT_EQ(got[i].attribute("id").toString().toStdString(), b.id);
+    for (const auto& [field, value] :
+         {std::pair{"error_m", b.error_m}, {"gps_error_m", b.gps_error_m}}) {
+      if (std::isfinite(value)) {
+        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, kChord) << field << " " << i;
+      } else {
+        EXPECT_TRUE(got[i].attribute(field).isNull()) << field << " " << i;
+      }
+    }
+  }
+  EXPECT_NEAR(run.outputs["MEAN_ERROR"].toDouble(), expected.ommgps.mean, kChord);
+  EXPECT_NEAR(run.outputs["GPS_ONLY_MEAN_ERROR"].toDouble(), expected.gps_only.mean, kChord);
+  const auto rows = features(run.outputs["STATISTICS"]);
+  ASSERT_EQ(rows.size(), 3u);
+  const std::pair<const char*, const ommgps::evaluation::ErrorStatistics*> sets[] = {
+      {"ommgps", &expected.ommgps},
+      {"ommgps_95", &expected.ommgps_cutoff.kept},
+      {"gps_only", &expected.gps_only}};
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(rows[i].attribute("set").toString().toStdString(), sets[i].first);
+    EXPECT_EQ(rows[i].attribute("n").toLongLong(), static_cast<long long>(sets[i].second->n));
+    EXPECT_NEAR(rows[i].attribute("max").toDouble(), sets[i].second->max, kChord);
+  }
+  EXPECT_TRUE(fs::exists(out_ / "report.html"));
+
+  auto neither = p;
+  neither.remove("BEACONS");
+  const auto bad = runAlgorithm("evaluatebeacons", neither);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_TRUE(bad.errors.contains("exactly one")) << bad.errors.toStdString();
+}
+
 TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
   runAlgorithm("matchtrip", {});  // registers the provider
   const QgsProcessingAlgorithm* a =
