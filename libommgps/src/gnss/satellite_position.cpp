@@ -11,10 +11,18 @@ namespace {
 
 constexpr int kClockIterations = 2;  // 7.3: the clock changes t_tx by < 1 ms, twice is exact
 
+// A satellite clock offset beyond this is no clock (real ones are under a millisecond): a
+// record claiming one (a huge or infinite polynomial term) would send the orbit models
+// arbitrarily far from the reference time.
+constexpr double kMaxClockOffset_s = 1.0;
+
 template <typename ClockFn>
-GpsTime transmissionTime(const GpsTime& signal_time, ClockFn clock) {
+std::optional<GpsTime> transmissionTime(const GpsTime& signal_time, ClockFn clock) {
   double dt = 0.0;
-  for (int i = 0; i <= kClockIterations; ++i) dt = clock(signal_time - dt);
+  for (int i = 0; i <= kClockIterations; ++i) {
+    dt = clock(signal_time - dt);
+    if (!(std::fabs(dt) <= kMaxClockOffset_s)) return std::nullopt;  // NaN too
+  }
   return signal_time - dt;
 }
 
@@ -27,8 +35,10 @@ std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
   if (sigma <= 0.0) return std::nullopt;
   SatelliteAtTransmission s;
   s.sat = eph.sat;
-  s.transmission_time = transmissionTime(
+  const auto t_tx = transmissionTime(
       signal_time, [&](const GpsTime& t) { return keplerClockPolynomial(eph, t); });
+  if (!t_tx) return std::nullopt;
+  s.transmission_time = *t_tx;
   const auto state = keplerState(eph, s.transmission_time);
   if (!state) return std::nullopt;
   s.position = state->position;
@@ -38,19 +48,15 @@ std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
   return s;
 }
 
-// A GLONASS clock offset beyond this is no clock (tau_n is under a millisecond): a record
-// claiming one would send the orbit integration arbitrarily far from tb.
-constexpr double kMaxGlonassClockOffset_s = 1.0;
-
 std::optional<SatelliteAtTransmission> fromGlonass(const GlonassEphemeris& eph,
                                                    const GpsTime& signal_time,
                                                    const SatelliteModel& model) {
   SatelliteAtTransmission s;
   s.sat = eph.sat;
-  s.transmission_time =
+  const auto t_tx =
       transmissionTime(signal_time, [&](const GpsTime& t) { return glonassClock(eph, t); });
-  if (!(std::fabs(s.transmission_time - signal_time) <= kMaxGlonassClockOffset_s))
-    return std::nullopt;
+  if (!t_tx) return std::nullopt;
+  s.transmission_time = *t_tx;
   const EphemerisState state = glonassState(eph, s.transmission_time);
   s.position = state.position;
   s.clock_s = state.clock_s;

@@ -100,6 +100,25 @@ TEST(BadRinex, GlonassRecordWithAHugeClockOffsetIsNotUsed) {
   EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), g.sat, receive, 2.2e7));
 }
 
+TEST(BadRinex, KeplerRecordWithAnOverflowingClockPolynomialIsNotUsed) {
+  // Fuzzing found af2 = 1e300: af2 dt^2 overflows to infinity, and the transmission time
+  // computed from it was undefined behaviour. A clock beyond 1 s gives no satellite.
+  gnss::KeplerEphemeris k;
+  k.sat = {gnss::System::Gps, 5};
+  k.toe = k.toc = GpsTime::fromCalendar({2021, 4, 28, 18, 0, 0.0});
+  k.sqrt_a = 5153.7;
+  k.accuracy = 2.0;
+  gnss::NavigationData data;
+  data.kepler.push_back(k);
+  const GpsTime receive = k.toe + 600.0;
+  EXPECT_TRUE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+  data.kepler[0].af2 = 1e300;
+  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+  data.kepler[0].af2 = 0.0;
+  data.kepler[0].af0 = 2.0;  // finite, but no clock
+  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+}
+
 TEST(BadRinex, TenMegabyteSingleLine) {
   const auto f = longLineFile("long.obs", "", 'x', kTenMegabytes);
   EXPECT_EQ(observationError(f),
