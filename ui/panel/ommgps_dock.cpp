@@ -112,11 +112,14 @@ QWidget* OmmgpsDock::buildInputs() {
 
   run_button_ = new QPushButton(tr("Run"));
   cancel_button_ = new QPushButton(tr("Cancel"));
+  run_button_->setObjectName("run");  // names for scripts and tests that drive the dock
+  cancel_button_->setObjectName("cancel");
   connect(run_button_, &QPushButton::clicked, this, &OmmgpsDock::runTrip);
   connect(cancel_button_, &QPushButton::clicked, this, &OmmgpsDock::cancelTrip);
   progress_ = new QProgressBar;
   progress_->setRange(0, 100);
   status_ = new QLabel;
+  status_->setObjectName("status");
   status_->setWordWrap(true);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(progress_, 1);

@@ -57,6 +57,10 @@ void setUp(QTableWidget& table, const QStringList& rows, const QStringList& colu
       table.setItem(r, c, item);
     }
   }
+  // Tall enough for every row: a layout must not squeeze the table into a scroll bar.
+  table.resizeRowsToContents();
+  table.setMinimumHeight(table.horizontalHeader()->sizeHint().height() +
+                         table.verticalHeader()->length() + 2 * table.frameWidth());
 }
 
 // A count as an integer, a distance to the paper's 0.1 m, NULL as a dash.

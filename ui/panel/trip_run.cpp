@@ -29,6 +29,12 @@ QString tableName(const QString& algorithm_id, const QString& output) {
   return names.value(output, output.toLower());
 }
 
+// Whether a layer output has geometry (a table such as STATISTICS has none).
+bool hasGeometry(const QgsProcessingParameterDefinition& output) {
+  const auto* sink = dynamic_cast<const QgsProcessingParameterFeatureSink*>(&output);
+  return !sink || sink->dataType() != QgsProcessing::TypeVector;
+}
+
 // Every destination the algorithm creates by default: layers into the GeoPackage (or temporary
 // layers) loaded into the project on completion; files beside the GeoPackage (or temporary).
 void addDestinations(QVariantMap& parameters, const QgsProcessingAlgorithm& algorithm,
@@ -43,8 +49,8 @@ void addDestinations(QVariantMap& parameters, const QgsProcessingAlgorithm& algo
                        d->type() == QgsProcessingParameterVectorDestination::typeName();
     QString sink = QgsProcessing::TEMPORARY_OUTPUT;
     if (!geopackage.isEmpty()) {
-      sink = layer ? QStringLiteral("ogr:dbname='%1' table=\"%2\" (geom)")
-                         .arg(gpkg.absoluteFilePath(), table)
+      sink = layer ? QStringLiteral("ogr:dbname='%1' table=\"%2\"%3")
+                         .arg(gpkg.absoluteFilePath(), table, hasGeometry(*d) ? " (geom)" : "")
                    : gpkg.absoluteDir().filePath(gpkg.completeBaseName() + '_' + table + '.' +
                                                  d->defaultFileExtension());
     }
@@ -83,7 +89,14 @@ QVariantMap evaluateBeaconsParameters(const TripInputs& in, const QString& posit
                                       QgsProject* project) {
   QVariantMap p{{"POSITIONS", positions_layer}, {"BEACONS", in.beacons}};
   if (!raw_fixes_layer.isEmpty()) p.insert("RAW_FIXES", raw_fixes_layer);
-  addDestinations(p, algorithm, in.geopackage, project);
+  // A GeoPackage of its own: SQLite fails ("unable to open database file") when one is
+  // written while its positions layer is read in the same run.
+  const QFileInfo gpkg(in.geopackage);
+  addDestinations(p, algorithm,
+                  in.geopackage.isEmpty()
+                      ? QString()
+                      : gpkg.absoluteDir().filePath(gpkg.completeBaseName() + "_beacons.gpkg"),
+                  project);
   return p;
 }
 
