@@ -1,5 +1,6 @@
 """The environment the test drivers give QGIS and qgis_process."""
 import os
+import subprocess
 
 
 def qgis_environment(home, **settings):
@@ -15,3 +16,19 @@ def qgis_environment(home, **settings):
                                   if ".pyenv" not in p)
     env.update(settings)
     return env
+
+
+def install_for_qgis_process(cmake, build, work):
+    """Installs the plugin (C++ module and Python shim) into <work>/prefix and returns the
+    environment in which qgis_process.bin finds the shim (QGIS_PLUGINPATH), headless."""
+    prefix = os.path.join(work, "prefix")
+    subprocess.run([cmake, "--install", build, "--component", "qgis_plugin", "--prefix", prefix],
+                   check=True, capture_output=True)
+    return qgis_environment(os.path.join(work, "home"), QT_QPA_PLATFORM="offscreen",
+                            QGIS_PLUGINPATH=os.path.join(prefix, "share", "qgis", "python",
+                                                         "plugins"))
+
+
+def qgis_process(env, *arguments):
+    return subprocess.run(["qgis_process.bin", *arguments], env=env, capture_output=True,
+                          text=True, timeout=300)

@@ -11,10 +11,9 @@ import math
 import os
 import shutil
 import sqlite3
-import subprocess
 import sys
 
-from qgis_environment import qgis_environment
+from qgis_environment import install_for_qgis_process, qgis_process
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROUTE = os.path.join(HERE, "data", "route_27700.geojson")
@@ -36,11 +35,6 @@ def expected_offset_length():
     return sum(lengths)
 
 
-def qgis_process(env, *arguments):
-    return subprocess.run(["qgis_process.bin", *arguments], env=env, capture_output=True,
-                          text=True, timeout=120)
-
-
 def main():
     if len(sys.argv) != 4:
         sys.exit(__doc__)
@@ -49,11 +43,7 @@ def main():
         print("SKIP: qgis_process.bin is not installed")
         return 77
     shutil.rmtree(work, ignore_errors=True)
-    prefix = os.path.join(work, "prefix")
-    subprocess.run([cmake, "--install", build, "--component", "qgis_plugin", "--prefix", prefix],
-                   check=True, capture_output=True)
-    env = qgis_environment(os.path.join(work, "home"), QT_QPA_PLATFORM="offscreen",
-                           QGIS_PLUGINPATH=os.path.join(prefix, "share", "qgis", "python", "plugins"))
+    env = install_for_qgis_process(cmake, build, work)
     checks = {}
     enable = qgis_process(env, "plugins", "enable", "ommgps")
     checks["the shim is found and enabled"] = enable.returncode == 0
