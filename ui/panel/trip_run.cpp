@@ -11,6 +11,7 @@
 #include <qgstaskmanager.h>
 
 #include <QFileInfo>
+#include <algorithm>
 
 namespace ommgps::plugin {
 
@@ -164,16 +165,23 @@ QMap<QString, QgsMapLayer*> TripRun::loadOutputs(Stage& stage) {
   QMap<QString, QgsMapLayer*> loaded;
   QgsProcessingContext& context = *stage.context;
   const auto layers = context.layersToLoadOnCompletion();
-  for (auto it = layers.constBegin(); it != layers.constEnd(); ++it) {
+  QStringList sources = layers.keys();
+  // The main output (OUTPUT) last, so that it is drawn over the others.
+  std::stable_partition(sources.begin(), sources.end(), [&](const QString& source) {
+    return layers[source].outputName != QLatin1String("OUTPUT");
+  });
+  for (const QString& source : sources) {
+    const QgsProcessingContext::LayerDetails& details = layers[source];
     QgsMapLayer* layer =
-        QgsProcessingUtils::mapLayerFromString(it.key(), context, true, it->layerTypeHint);
+        QgsProcessingUtils::mapLayerFromString(source, context, true, details.layerTypeHint);
     if (!layer) continue;
-    it->setOutputLayerName(layer);
+    details.setOutputLayerName(layer);
     context.temporaryLayerStore()->takeMapLayer(layer);
     project_->addMapLayer(layer);
-    if (it->postProcessor())
-      it->postProcessor()->postProcessLayer(layer, context, stage.feedback.get());
-    loaded.insert(it->outputName, layer);
+    if (details.postProcessor()) {
+      details.postProcessor()->postProcessLayer(layer, context, stage.feedback.get());
+    }
+    loaded.insert(details.outputName, layer);
   }
   return loaded;
 }
