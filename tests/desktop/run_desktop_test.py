@@ -16,7 +16,9 @@ from qgis_environment import qgis_environment
 
 PLUGIN = "libommgpsplugin"
 PROFILE = "ommgps-test"
-ROUTE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "route_27700.geojson")
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROUTE = os.path.join(HERE, "data", "route_27700.geojson")
+SAMPLE = os.path.join(os.path.dirname(os.path.dirname(HERE)), "data")
 
 
 def write_profile(profiles, plugin_dir):
@@ -46,9 +48,12 @@ def main():
     write_profile(profiles, plugin_dir)
     result = os.path.join(work, "result.json")
     env = qgis_environment(work, OMMGPS_DESKTOP_RESULT=result,
-                           OMMGPS_DESKTOP_SCREENSHOT=screenshot, OMMGPS_DESKTOP_ROUTE=ROUTE)
+                           OMMGPS_DESKTOP_SCREENSHOT=screenshot, OMMGPS_DESKTOP_ROUTE=ROUTE,
+                           OMMGPS_DESKTOP_SAMPLE_ROUTE=os.path.join(SAMPLE, "sample-route.geojson"),
+                           OMMGPS_DESKTOP_SAMPLE_DTM=os.path.join(SAMPLE, "sample-dtm.tif"),
+                           OMMGPS_DESKTOP_TRIP=os.path.join(work, "trip"))
     env.pop("QT_QPA_PLATFORM", None)  # the real desktop, on the Xvfb display
-    session = os.path.join(os.path.dirname(os.path.abspath(__file__)), "desktop_session.py")
+    session = os.path.join(HERE, "desktop_session.py")
     command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "qgis", "--nologo",
                "--noversioncheck", "--profiles-path", profiles, "--profile", PROFILE,
                "--code", session]
@@ -68,6 +73,9 @@ def main():
     with open(result) as f:
         found = json.load(f)
     print(json.dumps(found, indent=2))
+    print("QGIS exit code %d; log tail:\n%s" % (qgis.returncode, log[-1500:]))
+    with open(os.path.join(work, "qgis.log"), "w") as f:
+        f.write(log)
     checks = {
         "no Python errors in the session": not found["errors"],
         "provider 'ommgps' is loaded": found.get("provider") == "OMMGPS",
@@ -75,6 +83,8 @@ def main():
         "the toolbox shows every algorithm": found.get("toolbox") == found.get("algorithms"),
         "the output was loaded": found.get("loaded_outputs", 0) >= 1,
         "the loaded output is styled": found.get("styled") is True,
+        "Match trip's positions are loaded, one per epoch": found.get("match_loaded") is True,
+        "positions categorised by source, raw fixes by accepted": found.get("match_styled") is True,
         "the screenshot was saved": found.get("screenshot") is True and os.path.getsize(screenshot) > 0,
         "QGIS closed normally": qgis.returncode == 0,
     }
