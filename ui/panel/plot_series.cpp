@@ -125,19 +125,26 @@ QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions) {
   return {gps, odometer};
 }
 
-PlotSeries beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
-                                     const QgsVectorLayer& positions) {
+QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
+                                              const QgsVectorLayer& positions) {
   const QVector<int> f = requireFields(beacons, {"time", "error_m"});
+  const int chainage = beacons.fields().lookupField(QStringLiteral("chainage"));
+  const int gps_error = beacons.fields().lookupField(QStringLiteral("gps_error_m"));
   const std::map<double, Epoch> epochs = epochsByTime(positions);
-  PlotSeries series{QObject::tr("Beacon error (OMMGPS)"), QColor(20, 20, 20),
+  PlotSeries ommgps{QObject::tr("Beacon error, OMMGPS"), QColor(20, 20, 20),
                     PlotSeries::Style::kDiamonds};
+  PlotSeries gps_only{QObject::tr("Beacon error, GPS only"), QColor(200, 40, 40),
+                      PlotSeries::Style::kDiamonds};
   forEachFeature(beacons, [&](const QgsFeature& feature) {
-    if (const Epoch* epoch = nearest(epochs, timeSeconds(feature.attribute(f[0])))) {
-      addPoint(series, epoch->chainage, number(feature.attribute(f[1])), epoch->fid);
-    }
+    const Epoch* epoch = nearest(epochs, timeSeconds(feature.attribute(f[0])));
+    if (!epoch) return;
+    const double s = chainage >= 0 ? number(feature.attribute(chainage)) : epoch->chainage;
+    addPoint(ommgps, s, number(feature.attribute(f[1])), epoch->fid);
+    if (gps_error >= 0) addPoint(gps_only, s, number(feature.attribute(gps_error)), epoch->fid);
   });
-  sortByX(series);
-  return series;
+  sortByX(ommgps);
+  sortByX(gps_only);
+  return gps_error >= 0 ? QVector<PlotSeries>{ommgps, gps_only} : QVector<PlotSeries>{ommgps};
 }
 
 QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions) {

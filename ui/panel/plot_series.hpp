@@ -41,10 +41,12 @@ QColor sourceColor(const QString& source);
 // value are left out. Throws InputError if the layer lacks a field.
 QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions);
 
-// The beacon errors (error_m of the beacon accuracy layer) against the chainage of the
-// positions epoch nearest in time to each beacon's detection. Throws InputError as above.
-PlotSeries beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
-                                     const QgsVectorLayer& positions);
+// The beacon errors of the beacon accuracy layer against chainage: OMMGPS's (error_m) and,
+// if the layer has gps_error_m, GPS alone's. The chainage is the beacon's own (field
+// chainage) or else that of the epoch nearest in time to its detection; each point picks
+// that epoch. Throws InputError as above.
+QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
+                                              const QgsVectorLayer& positions);
 
 // The odometer correction factors, C (global) and Ct (moving window; ALGORITHMS.md §4.1),
 // against seconds since the first epoch.

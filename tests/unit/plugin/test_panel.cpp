@@ -158,11 +158,29 @@ TEST_F(PanelTest, RawDistanceSeriesAreInChainageOrderAndColouredBySource) {
 
 TEST_F(PanelTest, BeaconErrorsSitAtTheChainageOfTheNearestEpoch) {
   const Positions p = positionsLayer();
-  const PlotSeries s = ommgps::plugin::beaconErrorsAlongChainage(*beaconLayer(), *p.layer);
-  EXPECT_EQ(xs(s), QVector<double>({10.0, 30.0}));  // 09:00:00.2 -> epoch 0, 01.4 -> epoch 1
-  EXPECT_EQ(fids(s), QVector<QgsFeatureId>({p.gps1, p.odo1}));
-  EXPECT_EQ(s.points[0].y, 1.5);
-  EXPECT_EQ(s.points[1].y, 3.5);
+  const QVector<PlotSeries> s = ommgps::plugin::beaconErrorsAlongChainage(*beaconLayer(), *p.layer);
+  ASSERT_EQ(s.size(), 1);                              // no gps_error_m: no GPS-only series
+  EXPECT_EQ(xs(s[0]), QVector<double>({10.0, 30.0}));  // 09:00:00.2 -> epoch 0, 01.4 -> 1
+  EXPECT_EQ(fids(s[0]), QVector<QgsFeatureId>({p.gps1, p.odo1}));
+  EXPECT_EQ(s[0].points[0].y, 1.5);
+  EXPECT_EQ(s[0].points[1].y, 3.5);
+}
+
+TEST_F(PanelTest, BeaconsWithTheirOwnChainageAndGpsOnlyErrors) {
+  const Positions p = positionsLayer();
+  QgsVectorLayer* beacons = memoryLayer(
+      "Point?crs=EPSG:27700&field=id:string&field=time:string&field=chainage:double&"
+      "field=error_m:double&field=gps_error_m:double",
+      "beacon accuracy");
+  addFeature(beacons, "Point(530033 180003)", {"B2", "2024-03-12T09:00:01.600", 33.0, 3.5, 9.0});
+  addFeature(beacons, "Point(530012 180003)", {"B1", "2024-03-12T09:00:00.200", 12.0, 1.5, kNull});
+  const QVector<PlotSeries> s = ommgps::plugin::beaconErrorsAlongChainage(*beacons, *p.layer);
+  ASSERT_EQ(s.size(), 2);
+  EXPECT_EQ(xs(s[0]), QVector<double>({12.0, 33.0}));              // the beacons' chainage
+  EXPECT_EQ(fids(s[0]), QVector<QgsFeatureId>({p.gps1, p.gps2}));  // 01.6 -> epoch at 2 s
+  EXPECT_EQ(xs(s[1]), QVector<double>({33.0}));  // GPS only: B1 had no GPS estimate
+  EXPECT_EQ(s[1].points[0].y, 9.0);
+  EXPECT_NE(s[0].color, s[1].color);
 }
 
 TEST_F(PanelTest, CorrectionFactorsAgainstSecondsSinceTheFirstEpoch) {
@@ -210,7 +228,7 @@ TEST_F(PanelTest, TablesShowTheStatisticsAndTheEpochs) {
   EXPECT_EQ(e.item(1, 1)->text(), "30.0");
   EXPECT_EQ(e.item(2, 0)->text(), "100");
   EXPECT_EQ(e.item(3, 0)->text(), "1000");
-  EXPECT_EQ(dock.errorPlot()->series().size(), 3);  // GPS, odometer, beacons
+  EXPECT_EQ(dock.errorPlot()->series().size(), 3);  // GPS, odometer, OMMGPS at the beacons
 }
 
 TEST_F(PanelTest, ClickingAPlotPointSelectsItsEpochAndPansTheMap) {
@@ -367,9 +385,10 @@ TEST_F(PanelRunTest, WithBeaconsAlsoEvaluatesAndFillsTheTables) {
             QString::number(r.evaluation.value("MEAN_ERROR").toDouble(), 'f', 1));
   EXPECT_EQ(dock_->accuracyTable()->item(1, 2)->text(),
             QString::number(r.evaluation.value("GPS_ONLY_MEAN_ERROR").toDouble(), 'f', 1));
-  const auto& series = dock_->errorPlot()->series();
-  ASSERT_EQ(series.size(), 3);
+  const auto& series = dock_->errorPlot()->series();  // GPS, odometer, OMMGPS, GPS only
+  ASSERT_EQ(series.size(), 4);
   EXPECT_EQ(series[2].points.size(), r.beacon_accuracy->featureCount());
+  EXPECT_GT(series[3].points.size(), 0);
 }
 
 TEST_F(PanelRunTest, CancelStopsTheRunAndSaysSo) {
