@@ -280,7 +280,8 @@ void EvaluateBeacons::initAlgorithm(const QVariantMap&) {
                     QgsProcessingParameterField::Any, false, true),
                 QObject::tr("Detection time: date-time, or ISO 8601 text (GPS time)."));
   const io::ParameterRegistry registry;
-  for (RunParameterInput& input : runParameterInputs(registry, "eval")) {
+  for (RunParameterInput& input :
+       runParameterInputs(registry, [](const io::ParameterInfo& p) { return p.group == "eval"; })) {
     QgsProcessingParameterDefinition* d = input.definition.release();
     addDocumented(d, d->help(), input.advanced);
   }

@@ -9,5 +9,6 @@ QgsProcessingAlgorithm* newBuildOffsetRoute();
 QgsProcessingAlgorithm* newSimulateTrip();
 QgsProcessingAlgorithm* newMatchTrip();
 QgsProcessingAlgorithm* newEvaluateBeacons();
+QgsProcessingAlgorithm* newComputeGpsPositions();
 
 }  // namespace ommgps::plugin

@@ -45,6 +45,7 @@ void Provider::loadAlgorithms() {
   addAlgorithm(newSimulateTrip());
   addAlgorithm(newMatchTrip());
   addAlgorithm(newEvaluateBeacons());
+  addAlgorithm(newComputeGpsPositions());
 }
 
 }  // namespace ommgps::plugin

@@ -88,10 +88,10 @@ QString processingName(const io::ParameterInfo& info) {
 }
 
 std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry,
-                                                  const std::string& group) {
+                                                  const ParameterFilter& keep) {
   std::vector<RunParameterInput> out;
   for (const io::ParameterInfo& info : registry.parameters()) {
-    if (!group.empty() && info.group != group) continue;
+    if (keep && !keep(info)) continue;
     std::unique_ptr<QgsProcessingParameterDefinition> d(definitionFor(info));
     d->setHelp(QObject::tr("%1 [%2 %3; default %4]")
                    .arg(QString::fromStdString(info.meaning), QString::fromStdString(info.group),

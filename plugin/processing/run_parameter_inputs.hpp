@@ -11,6 +11,7 @@
 #include <qgsprocessingcontext.h>
 #include <qgsprocessingparameters.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,9 +24,10 @@ struct RunParameterInput {
 
 QString processingName(const io::ParameterInfo& info);
 
-// All of them, or those of one group (e.g. "eval").
+// All of them, or those `keep` selects (e.g. the group "eval").
+using ParameterFilter = std::function<bool(const io::ParameterInfo&)>;
 std::vector<RunParameterInput> runParameterInputs(const io::ParameterRegistry& registry,
-                                                  const std::string& group = {});
+                                                  const ParameterFilter& keep = nullptr);
 
 // The run parameters with every registry parameter the algorithm has and `parameters`
 // gives applied; the others keep the registry's defaults.

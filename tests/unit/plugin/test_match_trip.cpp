@@ -6,11 +6,13 @@
 
 // libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
 #include "ommgps/io/match_report.hpp"
+#include "ommgps/io/spp_run.hpp"
 #include "ommgps/io/trip_runner.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 
 #include <gtest/gtest.h>
 #include <qgsapplication.h>
+#include <qgspoint.h>
 #include <qgsprocessingalgrunnertask.h>
 #include <qgsprocessingregistry.h>
 #include <qgsproject.h>
@@ -337,6 +339,62 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
   const auto bad = runAlgorithm("evaluatebeacons", neither);
   EXPECT_FALSE(bad.ok);
   EXPECT_TRUE(bad.errors.contains("exactly one")) << bad.errors.toStdString();
+}
+
+// "Compute GPS positions" against io::SppRun on the same RINEX files and DTM (the registry's
+// antenna height, 4 m): the same epochs, status, satellites and positions, in EPSG:4979.
+TEST_F(MatchTripTest, ComputeGpsPositionsIsSppRunEpochByEpoch) {
+  const QVariantMap p{{"OBSERVATIONS", file(Files::kObservations)},
+                      {"NAVIGATION", QStringList{file(Files::kNavigation)}},
+                      {"DTM", file(Files::kDtm)},
+                      {"OUTPUT_CRS", "EPSG:4979"},
+                      {"OUTPUT", out("spp.gpkg")}};
+  const auto run = runAlgorithm("computegpspositions", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  ommgps::io::SppRunOptions o;
+  o.observations = (*trip_ / Files::kObservations).string();
+  o.navigation = {(*trip_ / Files::kNavigation).string()};
+  o.dtm = (*trip_ / Files::kDtm).string();
+  o.dtm_crs = "EPSG:27700";
+  o.antenna_height_m = 4.0;
+  std::vector<std::pair<ommgps::GpsTime, ommgps::gnss::SppSolution>> expected;
+  ommgps::io::SppRun spp(o);
+  const auto summary = spp.run([&](const auto& t, const auto& s) {
+    expected.emplace_back(t, s);
+    return true;
+  });
+  EXPECT_EQ(run.outputs["EPOCHS"].toLongLong(), summary.epochs);
+  EXPECT_EQ(run.outputs["SOLVED"].toLongLong(), summary.solved);
+  ASSERT_GT(summary.solved, 100);
+  const auto got = features(run.outputs["OUTPUT"]);
+  ASSERT_EQ(got.size(), expected.size());
+  long aided = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const auto& [t, s] = expected[i];
+    EXPECT_EQ(got[i].attribute("time").toString().toStdString(), t.iso()) << i;
+    EXPECT_EQ(got[i].attribute("nsat").toInt(), s.nsat) << i;
+    EXPECT_EQ(got[i].attribute("status").toString() == "ok", s.ok()) << i;
+    aided += got[i].attribute("height_aided").toInt();
+    if (!s.ok()) continue;
+    const ommgps::Geodetic g = ommgps::ecefToGeodetic(s.position);
+    const QgsPoint* at = qgsgeometry_cast<const QgsPoint*>(got[i].geometry().constGet());
+    ASSERT_NE(at, nullptr) << i;
+    EXPECT_NEAR(at->x(), g.lon * ommgps::kRadToDeg, 1e-9) << i;
+    EXPECT_NEAR(at->y(), g.lat * ommgps::kRadToDeg, 1e-9) << i;
+    EXPECT_NEAR(at->z(), g.h, 1e-6) << i;
+  }
+  EXPECT_GT(aided, 0);
+
+  ommgps::test::RecordingFeedback cancel_at_start(0.0);
+  auto cancelled = p;
+  cancelled["OUTPUT"] = out("spp_cancelled.gpkg");
+  EXPECT_FALSE(runAlgorithm("computegpspositions", cancelled, &cancel_at_start).ok);
+  EXPECT_FALSE(fs::exists(out_ / "spp_cancelled.gpkg"));
+  auto no_navigation = p;
+  no_navigation.remove("NAVIGATION");
+  const auto bad = runAlgorithm("computegpspositions", no_navigation);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_TRUE(bad.errors.contains("NAVIGATION")) << bad.errors.toStdString();
 }
 
 TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
