@@ -24,8 +24,8 @@ const QString kEvaluateBeacons = QStringLiteral("ommgps:evaluatebeacons");
 QString tableName(const QString& algorithm_id, const QString& output) {
   static const QMap<QString, QString> kMatch{
       {"OUTPUT", "positions"}, {"RAW_FIXES", "raw_fixes"}, {"BEACONS_OUTPUT", "beacons"}};
-  static const QMap<QString, QString> kEvaluate{{"OUTPUT", "beacon_accuracy"},
-                                                {"STATISTICS", "statistics"}};
+  static const QMap<QString, QString> kEvaluate{
+      {"OUTPUT", "beacon_accuracy"}, {"STATISTICS", "statistics"}, {"OUTPUT_HTML", "report"}};
   const auto& names = algorithm_id == kMatchTrip ? kMatch : kEvaluate;
   return names.value(output, output.toLower());
 }

@@ -16,6 +16,7 @@
 #include <qgsfilewidget.h>
 #include <qgsmapcanvas.h>
 #include <qgsmaplayercombobox.h>
+#include <qgsprocessingparameters.h>
 #include <qgsprocessingregistry.h>
 #include <qgsproject.h>
 #include <qgsrasterlayer.h>
@@ -361,6 +362,53 @@ void saveScreenshot(OmmgpsDock& dock) {
   dock.show();
   QApplication::processEvents();
   EXPECT_TRUE(dock.grab().save(path)) << path.toStdString();
+}
+
+QString sinkOf(const QVariant& parameter) {
+  return parameter.value<QgsProcessingOutputLayerDefinition>().sink.staticValue().toString();
+}
+
+TEST_F(PanelTest, ParametersFollowTheInputsAndTheOutputGeoPackage) {
+  if (!hasAlgorithm("ommgps:matchtrip") || !hasAlgorithm("ommgps:evaluatebeacons")) {
+    GTEST_SKIP() << "ommgps:matchtrip or ommgps:evaluatebeacons is not available";
+  }
+  auto* registry = QgsApplication::processingRegistry();
+  ommgps::plugin::TripInputs in;
+  in.route_layer = "route-id";
+  in.fixes_layer = "fixes-id";  // a fix layer instead of RINEX files
+  in.fix_time_field = "utc";
+  in.odometer = "/trip/odometer.csv";
+  in.beacons = "/trip/beacons.csv";
+  in.geopackage = "/out/trip4.gpkg";
+  QgsProject* project = QgsProject::instance();
+  const QVariantMap m = ommgps::plugin::matchTripParameters(
+      in, *registry->algorithmById("ommgps:matchtrip"), project);
+  EXPECT_EQ(m["INPUT"].toString(), "route-id");
+  EXPECT_EQ(m["FIXES"].toString(), "fixes-id");
+  EXPECT_EQ(m["FIX_TIME_FIELD"].toString(), "utc");
+  EXPECT_FALSE(m.contains("OBSERVATIONS"));
+  EXPECT_FALSE(m.contains("PULSES_PER_METRE"));  // 0: an odometer in metres
+  EXPECT_FALSE(m.contains("DTM"));
+  EXPECT_EQ(sinkOf(m["OUTPUT"]), "ogr:dbname='/out/trip4.gpkg' table=\"positions\" (geom)");
+  EXPECT_EQ(sinkOf(m["RAW_FIXES"]), "ogr:dbname='/out/trip4.gpkg' table=\"raw_fixes\" (geom)");
+  EXPECT_EQ(m["OUTPUT"].value<QgsProcessingOutputLayerDefinition>().destinationProject, project);
+  EXPECT_FALSE(m.contains("REPORT"));  // optional outputs stay off, as in the dialog
+
+  const QVariantMap e = ommgps::plugin::evaluateBeaconsParameters(
+      in, "positions-id", "raw-id", *registry->algorithmById("ommgps:evaluatebeacons"), project);
+  EXPECT_EQ(e["POSITIONS"].toString(), "positions-id");
+  EXPECT_EQ(e["RAW_FIXES"].toString(), "raw-id");
+  EXPECT_EQ(e["BEACONS"].toString(), "/trip/beacons.csv");
+  EXPECT_EQ(sinkOf(e["OUTPUT"]),
+            "ogr:dbname='/out/trip4_beacons.gpkg' table=\"beacon_accuracy\" (geom)");
+  EXPECT_EQ(sinkOf(e["STATISTICS"]), "ogr:dbname='/out/trip4_beacons.gpkg' table=\"statistics\"");
+  EXPECT_EQ(e["OUTPUT_HTML"].toString(), "/out/trip4_beacons_report.html");  // beside it
+
+  in.geopackage.clear();  // temporary layers
+  const QVariantMap t = ommgps::plugin::matchTripParameters(
+      in, *registry->algorithmById("ommgps:matchtrip"), project);
+  EXPECT_EQ(sinkOf(t["OUTPUT"]), QgsProcessing::TEMPORARY_OUTPUT);
+  EXPECT_EQ(sinkOf(t["RAW_FIXES"]), QgsProcessing::TEMPORARY_OUTPUT);
 }
 
 TEST_F(PanelRunTest, WithoutBeaconsMatchesTheTripAndShowsItsEpochs) {
