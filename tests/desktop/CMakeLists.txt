@@ -17,6 +17,11 @@ add_test(NAME plugin_qgis_process_match
          COMMAND ${OMMGPS_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_headless_match_test.py
                  ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:ommgps_cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/headless-match)
+add_test(NAME plugin_panel_xvfb
+         COMMAND ${OMMGPS_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_panel_test.py
+                 $<TARGET_FILE_DIR:ommgpsplugin> ${CMAKE_CURRENT_BINARY_DIR}/panel
+                 ${CMAKE_CURRENT_BINARY_DIR}/plugin-panel.png)
 # Each starts a whole QGIS: run them alone rather than beside other tests on 2 cores.
-set_tests_properties(plugin_desktop_xvfb plugin_qgis_process plugin_qgis_process_match PROPERTIES
+set_tests_properties(plugin_desktop_xvfb plugin_panel_xvfb plugin_qgis_process
+                     plugin_qgis_process_match PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS "qgis;desktop")

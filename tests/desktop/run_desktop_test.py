@@ -7,12 +7,10 @@ Exit 0: pass, 1: fail, 77: skipped (no xvfb-run or qgis), as ctest's SKIP_RETURN
 """
 import json
 import os
-import shutil
-import signal
-import subprocess
 import sys
 
 from qgis_environment import qgis_environment
+from qgis_session import prepare, run_session
 
 PLUGIN = "libommgpsplugin"
 PROFILE = "ommgps-test"
@@ -36,44 +34,22 @@ def write_profile(profiles, plugin_dir):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    plugin_dir, work, screenshot = sys.argv[1:]
-    for tool in ("xvfb-run", "qgis"):
-        if not shutil.which(tool):
-            print("SKIP: %s is not installed" % tool)
-            return 77
-    shutil.rmtree(work, ignore_errors=True)
-    profiles = os.path.join(work, "profiles")
-    write_profile(profiles, plugin_dir)
-    result = os.path.join(work, "result.json")
+    prepared = prepare(sys.argv[1:], __doc__, write_profile)
+    if prepared == 77:
+        return 77
+    work, profiles, result, screenshot = prepared
     env = qgis_environment(work, OMMGPS_DESKTOP_RESULT=result,
                            OMMGPS_DESKTOP_SCREENSHOT=screenshot, OMMGPS_DESKTOP_ROUTE=ROUTE,
                            OMMGPS_DESKTOP_SAMPLE_ROUTE=os.path.join(SAMPLE, "sample-route.geojson"),
                            OMMGPS_DESKTOP_SAMPLE_DTM=os.path.join(SAMPLE, "sample-dtm.tif"),
                            OMMGPS_DESKTOP_TRIP=os.path.join(work, "trip"))
     env.pop("QT_QPA_PLATFORM", None)  # the real desktop, on the Xvfb display
-    session = os.path.join(HERE, "desktop_session.py")
-    command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "qgis", "--nologo",
-               "--noversioncheck", "--profiles-path", profiles, "--profile", PROFILE,
-               "--code", session]
-    # Its own process group, so that a hung QGIS and its Xvfb can be stopped together.
-    qgis = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, start_new_session=True)
-    try:
-        log, _ = qgis.communicate(timeout=120)
-    except subprocess.TimeoutExpired:
-        os.killpg(qgis.pid, signal.SIGKILL)
-        log, _ = qgis.communicate()
-        print("FAIL: QGIS did not finish within 120 s\n%s" % log[-4000:])
+    found, returncode, log = run_session(profiles, PROFILE, os.path.join(HERE, "desktop_session.py"),
+                                         env, result, timeout=120, screen="1600x1000x24")
+    if found is None:
         return 1
-    if not os.path.exists(result):
-        print("FAIL: QGIS wrote no result (exit %d)\n%s" % (qgis.returncode, log[-4000:]))
-        return 1
-    with open(result) as f:
-        found = json.load(f)
     print(json.dumps(found, indent=2))
-    print("QGIS exit code %d; log tail:\n%s" % (qgis.returncode, log[-1500:]))
+    print("QGIS exit code %d; log tail:\n%s" % (returncode, log[-1500:]))
     with open(os.path.join(work, "qgis.log"), "w") as f:
         f.write(log)
     checks = {
@@ -86,7 +62,7 @@ def main():
         "Match trip's positions are loaded, one per epoch": found.get("match_loaded") is True,
         "positions categorised by source, raw fixes by accepted": found.get("match_styled") is True,
         "the screenshot was saved": found.get("screenshot") is True and os.path.getsize(screenshot) > 0,
-        "QGIS closed normally": qgis.returncode == 0,
+        "QGIS closed normally": returncode == 0,
     }
     for name, ok in checks.items():
         print("%s: %s" % ("ok  " if ok else "FAIL", name))
