@@ -19,11 +19,10 @@ namespace ommgps::io {
 
 struct TripRunOptions {
   TripStreams streams;
-  std::string beacons;        // beacons CSV, optional
-  std::string truth;          // truth CSV, optional
-  std::string output;         // .gpkg or .csv, optional (nothing written without it)
-  bool postprocess = true;    // also run the forward-backward bridge
-  bool count_unaided = true;  // RINEX mode: also solve without height aiding (Table 1)
+  std::string beacons;      // beacons CSV, optional
+  std::string truth;        // truth CSV, optional
+  std::string output;       // .gpkg or .csv, optional (nothing written without it)
+  bool postprocess = true;  // also run the forward-backward bridge
   // Called with each post-processed position as the bridge delivers it (z: the DTM height
   // there, if any), for callers that write their own outputs (the QGIS plugin).
   std::function<void(const GpsTime&, const geo::RoutePosition&, std::optional<double> z)>
@@ -35,7 +34,7 @@ struct EpochCounts {
   long raw = 0;              // epochs with a Raw (SPP solved, or a fix given)
   long raw_in_gate = 0;      // of those, within the gate
   long spp_aided = 0;        // RINEX mode: SPP solved with the DTM height row
-  long spp_unaided = 0;      // RINEX mode: SPP solved without it (count_unaided)
+  long spp_unaided = 0;      // RINEX mode: the same satellites solve without it
   long vdgps_corrected = 0;  // Cor had virtual-DGPS corrections
 };
 
