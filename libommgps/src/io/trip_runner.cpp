@@ -120,9 +120,10 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   std::unique_ptr<MatchOutput> output;
   if (!o.output.empty()) output = std::make_unique<MatchOutput>(o.output, setup.routeLine().crs);
 
-  Tracks tracks;
+  Tracks tracks;  // kept only for the evaluation: without beacons or truth, memory is flat
+  const bool keep_tracks = !o.beacons.empty() || !o.truth.empty();
   engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {
-    tracks.postprocessed.push_back(trackEpoch(b.time, b.position, b.anchor));
+    if (keep_tracks) tracks.postprocessed.push_back(trackEpoch(b.time, b.position, b.anchor));
     if (!output && !o.on_postprocessed) return;
     const auto z = setup.terrain() ? setup.terrain()->height(b.position.point) : std::nullopt;
     if (output) output->addPostprocessed(b.time, b.position, z);
@@ -138,8 +139,10 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     // equals solving each epoch again unaided on every trip tried (canyon, suburban,
     // smartLoc) at a twentieth of the cost.
     if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report.epochs.spp_unaided;
-    if (e.position) tracks.ommgps.push_back(trackEpoch(e.time, *e.position, e.accepted));
-    if (e.raw) tracks.raw.push_back({e.time, e.raw->en});
+    if (keep_tracks && e.position) {
+      tracks.ommgps.push_back(trackEpoch(e.time, *e.position, e.accepted));
+    }
+    if (keep_tracks && e.raw) tracks.raw.push_back({e.time, e.raw->en});
     if (o.postprocess) bridge.add(e);
     if (output) output->add(e);
     report.final_calibration = e.calibration;
