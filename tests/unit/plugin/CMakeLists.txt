@@ -23,7 +23,7 @@ add_dependencies(test_plugin_module ommgpsplugin)
 
 ommgps_plugin_test(test_plugin_processing
   SOURCES processing_harness.cpp test_build_offset_route.cpp test_match_trip.cpp
-          test_output_style.cpp test_simulate_trip.cpp
+          test_model.cpp test_output_style.cpp test_simulate_trip.cpp
   LIBS ommgps_qgis_processing GDAL::GDAL)
 
 ommgps_plugin_test(test_panel SOURCES test_panel.cpp
