@@ -340,8 +340,8 @@ void OmmgpsEngine::State::remember(const EpochSolution& out, const EpochInput& i
   }
   prev = std::move(p);
   if (out.accepted && in.odometer_m) {
-    last_accepted = AcceptedEpoch{out.time, out.ref->at, out.raw->en, groundHeight(out.raw->en),
-                                  *in.odometer_m};
+    last_accepted =
+        AcceptedEpoch{out.time, out.ref->at, out.raw->en, prev->raw_ground_height, *in.odometer_m};
   }
 }
 
