@@ -47,11 +47,12 @@ std::unique_ptr<QgsProcessingModelAlgorithm> simulateThenMatch(const QString& fo
   auto model = std::make_unique<QgsProcessingModelAlgorithm>("simulate and match", "tests");
   model->addModelParameter(new QgsProcessingParameterVectorLayer("route", "Route"),
                            QgsProcessingModelParameter("route"));
-  model->addChildAlgorithm(*new QgsProcessingModelChildAlgorithm(
+  QgsProcessingModelChildAlgorithm sim =
       child("sim", "ommgps:simulatetrip",
             {{"INPUT", Source::fromModelParameter("route")},
              {"SEED", Source::fromStaticValue(3)},
-             {"OUTPUT_FOLDER", Source::fromStaticValue(folder)}})));
+             {"OUTPUT_FOLDER", Source::fromStaticValue(folder)}});
+  model->addChildAlgorithm(sim);  // the model keeps a copy
   QgsProcessingModelChildAlgorithm match =
       child("match", "ommgps:matchtrip",
             {{"INPUT", Source::fromModelParameter("route")},
