@@ -28,6 +28,14 @@ std::string navigationError(const std::string& path) {
   return inputErrorOf([&] { gnss::readRinexNavigation(path); });
 }
 
+// Whether the records give satellite `sat` a position for a signal received at `receive`
+// (a MEO pseudorange of 22 000 km).
+bool hasSatellite(const gnss::NavigationData& data, const gnss::SatId& sat,
+                  const GpsTime& receive) {
+  return gnss::satelliteAtTransmission(gnss::NavigationStore(data), sat, receive, 2.2e7)
+      .has_value();
+}
+
 TEST(BadRinex, ObservationFileCutBetweenSatelliteRecords) {
   // The epoch line announces 3 satellites; the file ends after the second.
   const auto f = badInput("obs_truncated_r3.rnx");
@@ -95,9 +103,9 @@ TEST(BadRinex, GlonassRecordWithAHugeClockOffsetIsNotUsed) {
   gnss::NavigationData data;
   data.glonass.push_back(g);
   const GpsTime receive = g.toe + 60.0;
-  EXPECT_TRUE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), g.sat, receive, 2.2e7));
+  EXPECT_TRUE(hasSatellite(data, g.sat, receive));
   data.glonass[0].tau_n = 1e15;
-  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), g.sat, receive, 2.2e7));
+  EXPECT_FALSE(hasSatellite(data, g.sat, receive));
 }
 
 TEST(BadRinex, KeplerRecordWithAnOverflowingClockPolynomialIsNotUsed) {
@@ -111,12 +119,12 @@ TEST(BadRinex, KeplerRecordWithAnOverflowingClockPolynomialIsNotUsed) {
   gnss::NavigationData data;
   data.kepler.push_back(k);
   const GpsTime receive = k.toe + 600.0;
-  EXPECT_TRUE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+  EXPECT_TRUE(hasSatellite(data, k.sat, receive));
   data.kepler[0].af2 = 1e300;
-  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+  EXPECT_FALSE(hasSatellite(data, k.sat, receive));
   data.kepler[0].af2 = 0.0;
   data.kepler[0].af0 = 2.0;  // finite, but no clock
-  EXPECT_FALSE(gnss::satelliteAtTransmission(gnss::NavigationStore(data), k.sat, receive, 2.2e7));
+  EXPECT_FALSE(hasSatellite(data, k.sat, receive));
 }
 
 TEST(BadRinex, TenMegabyteSingleLine) {
