@@ -32,3 +32,10 @@ def install_for_qgis_process(cmake, build, work):
 def qgis_process(env, *arguments):
     return subprocess.run(["qgis_process.bin", *arguments], env=env, capture_output=True,
                           text=True, timeout=300)
+
+
+def report(checks):
+    """Prints each named check as ok or FAIL; the driver's exit code: 0 if all passed, else 1."""
+    for name, ok in checks.items():
+        print("%s: %s" % ("ok  " if ok else "FAIL", name))
+    return 0 if all(checks.values()) else 1

@@ -15,7 +15,7 @@ import sqlite3
 import subprocess
 import sys
 
-from qgis_environment import install_for_qgis_process, qgis_process
+from qgis_environment import install_for_qgis_process, qgis_process, report
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 ROUTE = os.path.join(SOURCE, "data", "sample-route.geojson")
@@ -79,9 +79,7 @@ def main():
         gps = db.execute("SELECT count(*) FROM positions WHERE source = 'gps'").fetchone()[0]
     checks["GPS_EPOCHS is the number of gps positions"] = results.get("GPS_EPOCHS") == gps
     checks["MEAN_ERROR is reported"] = isinstance(results.get("MEAN_ERROR"), float)
-    for name, ok in checks.items():
-        print("%s: %s" % ("ok  " if ok else "FAIL", name))
-    return 0 if all(checks.values()) else 1
+    return report(checks)
 
 
 if __name__ == "__main__":

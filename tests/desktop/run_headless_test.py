@@ -13,7 +13,7 @@ import shutil
 import sqlite3
 import sys
 
-from qgis_environment import install_for_qgis_process, qgis_process
+from qgis_environment import install_for_qgis_process, qgis_process, report
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROUTE = os.path.join(HERE, "data", "route_27700.geojson")
@@ -71,9 +71,7 @@ def main():
     checks["bad input fails cleanly, naming the fix"] = (
         bad.returncode == 1 and "EPSG:32630" in bad.stdout + bad.stderr)
 
-    for name, ok in checks.items():
-        print("%s: %s" % ("ok  " if ok else "FAIL", name))
-    return 0 if all(checks.values()) else 1
+    return report(checks)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ import json
 import os
 import sys
 
-from qgis_environment import qgis_environment
+from qgis_environment import qgis_environment, report
 from qgis_session import prepare, run_session
 from run_desktop_test import PROFILE, write_profile
 
@@ -45,9 +45,7 @@ def main():
         "the screenshot was saved": found.get("screenshot") is True and os.path.getsize(screenshot) > 0,
         "QGIS closed normally": returncode == 0,
     }
-    for name, ok in checks.items():
-        print("%s: %s" % ("ok  " if ok else "FAIL", name))
-    return 0 if all(checks.values()) else 1
+    return report(checks)
 
 
 if __name__ == "__main__":
