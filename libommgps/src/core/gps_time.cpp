@@ -1,8 +1,9 @@
 #include "ommgps/core/gps_time.hpp"
 
+#include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace ommgps {
@@ -186,6 +187,21 @@ CalendarTime GpsTime::utcCalendar() const {
   return calendarFrom(whole_ - leap, frac_);
 }
 
+namespace {
+// A number zero-padded to width digits, as printf's %0*d. The ISO text is written for
+// every output row, where snprintf took a tenth of a trip's CPU time.
+char* digits(char* out, long value, int width) {
+  if (value < 0) {
+    *out++ = '-';
+    --width;  // the sign counts in the width
+  }
+  char tmp[24];
+  const char* end = std::to_chars(tmp, tmp + sizeof tmp, value < 0 ? -value : value).ptr;
+  out = std::fill_n(out, std::max(0, width - static_cast<int>(end - tmp)), '0');
+  return std::copy(static_cast<const char*>(tmp), end, out);
+}
+}  // namespace
+
 std::string GpsTime::iso(int decimals) const {
   // Round once, on the whole time, so 59.9996 s prints as the next minute.
   const double scale = std::pow(10.0, decimals);
@@ -193,17 +209,24 @@ std::string GpsTime::iso(int decimals) const {
   const GpsTime t(whole_, rounded);
   const CalendarTime c = calendarFrom(t.whole_, 0.0);
   char buf[64];
-  const int sec = static_cast<int>(c.second);
-  if (decimals <= 0) {
-    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", c.year, c.month, c.day, c.hour,
-                  c.minute, sec);
-  } else {
-    char fbuf[32];
-    std::snprintf(fbuf, sizeof fbuf, "%.*f", decimals, t.frac_);
-    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d%s", c.year, c.month, c.day,
-                  c.hour, c.minute, sec, fbuf + 1);  // skip the leading "0"
+  char* p = digits(buf, c.year, 4);
+  *p++ = '-';
+  p = digits(p, c.month, 2);
+  *p++ = '-';
+  p = digits(p, c.day, 2);
+  *p++ = 'T';
+  p = digits(p, c.hour, 2);
+  *p++ = ':';
+  p = digits(p, c.minute, 2);
+  *p++ = ':';
+  p = digits(p, static_cast<int>(c.second), 2);
+  if (decimals > 0) {
+    char fbuf[32];  // "0.ddd": the fraction after its leading 0
+    const auto r = std::to_chars(fbuf, fbuf + sizeof fbuf, t.frac_, std::chars_format::fixed,
+                                 std::min(decimals, 20));
+    p = std::copy(fbuf + 1, r.ptr, p);
   }
-  return buf;
+  return std::string(buf, p);
 }
 
 GpsTime GpsTime::operator+(double seconds) const {

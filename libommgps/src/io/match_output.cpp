@@ -1,7 +1,7 @@
 #include "ommgps/io/match_output.hpp"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -151,9 +151,9 @@ class CsvTableOutput {
     for (size_t i = 0; i < values.size(); ++i) {
       if (i) out_ << ',';
       if (const auto* d = std::get_if<double>(&values[i])) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.10g", *d);
-        out_ << buf;
+        char buf[32];  // as printf's %.10g, without its cost per value
+        const auto r = std::to_chars(buf, buf + sizeof buf, *d, std::chars_format::general, 10);
+        out_.write(buf, r.ptr - buf);
       } else if (const auto* n = std::get_if<std::int64_t>(&values[i])) {
         out_ << *n;
       } else if (const auto* s = std::get_if<std::string>(&values[i])) {

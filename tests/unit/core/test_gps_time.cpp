@@ -63,6 +63,15 @@ TEST(GpsTime, IsoFormatRoundsOnce) {
   EXPECT_EQ(GpsTime::fromCalendar({2016, 6, 6, 10, 0, 1.25}).iso(0), "2016-06-06T10:00:01");
 }
 
+TEST(GpsTime, IsoFormatPadsAsPrintfDoes) {
+  // Fields zero-padded to their width (the sign counts), longer years in full.
+  EXPECT_EQ(GpsTime::fromCalendar({987, 1, 2, 3, 4, 5.0625}).iso(4), "0987-01-02T03:04:05.0625");
+  EXPECT_EQ(GpsTime::fromCalendar({12345, 12, 31, 23, 59, 9.0}).iso(1), "12345-12-31T23:59:09.0");
+  EXPECT_EQ(GpsTime::fromCalendar({-44, 3, 15, 0, 0, 0.0}).iso(0), "-044-03-15T00:00:00");
+  EXPECT_EQ(GpsTime::fromCalendar({2020, 6, 25, 0, 0, 0.123456789}).iso(9),
+            "2020-06-25T00:00:00.123456789");
+}
+
 TEST(GpsTime, ArithmeticAcrossWeeks) {
   const GpsTime t = GpsTime::fromWeekTow(1900, 604799.75);
   const GpsTime u = t + 0.5;
