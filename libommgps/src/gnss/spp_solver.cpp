@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "ommgps/gnss/ephemeris_kepler.hpp"
@@ -15,6 +16,10 @@ namespace ommgps::gnss {
 namespace {
 
 constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "no a priori"
+// m. Elevations, atmosphere and weights are evaluated again only when an iterate moved
+// farther than this: over 0.1 m of height the slant troposphere changes by about 0.1 mm
+// at 15 deg elevation, and the last iterations and the post-fit pass move far less.
+constexpr double kModelRefreshM = 0.1;
 
 // One satellite ready for the adjustment: the observation and its broadcast state.
 struct Candidate {
@@ -109,10 +114,12 @@ class Adjustment {
     w_.resize(rows);
     const Vec3 rx = x_.head<3>();
     const Geodetic geo = ecefToGeodetic(rx);
+    const bool remodel = !modelled_at_ || (rx - *modelled_at_).norm() > kModelRefreshM;
+    if (remodel) modelled_at_ = rx;
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      model(set_[i], rx, geo, u);
+      if (remodel) model(set_[i], rx, geo, u);
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
       const int col = columns_.at(clockSystem(u.sat.system));
@@ -195,30 +202,25 @@ class Adjustment {
   bool atmosphere_;
   const SppAiding* aid_;
   std::map<System, int> columns_;
+  std::optional<Vec3> modelled_at_;  // where the satellites' models were last evaluated
   Eigen::VectorXd x_, v_, w_;
   Eigen::MatrixXd h_;
 };
 
-std::vector<Candidate> candidates(const ObservationEpoch& epoch, const NavigationStore& nav,
-                                  const SppOptions& o, const PseudorangeCorrections* prc) {
+// The candidates with their corrections; without a correction a satellite is not used.
+std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
+                                 const PseudorangeCorrections* prc) {
   std::vector<Candidate> out;
-  std::set<SatId> seen;
-  for (const auto& obs : epoch.sats) {
-    if (std::find(o.systems.begin(), o.systems.end(), obs.sat.system) == o.systems.end()) continue;
-    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
-    const auto sig = selectPseudorange(obs);
-    if (!sig || !plausible(obs.sat, sig->pseudorange_m, o)) continue;
+  out.reserve(all.size());
+  for (const auto& a : all) {
     Candidate c;
     if (prc) {
-      const auto it = prc->find(obs.sat);
+      const auto it = prc->find(a.sat.sat);
       if (it == prc->end()) continue;
       c.correction_m = it->second;
     }
-    const auto sat =
-        satelliteAtTransmission(nav, obs.sat, epoch.time, sig->pseudorange_m, o.satellite);
-    if (!sat) continue;
-    c.sat = *sat;
-    c.pseudorange_m = sig->pseudorange_m;
+    c.sat = a.sat;
+    c.pseudorange_m = a.pseudorange_m;
     out.push_back(c);
   }
   return out;
@@ -266,20 +268,43 @@ const char* toString(SppStatus status) {
 
 SppSolver::SppSolver(SppOptions options) : options_(std::move(options)) {}
 
+std::vector<SppCandidate> SppSolver::candidates(const ObservationEpoch& epoch,
+                                                const NavigationStore& nav) const {
+  const SppOptions& o = options_;
+  std::vector<SppCandidate> out;
+  std::set<SatId> seen;
+  for (const auto& obs : epoch.sats) {
+    if (std::find(o.systems.begin(), o.systems.end(), obs.sat.system) == o.systems.end()) continue;
+    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
+    const auto sig = selectPseudorange(obs);
+    if (!sig || !plausible(obs.sat, sig->pseudorange_m, o)) continue;
+    const auto sat =
+        satelliteAtTransmission(nav, obs.sat, epoch.time, sig->pseudorange_m, o.satellite);
+    if (sat) out.push_back({*sat, sig->pseudorange_m});
+  }
+  return out;
+}
+
 SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStore& nav,
                              const SppAiding* aiding,
                              const PseudorangeCorrections* corrections) const {
-  const std::vector<Candidate> all = candidates(epoch, nav, options_, corrections);
+  return solve(epoch.time, candidates(epoch, nav), nav, aiding, corrections);
+}
+
+SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& satellites,
+                             const NavigationStore& nav, const SppAiding* aiding,
+                             const PseudorangeCorrections* corrections) const {
+  const std::vector<Candidate> all = corrected(satellites, corrections);
   Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
   if (apriori.norm() < kMinAprioriRadius) {
     // Start-up (7.4): no mask, no atmosphere and no height row (its gradient needs a
     // position) until there is a position to evaluate them.
-    SppSolution start = Adjustment(options_, nav, epoch.time, all, false, nullptr).run(apriori);
+    SppSolution start = Adjustment(options_, nav, t, all, false, nullptr).run(apriori);
     if (!start.ok()) return start;
     apriori = start.position;
   }
   const std::vector<Candidate> set = masked(all, apriori, options_);
-  SppSolution s = Adjustment(options_, nav, epoch.time, set, true, aiding).run(apriori);
+  SppSolution s = Adjustment(options_, nav, t, set, true, aiding).run(apriori);
   if (!s.ok() || !(options_.validate || options_.raim_fde)) return s;
   const std::string failure = validationFailure(s, options_);
   if (failure.empty()) return s;
@@ -289,8 +314,7 @@ SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStor
     for (std::size_t i = 0; i < set.size(); ++i) {
       std::vector<Candidate> subset = set;
       subset.erase(subset.begin() + static_cast<long>(i));
-      SppSolution trial =
-          Adjustment(options_, nav, epoch.time, subset, true, aiding).run(s.position);
+      SppSolution trial = Adjustment(options_, nav, t, subset, true, aiding).run(s.position);
       if (!trial.ok() || !validationFailure(trial, options_).empty()) continue;
       const double rms = std::sqrt(weightedSquareSum(trial) / trial.nsat);
       if (rms < best_rms) {

@@ -9,6 +9,7 @@
 
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/gnss/observation.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_options.hpp"
 #include "ommgps/gnss/spp_solution.hpp"
 
@@ -26,12 +27,27 @@ struct SppAiding {
 // When given, satellites without an entry are not used.
 using PseudorangeCorrections = std::map<SatId, double>;
 
+// A usable satellite of an epoch: its selected pseudorange and broadcast state at
+// transmission, which do not depend on the receiver position.
+struct SppCandidate {
+  SatelliteAtTransmission sat;
+  double pseudorange_m = 0.0;
+};
+
 class SppSolver {
  public:
   explicit SppSolver(SppOptions options = {});
 
   SppSolution solve(const ObservationEpoch& epoch, const NavigationStore& nav,
                     const SppAiding* aiding = nullptr,
+                    const PseudorangeCorrections* corrections = nullptr) const;
+
+  // The two steps of solve(), for an epoch solved more than once (Raw, then Cor with the
+  // virtual-DGPS corrections): the satellite states are computed once.
+  std::vector<SppCandidate> candidates(const ObservationEpoch& epoch,
+                                       const NavigationStore& nav) const;
+  SppSolution solve(const GpsTime& t, const std::vector<SppCandidate>& candidates,
+                    const NavigationStore& nav, const SppAiding* aiding = nullptr,
                     const PseudorangeCorrections* corrections = nullptr) const;
 
   const SppOptions& options() const { return options_; }
