@@ -47,6 +47,12 @@ struct AcceptedEpoch {
   double odometer_m;
 };
 
+// An epoch's satellites, computed once for Raw and Cor, and the Raw solve.
+struct GnssEpoch {
+  std::vector<gnss::SppCandidate> satellites;
+  std::optional<gnss::SppSolution> raw;
+};
+
 // Where the vehicle should be now, and the chainage window a snap may use (ALGORITHMS.md 1.3).
 struct Prediction {
   geo::ChainageWindow window;    // the whole route when nothing is known yet
@@ -85,8 +91,8 @@ struct OmmgpsEngine::State {
   std::optional<geo::RoutePosition> anchor() const;
   std::optional<gnss::SppAiding> aiding(const std::optional<double>& dd) const;
   bool solveRaw(const EpochInput& in, const gnss::SppAiding* aid, EpochSolution& out,
-                std::optional<gnss::SppSolution>& spp) const;
-  void correct(const EpochInput& in, const gnss::SppSolution* raw, const gnss::SppAiding* aid,
+                GnssEpoch& observed) const;
+  void correct(const EpochInput& in, const GnssEpoch& observed, const gnss::SppAiding* aid,
                EpochSolution& out) const;
   Prediction predict(const std::optional<double>& dd) const;
   std::optional<double> odometerStep(const std::optional<double>& dd) const;
@@ -95,6 +101,7 @@ struct OmmgpsEngine::State {
       const EpochSolution& out, const std::optional<double>& odometer_m) const;
   void position(EpochSolution& out, const std::optional<double>& odometer_m);
   void remember(const EpochSolution& out, const EpochInput& in);
+  Geodetic antennaAt(const Vec2& en, double ground) const;  // WGS84, ground: DTM height H
   Vec3 antennaEcef(const geo::RoutePosition& p) const;
 };
 
@@ -103,11 +110,12 @@ std::optional<double> OmmgpsEngine::State::groundHeight(const Vec2& en) const {
   return context.route.heightAt(context.route.snap(en).at);
 }
 
+Geodetic OmmgpsEngine::State::antennaAt(const Vec2& en, double ground) const {
+  return context.frames.geodeticAtOrthometric(en, ground + params.height.antenna_height_m);
+}
+
 Vec3 OmmgpsEngine::State::antennaEcef(const geo::RoutePosition& p) const {
-  const double ground = groundHeight(p.point).value_or(0.0);
-  const double h =
-      context.frames.ellipsoidalHeight(p.point, ground) + params.height.antenna_height_m;
-  return context.frames.toEcef(p.point, h);
+  return geodeticToEcef(antennaAt(p.point, groundHeight(p.point).value_or(0.0)));
 }
 
 // The previous Ref' if that epoch was accepted, else the previous Out (ALGORITHMS.md 2.4
@@ -136,24 +144,24 @@ std::optional<gnss::SppAiding> OmmgpsEngine::State::aiding(const std::optional<d
     return aid;
   }
   const auto ground = groundHeight(point->point);
-  const double h = context.frames.ellipsoidalHeight(point->point, ground.value_or(0.0)) +
-                   params.height.antenna_height_m;
-  aid.apriori_ecef = context.frames.toEcef(point->point, h);
-  if (params.height.enable && ground) aid.height_m = h;
+  const Geodetic antenna = antennaAt(point->point, ground.value_or(0.0));
+  aid.apriori_ecef = geodeticToEcef(antenna);
+  if (params.height.enable && ground) aid.height_m = antenna.h;
   return aid;
 }
 
-// Step 2: Raw from the observations (spp receives the solution), or the given fix; then
-// the 100 m gate. True when there is a Raw within the gate.
+// Step 2: Raw from the observations (observed receives the satellites and the solve), or
+// the given fix; then the 100 m gate. True when there is a Raw within the gate.
 bool OmmgpsEngine::State::solveRaw(const EpochInput& in, const gnss::SppAiding* aid,
-                                   EpochSolution& out,
-                                   std::optional<gnss::SppSolution>& spp) const {
+                                   EpochSolution& out, GnssEpoch& observed) const {
   RawFix raw;
   if (in.observations) {
     if (!context.navigation) {
       throw InputError("engine", "observations were given but no navigation data");
     }
-    spp = solver.solve(*in.observations, *context.navigation, aid);
+    observed.satellites = solver.candidates(*in.observations, *context.navigation);
+    auto& spp = observed.raw;
+    spp = solver.solve(in.time, observed.satellites, *context.navigation, aid);
     if (!spp->ok()) {
       out.no_raw_reason = std::string(gnss::toString(spp->status)) + ": " + spp->reason;
       return false;
@@ -167,11 +175,8 @@ bool OmmgpsEngine::State::solveRaw(const EpochInput& in, const gnss::SppAiding* 
   } else if (in.fix) {
     const auto& f = *in.fix;
     const Vec2 en = context.frames.toGrid({f.lat, f.lon, 0.0});
-    const double h = f.height
-                         ? *f.height
-                         : context.frames.ellipsoidalHeight(en, groundHeight(en).value_or(0.0)) +
-                               params.height.antenna_height_m;
-    raw.ecef = context.frames.toEcef(en, h);
+    raw.ecef = f.height ? context.frames.toEcef(en, *f.height)
+                        : geodeticToEcef(antennaAt(en, groundHeight(en).value_or(0.0)));
     raw.nsat = f.nsat;
     raw.pdop = f.pdop;
     raw.hdop = f.hdop;
@@ -195,15 +200,15 @@ bool OmmgpsEngine::State::solveRaw(const EpochInput& in, const gnss::SppAiding* 
 
 // Step 4: Cor = Raw with the previous epoch's virtual-DGPS corrections. For given fixes the
 // correction can only be in the position domain: the previous Ref' - Raw offset [R].
-void OmmgpsEngine::State::correct(const EpochInput& in, const gnss::SppSolution* raw,
+void OmmgpsEngine::State::correct(const EpochInput& in, const GnssEpoch& observed,
                                   const gnss::SppAiding* aid, EpochSolution& out) const {
   out.cor = out.raw->en;
   if (in.observations) {
     const auto* prc = vdgps.usableAt(in.time);
-    if (!prc || vdgps.commonSatellites(*raw) < params.vdgps.min_satellites) return;
+    if (!prc || vdgps.commonSatellites(*observed.raw) < params.vdgps.min_satellites) return;
     gnss::SppAiding at_raw = aid ? *aid : gnss::SppAiding{};
-    at_raw.apriori_ecef = raw->position;
-    const auto cor = solver.solve(*in.observations, *context.navigation, &at_raw, prc);
+    at_raw.apriori_ecef = observed.raw->position;
+    const auto cor = solver.solve(in.time, observed.satellites, *context.navigation, &at_raw, prc);
     if (!cor.ok()) return;
     out.cor = context.frames.fromEcef(cor.position).en;
     out.cor_corrected = true;
@@ -372,13 +377,14 @@ EpochSolution OmmgpsEngine::State::push(const EpochInput& in) {
 
   const auto aid = aiding(out.dd_m);
   const gnss::SppAiding* aid_ptr = aid ? &*aid : nullptr;
-  std::optional<gnss::SppSolution> spp;
-  if (solveRaw(in, aid_ptr, out, spp)) {
-    correct(in, spp ? &*spp : nullptr, aid_ptr, out);
+  GnssEpoch observed;
+  if (solveRaw(in, aid_ptr, out, observed)) {
+    correct(in, observed, aid_ptr, out);
     matchAndTest(out, predict(out.dd_m));
   }
   position(out, in.odometer_m);
   // Step 9: corrections for the next epoch from this epoch's Ref'.
+  const auto& spp = observed.raw;
   if (spp && spp->ok() && out.ref_adjusted &&
       (out.accepted || params.vdgps.policy == matching::VdgpsUpdatePolicy::always)) {
     vdgps.update(*spp, antennaEcef(*out.ref_adjusted));

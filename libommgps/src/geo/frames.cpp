@@ -203,9 +203,17 @@ GridPoint Frames::fromEcef(const Vec3& ecef) const {
 }
 
 double Frames::geoidSeparation(const Vec2& en) const {
+  return impl_->geoid ? separationAt(geodetic(en)) : impl_->constant;
+}
+
+Geodetic Frames::geodeticAtOrthometric(const Vec2& en, double h_orthometric) const {
+  Geodetic g = geodetic(en);
+  g.h = h_orthometric + (impl_->geoid ? separationAt(g) : impl_->constant);
+  return g;
+}
+
+double Frames::separationAt(const Geodetic& g) const {
   const Impl& m = *impl_;
-  if (!m.geoid) return m.constant;
-  const Geodetic g = geodetic(en);
   const auto out = m.geoid->forward(Vec3(g.lon * kRadToDeg, g.lat * kRadToDeg, 0.0));
   if (!out || (m.geoid_gives_height && m.geoid->lastOperationIsBallpark())) {
     ++m.geoid_misses;

@@ -68,6 +68,9 @@ class Frames {
   double ellipsoidalHeight(const Vec2& en, double h_orthometric) const {
     return h_orthometric + geoidSeparation(en);
   }
+  // WGS84 latitude, longitude and ellipsoidal height of a grid point at orthometric height
+  // H: ellipsoidalHeight and geodetic with one grid-to-WGS84 conversion instead of two.
+  Geodetic geodeticAtOrthometric(const Vec2& en, double h_orthometric) const;
 
   const std::string& crsName() const;
   const std::string& crsWkt() const;
@@ -80,6 +83,8 @@ class Frames {
   std::vector<std::string> warnings() const;
 
  private:
+  double separationAt(const Geodetic& wgs84) const;  // with a geoid model
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
