@@ -125,6 +125,12 @@ TEST(Frames, Osgm15MatchesTheGridReadAsARaster) {
   EXPECT_NEAR(f.geoidSeparation(en), *raster_n, 1e-3);
   EXPECT_NEAR(f.geoidSeparation(en), 45.55, 0.05);  // gdallocationinfo, nearest cell
   EXPECT_NEAR(f.orthometricHeight(en, 70.0), 70.0 - *raster_n, 1e-3);
+  // The antenna point at DTM height 24.5 m: the same lat/lon as geodetic(), h = H + N.
+  const Geodetic g = f.geodeticAtOrthometric(en, 24.5);
+  EXPECT_NEAR(g.h, 24.5 + *raster_n, 1e-3);
+  EXPECT_NEAR(g.lat, kLondon.lat, 1e-9);
+  EXPECT_NEAR(g.lon, kLondon.lon, 1e-9);
+  EXPECT_LT((f.fromEcef(geodeticToEcef(g)).en - en).norm(), 1e-6);
 }
 
 TEST(Frames, CompoundCrsUsesItsOwnGeoid) {
@@ -153,6 +159,7 @@ TEST(Frames, MissingGridFallsBackToTheConstantWithAWarning) {
   ASSERT_EQ(f.warnings().size(), 1u);
   EXPECT_NE(f.warnings().front().find("no_such_geoid.gtx"), std::string::npos);
   EXPECT_DOUBLE_EQ(f.geoidSeparation({530000, 180000}), 45.0);
+  EXPECT_DOUBLE_EQ(f.geodeticAtOrthometric({530000, 180000}, 10.0).h, 55.0);
 }
 
 TEST(Frames, AutoUsesEgm96ForAPlainProjectedCrs) {
