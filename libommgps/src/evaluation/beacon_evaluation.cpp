@@ -40,19 +40,35 @@ void count(const BeaconError& e, BeaconReport& r) {
   if (!e.gps_estimate) ++r.no_gps;
 }
 
+void requireUnitTangent(const Beacon& b) {
+  if (b.tangent) requireUnit(*b.tangent, "beacon '" + b.id + "'");
+}
+
 }  // namespace
 
 BeaconEvaluator::BeaconEvaluator(std::vector<Beacon> beacons, EvaluationParams p)
-    : beacons_(std::move(beacons)), p_(p), errors_(beacons_.size()), order_(beacons_.size()) {
+    : beacons_(std::move(beacons)),
+      p_(p),
+      errors_(beacons_.size()),
+      chainage_m_(beacons_.size()),
+      order_(beacons_.size()) {
   for (std::size_t i = 0; i < beacons_.size(); ++i) {
     const Beacon& b = beacons_[i];
-    if (b.tangent) requireUnit(*b.tangent, "beacon '" + b.id + "'");
+    requireUnitTangent(b);
     errors_[i].id = b.id;
     errors_[i].t = b.t + p_.beacon_time_offset_s;
   }
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   std::stable_sort(order_.begin(), order_.end(),
                    [&](std::size_t a, std::size_t b) { return errors_[a].t < errors_[b].t; });
+}
+
+void BeaconEvaluator::locate(std::size_t i, const Beacon& located) {
+  requireUnitTangent(located);
+  Beacon& b = beacons_.at(i);
+  b.truth = located.truth;
+  b.chainage_m = located.chainage_m;
+  b.tangent = located.tangent;
 }
 
 // Settles the beacons before `incoming` (all of them when it is null: the series ended)
@@ -76,20 +92,16 @@ void BeaconEvaluator::settleTrack(std::size_t b, const TrackEpoch* before,
   BeaconError& e = errors_[b];
   const auto f = between(before, after, e.t, p_.epoch_interval_s);
   if (!f) return;  // no estimate
-  const Beacon& beacon = beacons_[b];
   if (*f == 0.0 || *f == 1.0) {
     const TrackEpoch& at = endOrBefore(before, after, *f);
     e.estimate = at.en;
     e.source = sourceOf(at.source);
-    e.along_m = at.chainage_m - beacon.chainage_m;
+    chainage_m_[b] = at.chainage_m;
   } else {
     e.estimate = lerp(before->en, after->en, *f);
     e.source = before->source == after->source ? sourceOf(before->source) : EstimateSource::mixed;
-    e.along_m = lerp(before->chainage_m, after->chainage_m, *f) - beacon.chainage_m;
+    chainage_m_[b] = lerp(before->chainage_m, after->chainage_m, *f);
   }
-  const Vec2 d = *e.estimate - beacon.truth;
-  e.error_m = d.norm();
-  if (beacon.tangent) e.cross_m = crossTrack(*beacon.tangent, d);
 }
 
 // GPS only: Raw interpolated between the fixes around the time, else the nearer of them
@@ -108,7 +120,18 @@ void BeaconEvaluator::settleRaw(std::size_t b, const RawFix* before, const RawFi
     e.gps_method = GpsOnlyMethod::nearest;
     e.gps_estimate = to_after < to_before ? after->en : before->en;
   }
-  e.gps_error_m = (*e.gps_estimate - beacons_[b].truth).norm();
+}
+
+void BeaconEvaluator::measure(std::size_t b) {
+  BeaconError& e = errors_[b];
+  const Beacon& beacon = beacons_[b];
+  if (e.estimate) {
+    const Vec2 d = *e.estimate - beacon.truth;
+    e.error_m = d.norm();
+    e.along_m = chainage_m_[b] - beacon.chainage_m;
+    if (beacon.tangent) e.cross_m = crossTrack(*beacon.tangent, d);
+  }
+  if (e.gps_estimate) e.gps_error_m = (*e.gps_estimate - beacon.truth).norm();
 }
 
 void BeaconEvaluator::addTrack(const TrackEpoch& epoch) {
@@ -124,7 +147,9 @@ BeaconReport BeaconEvaluator::finish() {
   add<RawFix>(raw_, nullptr, &BeaconEvaluator::settleRaw);
   BeaconReport r;
   std::vector<double> errors, gps_errors;
-  for (const BeaconError& e : errors_) {
+  for (std::size_t b = 0; b < errors_.size(); ++b) {
+    measure(b);
+    const BeaconError& e = errors_[b];
     count(e, r);
     if (e.estimate) errors.push_back(e.error_m);
     if (e.gps_estimate) gps_errors.push_back(e.gps_error_m);

@@ -41,7 +41,7 @@ json beaconsJson(const evaluation::BeaconReport& b) {
 }
 
 json truthJson(const evaluation::TrajectoryErrors& t) {
-  return {{"n", t.epochs.size()},
+  return {{"n", t.matched},
           {"unmatched", t.unmatched},
           {"mean", number(t.total.mean)},
           {"p95", number(t.p95_total_m)},
@@ -162,7 +162,7 @@ std::string paperTables(const TripRunReport& r) {
   const auto truth = [&](const char* title, const TrackEvaluation& e) {
     if (!e.truth) return;
     o << title << ": mean " << fmt(e.truth->total.mean, "%.2f") << " m, 95th percentile "
-      << fmt(e.truth->p95_total_m, "%.2f") << " m over " << e.truth->epochs.size() << " epochs\n";
+      << fmt(e.truth->p95_total_m, "%.2f") << " m over " << e.truth->matched << " epochs\n";
   };
   truth("Per-epoch error against the truth, OMMGPS", r.ommgps);
   truth("Per-epoch error against the truth, post-processed", r.postprocessed);

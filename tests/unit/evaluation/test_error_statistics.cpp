@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "ommgps/core/input_error.hpp"
@@ -109,4 +110,41 @@ TEST(Cutoff, SigmaRuleKeepsUpToMeanPlusZSd) {
   EXPECT_EQ(r.kept.max, 4.0);
   // One error has no sd: the rule keeps it rather than dropping everything.
   EXPECT_EQ(applyCutoff({3.0}, {CutoffKind::sigma, 0.95, 0.0, 1.0}, SdMode::sample).dropped, 0u);
+}
+
+// 1, 2, ..., n: mean (n + 1) / 2 and sample variance n (n + 1) / 12, streamed.
+TEST(RunningStatistics, AnalyticMeanAndSd) {
+  RunningStatistics s;
+  const std::size_t n = 86400;
+  for (std::size_t k = 1; k <= n; ++k) s.add(static_cast<double>(k));
+  const ErrorStatistics r = s.statistics(SdMode::sample);
+  EXPECT_EQ(r.n, n);
+  EXPECT_EQ(r.mean, 43200.5);
+  EXPECT_EQ(r.min, 1.0);
+  EXPECT_EQ(r.max, 86400.0);
+  EXPECT_NEAR(r.sd, std::sqrt(86400.0 * 86401.0 / 12.0), 1e-9);
+  EXPECT_TRUE(std::isnan(RunningStatistics().statistics(SdMode::sample).mean));
+}
+
+// A day of per-epoch errors (log-normal around 5 m): n, mean, min and max are the batch's
+// bit for bit; Welford's sd agrees with the two-pass one to 1e-13.
+TEST(RunningStatistics, EqualsTheBatchStatistics) {
+  std::mt19937_64 rng(7);
+  std::lognormal_distribution<double> error(std::log(5.0), 0.8);
+  std::vector<double> values;
+  RunningStatistics running;
+  for (int i = 0; i < 86400; ++i) {
+    values.push_back(error(rng) - 3.0);  // signed, like the along-track errors
+    running.add(values.back());
+  }
+  for (SdMode mode : {SdMode::sample, SdMode::population}) {
+    const ErrorStatistics batch = errorStatistics(values, mode);
+    const ErrorStatistics streamed = running.statistics(mode);
+    EXPECT_EQ(streamed.n, batch.n);
+    EXPECT_EQ(streamed.mean, batch.mean);
+    EXPECT_EQ(streamed.min, batch.min);
+    EXPECT_EQ(streamed.max, batch.max);
+    EXPECT_EQ(streamed.range, batch.range);
+    EXPECT_NEAR(streamed.sd, batch.sd, 1e-13 * batch.sd);
+  }
 }

@@ -59,11 +59,17 @@ class BeaconEvaluator {
   // Beacons in any order (the report keeps it); InputError for a tangent that is not a unit.
   BeaconEvaluator(std::vector<Beacon> beacons, EvaluationParams p);
 
+  // Beacon i's foot point, chainage and tangent (its id and time stay), any time before
+  // finish(): the estimates depend only on the detection times, so a caller may locate the
+  // beacons on the route as the track passes them (runTrip).
+  void locate(std::size_t i, const Beacon& located);
+
   // Each series in time order (InputError otherwise); the two series are independent.
   void addTrack(const TrackEpoch& epoch);
   void addRaw(const RawFix& fix);
 
-  // Settles the beacons after the last epochs and computes the statistics; call it once.
+  // Settles the beacons after the last epochs and computes the errors and statistics; call
+  // it once.
   BeaconReport finish();
 
  private:
@@ -81,10 +87,12 @@ class BeaconEvaluator {
   void add(Series<Record>& s, const Record* incoming, Settle<Record> settle);
   void settleTrack(std::size_t b, const TrackEpoch* before, const TrackEpoch* after);
   void settleRaw(std::size_t b, const RawFix* before, const RawFix* after);
+  void measure(std::size_t b);  // the errors of the settled estimates against the beacon
 
   std::vector<Beacon> beacons_;
   EvaluationParams p_;
   std::vector<BeaconError> errors_;  // as beacons_, filled as the series pass them
+  std::vector<double> chainage_m_;   // as beacons_: the estimate's chainage, m
   std::vector<std::size_t> order_;   // beacon indices by detection time
   Series<TrackEpoch> track_{"output track"};
   Series<RawFix> raw_{"raw fixes"};

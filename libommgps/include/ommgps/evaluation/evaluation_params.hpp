@@ -2,6 +2,8 @@
 // Every tunable number of the evaluations (ALGORITHMS.md 6 and 8, group "eval"), documented
 // here once. Errors are horizontal 2D (error_metric = horizontal_2d [R]; the records are 2D).
 
+#include <cstddef>
+
 #include "ommgps/evaluation/cutoff_rule.hpp"
 #include "ommgps/evaluation/error_statistics.hpp"
 
@@ -16,6 +18,10 @@ struct EvaluationParams {
   double truth_max_gap_s = 1.0;       // truth samples farther apart are not interpolated, s [R]
   SdMode sd_mode = SdMode::sample;    // [R]
   CutoffRule cutoff;                  // the "95 %" rule [R], ambiguous in the paper
+  // The truth errors' 95th percentiles come from a QuantileSketch, so that a trip's
+  // evaluation keeps no per-epoch record (the paper's percentiles are over 13 beacons).
+  std::size_t quantile_exact_epochs = 4096;  // exact up to this many matched epochs [R]
+  double quantile_relative_accuracy = 1e-3;  // beyond, relative error bound, 1 [R]
 };
 
 }  // namespace ommgps::evaluation
