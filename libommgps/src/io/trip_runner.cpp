@@ -1,8 +1,10 @@
 #include "ommgps/io/trip_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <numeric>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/odometer_bridging.hpp"
@@ -17,12 +19,6 @@ evaluation::TrackEpoch trackEpoch(const GpsTime& t, const geo::RoutePosition& p,
   return {t, p.point, p.s2,
           gps ? evaluation::PositionSource::gps_anchored : evaluation::PositionSource::odometer};
 }
-
-// What the evaluations need of the run, collected as the epochs stream by.
-struct Tracks {
-  std::vector<evaluation::TrackEpoch> ommgps, postprocessed;
-  std::vector<evaluation::RawFix> raw;
-};
 
 void count(const engine::EpochSolution& e, TripRunReport& r) {
   auto& c = r.epochs;
@@ -49,58 +45,168 @@ void count(const engine::EpochSolution& e, TripRunReport& r) {
   if (e.cor_corrected) ++c.vdgps_corrected;
 }
 
-// The beacons' normal intersects with the route line, near where the track was at their
-// detection times so that a route passing a beacon twice takes the right leg.
-std::vector<evaluation::Beacon> beaconTruth(const std::string& path, const geo::Route& route,
-                                            const std::vector<evaluation::TrackEpoch>& track,
-                                            const geo::RouteParameters& rp) {
-  std::vector<evaluation::Beacon> out;
-  for (const auto& b : readBeaconCsv(path)) {
-    geo::ChainageWindow window;
-    std::optional<double> s_pred;
-    const auto after = std::lower_bound(track.begin(), track.end(), b.time,
-                                        [](const auto& e, const GpsTime& t) { return e.t < t; });
-    if (after != track.end()) {
-      s_pred = after->chainage_m;
-      window = rp.windowAround(*s_pred);
-    }
-    geo::Snap snap = route.snap(b.position, window, s_pred);
-    if (snap.distance > rp.beacon_max_offset_m) snap = route.snap(b.position);  // track far off
-    if (snap.distance > rp.beacon_max_offset_m) {
-      throw InputError(path, b.line,
-                       "beacon '" + b.id + "' is " + std::to_string(snap.distance) +
-                           " m from the route line: expected at most " +
-                           std::to_string(rp.beacon_max_offset_m) + " m (wrong CRS or route?)");
-    }
-    out.push_back({b.id, b.time, snap.at.point, snap.at.s2, snap.tangent});
+// The beacons' normal intersects with the route line, near where the output track was at
+// their detection times so that a route passing a beacon twice takes the right leg. The
+// beacons are few and known up front; of the track, each keeps the chainage of the first
+// epoch at or after its time as the epochs stream by.
+class BeaconLocator {
+ public:
+  explicit BeaconLocator(const std::string& path)
+      : path_(path), detections_(readBeaconCsv(path)), s_pred_(detections_.size()) {
+    order_.resize(detections_.size());
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+      return detections_[a].time < detections_[b].time;
+    });
   }
-  return out;
-}
 
-std::vector<evaluation::TruthSample> truthSamples(const std::string& path, const geo::Route& route,
-                                                  const geo::RouteParameters& rp) {
-  std::vector<evaluation::TruthSample> out;
-  TruthCsvReader reader(path);
-  TruthSample s;
-  std::optional<double> s_pred;
-  while (reader.next(s)) {
-    const geo::Snap snap =
-        route.snap(s.position, s_pred ? rp.windowAround(*s_pred) : geo::ChainageWindow{}, s_pred);
-    s_pred = snap.at.s2;
-    out.push_back({s.time, s.position, snap.at.s2, snap.tangent});
+  void add(const evaluation::TrackEpoch& e) {
+    for (; next_ < order_.size() && !(e.t < detections_[order_[next_]].time); ++next_) {
+      s_pred_[order_[next_]] = e.chainage_m;
+    }
   }
-  return out;
-}
 
-TrackEvaluation evaluate(const std::vector<evaluation::TrackEpoch>& track, const Tracks& tracks,
-                         const std::vector<evaluation::Beacon>& beacons,
-                         const std::vector<evaluation::TruthSample>& truth,
-                         const evaluation::EvaluationParams& p) {
-  TrackEvaluation e;
-  if (!beacons.empty()) e.beacons = evaluation::evaluateBeacons(track, tracks.raw, beacons, p);
-  if (!truth.empty()) e.truth = evaluation::trajectoryErrors(track, truth, p);
-  return e;
-}
+  // The beacons with their ids and times only, for the evaluators until located.
+  std::vector<evaluation::Beacon> detections() const {
+    std::vector<evaluation::Beacon> out;
+    for (const auto& b : detections_) out.push_back({b.id, b.time, Vec2::Zero(), 0.0, {}});
+    return out;
+  }
+
+  // InputError for a beacon too far from the route line.
+  std::vector<evaluation::Beacon> locate(const geo::Route& route,
+                                         const geo::RouteParameters& rp) const {
+    std::vector<evaluation::Beacon> out;
+    for (std::size_t i = 0; i < detections_.size(); ++i) {
+      const BeaconDetection& b = detections_[i];
+      const auto& s_pred = s_pred_[i];
+      geo::Snap snap =
+          route.snap(b.position, s_pred ? rp.windowAround(*s_pred) : geo::ChainageWindow{}, s_pred);
+      if (snap.distance > rp.beacon_max_offset_m) snap = route.snap(b.position);  // track far off
+      if (snap.distance > rp.beacon_max_offset_m) {
+        throw InputError(path_, b.line,
+                         "beacon '" + b.id + "' is " + std::to_string(snap.distance) +
+                             " m from the route line: expected at most " +
+                             std::to_string(rp.beacon_max_offset_m) + " m (wrong CRS or route?)");
+      }
+      out.push_back({b.id, b.time, snap.at.point, snap.at.s2, snap.tangent});
+    }
+    return out;
+  }
+
+ private:
+  std::string path_;
+  std::vector<BeaconDetection> detections_;
+  std::vector<std::optional<double>> s_pred_;  // as detections_: the track's chainage then
+  std::vector<std::size_t> order_;             // detections_ by time
+  std::size_t next_ = 0;                       // into order_: the first without s_pred_
+};
+
+// The truth trajectory read alongside one output track. Each track has a reader of its own:
+// the post-processed track arrives late (bridged), and a shared reader would have to keep
+// the samples between the two. Each sample's snap predicts from the previous one's chainage.
+class TruthFollower {
+ public:
+  TruthFollower(const std::string& path, const geo::Route& route, const geo::RouteParameters& rp,
+                const evaluation::EvaluationParams& p)
+      : reader_(path), route_(route), rp_(rp), evaluator_(p) {}
+
+  void add(const evaluation::TrackEpoch& e) {
+    while (!ended_ && evaluator_.needsTruthAfter(e.t)) pull();
+    evaluator_.addTrack(e);
+  }
+
+  // None for a truth file without samples. The samples after the track are read for their
+  // input errors only.
+  std::optional<evaluation::TrajectoryErrors> finish() {
+    for (TruthSample s; reader_.next(s);) any_ = true;
+    if (!any_) return std::nullopt;
+    return evaluator_.result();
+  }
+
+ private:
+  void pull() {
+    TruthSample s;
+    if (!reader_.next(s)) {
+      ended_ = true;
+      return;
+    }
+    any_ = true;
+    const geo::Snap snap = route_.snap(
+        s.position, s_pred_ ? rp_.windowAround(*s_pred_) : geo::ChainageWindow{}, s_pred_);
+    s_pred_ = snap.at.s2;
+    evaluator_.addTruth({s.time, s.position, snap.at.s2, snap.tangent});
+  }
+
+  TruthCsvReader reader_;
+  const geo::Route& route_;
+  const geo::RouteParameters& rp_;
+  evaluation::TrajectoryEvaluator evaluator_;
+  std::optional<double> s_pred_;
+  bool ended_ = false, any_ = false;
+};
+
+// The evaluations of one output track, fed as its epochs stream by.
+struct TrackEvaluator {
+  std::optional<evaluation::BeaconEvaluator> beacons;
+  std::optional<TruthFollower> truth;
+
+  void add(const evaluation::TrackEpoch& e) {
+    if (beacons) beacons->addTrack(e);
+    if (truth) truth->add(e);
+  }
+  void addRaw(const evaluation::RawFix& f) {
+    if (beacons) beacons->addRaw(f);
+  }
+  TrackEvaluation finish(const std::vector<evaluation::Beacon>& located) {
+    TrackEvaluation out;
+    if (beacons) {
+      for (std::size_t i = 0; i < located.size(); ++i) beacons->locate(i, located[i]);
+      out.beacons = beacons->finish();
+    }
+    if (truth) out.truth = truth->finish();
+    return out;
+  }
+};
+
+// A trip's evaluations at the beacons and against the truth, in memory flat in the trip's
+// length: nothing per epoch is kept.
+class TripEvaluation {
+ public:
+  TripEvaluation(const TripRunOptions& o, const geo::Route& route, const RunParameters& params)
+      : route_(route), rp_(params.engine.route) {
+    if (!o.beacons.empty()) locator_.emplace(o.beacons);
+    setUp(ommgps_, o.truth, params.evaluation);
+    if (o.postprocess) setUp(postprocessed_, o.truth, params.evaluation);
+  }
+
+  void addOmmgps(const evaluation::TrackEpoch& e) {
+    if (locator_) locator_->add(e);
+    ommgps_.add(e);
+  }
+  void addPostprocessed(const evaluation::TrackEpoch& e) { postprocessed_.add(e); }
+  void addRaw(const evaluation::RawFix& f) {
+    ommgps_.addRaw(f);
+    postprocessed_.addRaw(f);
+  }
+
+  void finish(TripRunReport& r) {
+    if (locator_) r.beacons = locator_->locate(route_, rp_);
+    r.ommgps = ommgps_.finish(r.beacons);
+    r.postprocessed = postprocessed_.finish(r.beacons);  // empty without post-processing
+  }
+
+ private:
+  void setUp(TrackEvaluator& t, const std::string& truth, const evaluation::EvaluationParams& p) {
+    if (locator_) t.beacons.emplace(locator_->detections(), p);
+    if (!truth.empty()) t.truth.emplace(truth, route_, rp_, p);
+  }
+
+  const geo::Route& route_;
+  const geo::RouteParameters& rp_;
+  std::optional<BeaconLocator> locator_;
+  TrackEvaluator ommgps_, postprocessed_;
+};
 
 }  // namespace
 
@@ -120,10 +226,9 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   std::unique_ptr<MatchOutput> output;
   if (!o.output.empty()) output = std::make_unique<MatchOutput>(o.output, setup.routeLine().crs);
 
-  Tracks tracks;  // kept only for the evaluation: without beacons or truth, memory is flat
-  const bool keep_tracks = !o.beacons.empty() || !o.truth.empty();
+  TripEvaluation evaluation(o, setup.route(), params);
   engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {
-    if (keep_tracks) tracks.postprocessed.push_back(trackEpoch(b.time, b.position, b.anchor));
+    evaluation.addPostprocessed(trackEpoch(b.time, b.position, b.anchor));
     if (!output && !o.on_postprocessed) return;
     const auto z = setup.terrain() ? setup.terrain()->height(b.position.point) : std::nullopt;
     if (output) output->addPostprocessed(b.time, b.position, z);
@@ -139,10 +244,8 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     // equals solving each epoch again unaided on every trip tried (canyon, suburban,
     // smartLoc) at a twentieth of the cost.
     if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report.epochs.spp_unaided;
-    if (keep_tracks && e.position) {
-      tracks.ommgps.push_back(trackEpoch(e.time, *e.position, e.accepted));
-    }
-    if (keep_tracks && e.raw) tracks.raw.push_back({e.time, e.raw->en});
+    if (e.position) evaluation.addOmmgps(trackEpoch(e.time, *e.position, e.accepted));
+    if (e.raw) evaluation.addRaw({e.time, e.raw->en});
     if (o.postprocess) bridge.add(e);
     if (output) output->add(e);
     report.final_calibration = e.calibration;
@@ -152,15 +255,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   report.odometer_events = source.odometerEvents();
   report.defects = source.defects();
 
-  const auto& rp = params.engine.route;
-  if (!o.beacons.empty()) report.beacons = beaconTruth(o.beacons, setup.route(), tracks.ommgps, rp);
-  const auto truth = o.truth.empty() ? std::vector<evaluation::TruthSample>{}
-                                     : truthSamples(o.truth, setup.route(), rp);
-  report.ommgps = evaluate(tracks.ommgps, tracks, report.beacons, truth, params.evaluation);
-  if (o.postprocess) {
-    report.postprocessed =
-        evaluate(tracks.postprocessed, tracks, report.beacons, truth, params.evaluation);
-  }
+  evaluation.finish(report);
   if (output) {
     if (report.ommgps.beacons) output->addBeacons(*report.ommgps.beacons, report.beacons);
     output->commit();

@@ -1,1 +1,2 @@
 ommgps_test(test_io_spp_run SOURCES test_spp_run.cpp LIBS ommgps::io)
+ommgps_test(test_io_trip_runner SOURCES test_trip_runner.cpp LIBS ommgps::io ommgps::simulation)

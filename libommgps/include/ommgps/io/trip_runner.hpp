@@ -1,7 +1,8 @@
 #pragma once
 // A whole trip from files: the epochs streamed through the OMMGPS engine (and the
-// post-processing bridge), written to the outputs, then evaluated at the beacons and
-// against a truth trajectory. The loop the command line and the plugin share.
+// post-processing bridge), written to the outputs, and evaluated at the beacons and against
+// a truth trajectory as they go by, so that memory stays flat in the trip's length. The loop
+// the command line and the plugin share.
 
 #include <functional>
 #include <optional>
