@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ommgps/core/input_error.hpp"
+#include "ommgps/gnss/spp_correction.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/matching/cdop_window.hpp"
 #include "ommgps/matching/long_track.hpp"
@@ -206,11 +207,17 @@ void OmmgpsEngine::State::correct(const EpochInput& in, const GnssEpoch& observe
   if (in.observations) {
     const auto* prc = vdgps.usableAt(in.time);
     if (!prc || vdgps.commonSatellites(*observed.raw) < params.vdgps.min_satellites) return;
-    gnss::SppAiding at_raw = aid ? *aid : gnss::SppAiding{};
-    at_raw.apriori_ecef = observed.raw->position;
-    const auto cor = solver.solve(in.time, observed.satellites, *context.navigation, &at_raw, prc);
-    if (!cor.ok()) return;
-    out.cor = context.frames.fromEcef(cor.position).en;
+    // Every Raw satellite corrected: the position-domain shortcut; else re-solve on the
+    // common set (ALGORITHMS.md 2.6).
+    std::optional<Vec3> cor = gnss::correctedPosition(*observed.raw, *prc);
+    if (!cor) {
+      gnss::SppAiding at_raw = aid ? *aid : gnss::SppAiding{};
+      at_raw.apriori_ecef = observed.raw->position;
+      const auto s = solver.solve(in.time, observed.satellites, *context.navigation, &at_raw, prc);
+      if (!s.ok()) return;
+      cor = s.position;
+    }
+    out.cor = context.frames.fromEcef(*cor).en;
     out.cor_corrected = true;
   } else if (params.vdgps.enable && prev && prev->accepted && prev->raw_en && prev->ref_adjusted &&
              in.time - prev->time <= params.vdgps.max_age_s) {

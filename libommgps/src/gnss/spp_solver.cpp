@@ -29,10 +29,6 @@ struct Candidate {
   double elevation_at_apriori = 0.0;
 };
 
-// Unknown index of the receiver clock of a system: QZSS runs on GPST with GPS.
-System clockSystem(System s) {
-  return s == System::Qzss ? System::Gps : s;
-}
 
 double carrierHz(const SatelliteAtTransmission& s) {
   switch (s.sat.system) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ommgps/gnss/spp_correction.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/gnss/spp_validation.hpp"
 #include "synthetic_sky.hpp"
@@ -146,6 +147,36 @@ TEST_F(SppSolverTest, CorrectionsAreAddedAndSatellitesWithoutOneAreDropped) {
   EXPECT_EQ(s.nsat, static_cast<int>(epoch.sats.size()) - 1);
   EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
   EXPECT_DOUBLE_EQ(s.satellites[0].correction_m, -25.0);
+}
+
+TEST_F(SppSolverTest, PositionDomainShortcutEqualsTheReSolve) {
+  // Two systems (two clock columns), atmosphere on, height-aided: corrections of metres
+  // moved through H'W and the covariance give what iterating the re-solve gives.
+  SppOptions o;
+  o.systems = {System::Gps, System::Galileo};
+  const auto epoch = test::observe(nav_, sats_, epochTime(), truth_);
+  SppAiding a = apriori();
+  a.height_m = 80.0;
+  const SppSolver solver(o);
+  const SppSolution raw = solver.solve(epoch, nav_, &a);
+  ASSERT_TRUE(raw.ok()) << raw.reason;
+  ASSERT_EQ(raw.receiver_clock_m.size(), 2u);
+  PseudorangeCorrections prc;
+  double v = 4.0;
+  for (const auto& u : raw.satellites) {
+    prc[u.sat] = v;
+    v = -0.7 * v + 1.3;  // metres, no common pattern the clocks would absorb
+  }
+  a.apriori_ecef = raw.position;
+  const SppSolution resolved = solver.solve(epoch, nav_, &a, &prc);
+  ASSERT_TRUE(resolved.ok()) << resolved.reason;
+  const auto shortcut = correctedPosition(raw, prc);
+  ASSERT_TRUE(shortcut);
+  EXPECT_GT((resolved.position - raw.position).norm(), 0.5);  // the corrections matter
+  EXPECT_LT((*shortcut - resolved.position).norm(), 1e-3);
+
+  prc.erase(raw.satellites[1].sat);  // one satellite uncorrected: re-solve instead
+  EXPECT_FALSE(correctedPosition(raw, prc));
 }
 
 TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {

@@ -36,6 +36,11 @@ struct SppSatellite {
   double residual_m = 0.0;  // post-fit: P~ + correction - (range + receiver clock)
 };
 
+// The receiver clock unknown a system's pseudoranges share: QZSS runs on GPST with GPS.
+inline System clockSystem(System s) {
+  return s == System::Qzss ? System::Gps : s;
+}
+
 struct Dops {
   double gdop = NAN, pdop = NAN, hdop = NAN, vdop = NAN, tdop = NAN;
 };
