@@ -4,8 +4,9 @@
 // simulated trip on a back-and-forth route, so that every length shares the route, DTM and
 // navigation file) and for the real 24 h ESBC station file, it runs as separate child
 // processes: (a) parsing the RINEX observations alone, (b) `ommgps spp`, (c) the whole
-// `ommgps match` pipeline (simulated trips only: the station has no route or odometer), and
-// rnx2rtkp's SPP of the same files with the same models. Each row gives epochs per second
+// `ommgps match` pipeline writing a GeoPackage and, as rnx2rtkp writes text, CSV tables
+// (simulated trips only: the station has no route or odometer), and rnx2rtkp's SPP of the
+// same files with the same models. Each row gives epochs per second
 // (epochs of the file / CPU time of the whole process, start-up included; --clock wall for
 // wall time, which on a shared machine also counts waiting for a core) and peak resident
 // memory (the child's rusage), and the ratios ours / rnx2rtkp.
@@ -133,7 +134,7 @@ fs::path simulateLongTrip(const Settings& s) {
 struct Row {
   std::string name;
   long epochs = 0;
-  Process parse, spp, match, rtk;
+  Process parse, spp, match, match_csv, rtk;  // match: GeoPackage output; match_csv: CSV
   bool has_match = false;
 };
 
@@ -143,22 +144,25 @@ double rate(const Settings& s, long epochs, const Process& p) {
 }
 
 void printHeader() {
-  std::printf("%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s\n", "case", "epochs",
-              "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "rnx2rtkp/s", "MB", "spp/rtk",
-              "mat/rtk", "MB m/r");
+  std::printf("%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s %7s\n",
+              "case", "epochs", "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "csv/s", "MB",
+              "rnx2rtkp/s", "MB", "spp/rtk", "mat/rtk", "csv/rtk", "MB m/r");
 }
 
 void printRow(const Settings& s, const Row& r) {
   const double rtk = rate(s, r.epochs, r.rtk);
   const double match = r.has_match ? rate(s, r.epochs, r.match) : NAN;
+  const double csv = r.has_match ? rate(s, r.epochs, r.match_csv) : NAN;
   std::printf(
-      "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %7.2f %7.2f %7.2f\n",
+      "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %7.2f "
+      "%7.2f %7.2f %7.2f\n",
       r.name.c_str(), r.epochs, rate(s, r.epochs, r.parse), r.parse.peak_mb,
-      rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, rtk,
-      r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk, match / rtk,
-      r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
-  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.rtk}) {
-    if (p->exit_code != 0 && (p != &r.match || r.has_match)) {
+      rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, csv,
+      r.has_match ? r.match_csv.peak_mb : NAN, rtk, r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk,
+      match / rtk, csv / rtk, r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
+  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.match_csv, &r.rtk}) {
+    const bool is_match = p == &r.match || p == &r.match_csv;
+    if (p->exit_code != 0 && (!is_match || r.has_match)) {
       std::printf("  ^ a child failed (exit %d): see the logs in the work folder\n", p->exit_code);
     }
   }
@@ -214,14 +218,18 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
                                     std::to_string(pulses_per_metre),
                                     "--truth",
                                     trip_dir + TripFiles::kTruth,
-                                    "--out",
-                                    trip_dir + "match.gpkg",
                                     "--report",
                                     trip_dir + "report.json",
                                     "--quiet"};
   // A short trip may pass no beacon; match refuses an empty beacon file.
   if (cut.beacons > 0) match.insert(match.end(), {"--beacons", trip_dir + TripFiles::kBeacons});
-  r.match = measured(s, match, s.work / (std::string(name) + ".match.log"));
+  const auto run = [&](const char* out) {
+    std::vector<std::string> argv = match;
+    argv.insert(argv.end(), {"--out", trip_dir + out});
+    return measured(s, argv, s.work / (std::string(name) + "." + out + ".log"));
+  };
+  r.match = run("match.gpkg");
+  r.match_csv = run("match.csv");
   return r;
 }
 
@@ -257,7 +265,9 @@ int main(int argc, char** argv) {
   std::printf(
       "epochs/s: epochs of the file / %s time of the process; MB: peak resident memory of\n"
       "the process; spp and rnx2rtkp: GPS only, L1, mask 15, broadcast iono, Saastamoinen, no\n"
-      "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, outputs, report).\n"
+      "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, truth and beacon\n"
+      "evaluation, report) writing a GeoPackage; csv: the same writing CSV tables, the peer of\n"
+      "rnx2rtkp's text output.\n"
       "The station has no route or odometer: parse and SPP only. Work folder: %s\n",
       s.wall_clock ? "wall" : "CPU (user + system)", s.work.c_str());
   return 0;
