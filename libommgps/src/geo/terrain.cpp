@@ -119,6 +119,9 @@ struct Terrain::Impl {
       fail("read error at pixel (" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
            "): " + CPLGetLastErrorMsg());
     }
+    // The block is ours now: drop GDAL's cached tiles of it, which would otherwise pile up
+    // to GDAL_CACHEMAX (5 % of RAM) as a long trip crosses a large DTM.
+    band->FlushCache(false);
     ++stats.block_reads;
     lru.emplace_front(key, std::move(b));
     index[key] = lru.begin();

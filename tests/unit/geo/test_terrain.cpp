@@ -144,6 +144,25 @@ TEST(Terrain, BlockCacheKeepsATripCheap) {
   EXPECT_GE(t.stats().block_reads, 4u);
 }
 
+TEST(Terrain, GdalKeepsNoCopyOfTheBlocksItRead) {
+  // Only the Terrain's own bounded cache holds heights: GDAL's block cache, which would
+  // grow to GDAL_CACHEMAX over a large DTM, is back where it was after a trip of lookups.
+  const auto path = (test::scratchDir("terrain-gdal-cache") / "plane.tif").string();
+  test::RasterSpec spec = londonSpec();
+  spec.cols = spec.rows = 512;  // 2 MB of Float64
+  test::writeRaster(path, spec, plane);
+  TerrainOptions o;
+  o.block_size = 64;
+  const Terrain t(path, "EPSG:27700", o);
+  const GIntBig before = GDALGetCacheUsed64();
+  for (int k = 0; k < 500; ++k) {
+    const double f = k / 500.0;
+    t.height({spec.x0 + 20.0 + f * 5000.0, spec.y0 - 20.0 - f * 5000.0});
+  }
+  EXPECT_GE(t.stats().block_reads, 8u);  // the diagonal crossed many blocks
+  EXPECT_EQ(GDALGetCacheUsed64(), before);
+}
+
 TEST(Terrain, RealRastersMatchGdalAtNodesAndInterpolateBetween) {
   for (const char* name :
        {"dem-samples/olinda_dem_utm25s.tif", "dem-samples/terra_elev_luxembourg.tif"}) {
