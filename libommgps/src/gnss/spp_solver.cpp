@@ -21,14 +21,11 @@ constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "
 // at 15 deg elevation, and the last iterations and the post-fit pass move far less.
 constexpr double kModelRefreshM = 0.1;
 
-// One satellite ready for the adjustment: the observation and its broadcast state.
-struct Candidate {
-  SatelliteAtTransmission sat;
-  double pseudorange_m = 0.0;
+// One satellite ready for the adjustment: its observation, broadcast state and correction.
+struct Candidate : SppCandidate {
   double correction_m = 0.0;
   double elevation_at_apriori = 0.0;
 };
-
 
 double carrierHz(const SatelliteAtTransmission& s) {
   switch (s.sat.system) {
@@ -209,14 +206,12 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
   std::vector<Candidate> out;
   out.reserve(all.size());
   for (const auto& a : all) {
-    Candidate c;
+    Candidate c{a};
     if (prc) {
       const auto it = prc->find(a.sat.sat);
       if (it == prc->end()) continue;
       c.correction_m = it->second;
     }
-    c.sat = a.sat;
-    c.pseudorange_m = a.pseudorange_m;
     out.push_back(c);
   }
   return out;
