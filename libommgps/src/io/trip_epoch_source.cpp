@@ -3,21 +3,18 @@
 #include <cmath>
 
 #include "ommgps/core/input_error.hpp"
+#include "ommgps/odometer/odometer_resampler.hpp"
 
 namespace ommgps::io {
 namespace {
 
 constexpr double kSameEpochS = 1e-3;  // GNSS and odometer times this close are one epoch
 
-struct CleanReading {
-  GpsTime t;
-  double distance_m = 0.0;  // cleaned cumulative distance
-};
-
 }  // namespace
 
 struct TripEpochSource::Impl {
-  explicit Impl(const TripStreams& s) : streams(s), counter(counterParams(s)) {}
+  explicit Impl(const TripStreams& s)
+      : streams(s), counter(counterParams(s)), resampler(s.counter.max_interp_gap_s) {}
 
   static odometer::OdometerCounterParams counterParams(const TripStreams& s) {
     auto p = s.counter;
@@ -30,12 +27,14 @@ struct TripEpochSource::Impl {
   std::unique_ptr<FixSource> fixes;
   std::unique_ptr<OdometerCsvReader> odo;
   odometer::OdometerCounter counter;
+  // Holds the last reading given out and odo_next, the two around a GNSS epoch before odo_next.
+  odometer::OdometerResampler resampler;
 
-  // One GNSS epoch read ahead, and the odometer readings around the current time.
+  // One GNSS epoch and one odometer reading read ahead.
   gnss::ObservationEpoch obs_next, obs_current;
   gnss::PositionFix fix_next, fix_current;
   bool gnss_pending = false;
-  std::optional<CleanReading> odo_prev, odo_next;
+  std::optional<odometer::CleanedReading> odo_next;
 
   void readGnss() {
     gnss_pending = obs ? obs->next(obs_next) : fixes ? fixes->next(fix_next) : false;
@@ -47,7 +46,8 @@ struct TripEpochSource::Impl {
     odo_next.reset();
     if (!odo || !odo->next(r)) return;
     counter.next(r.value);
-    odo_next = CleanReading{r.time + streams.odo_time_offset_s, counter.distance()};
+    odo_next = odometer::CleanedReading{r.time + streams.odo_time_offset_s, counter.distance()};
+    resampler.add(*odo_next);
   }
 
   void takeGnss(engine::EpochInput& e) {
@@ -59,15 +59,6 @@ struct TripEpochSource::Impl {
       e.fix = &fix_current;
     }
     readGnss();
-  }
-
-  // The cleaned distance at t, between the readings around it if they are close enough.
-  std::optional<double> interpolate(const GpsTime& t) const {
-    if (!odo_prev || !odo_next) return std::nullopt;
-    const double span = odo_next->t - odo_prev->t;
-    if (span > streams.counter.max_interp_gap_s || span <= 0.0) return std::nullopt;
-    const double w = (t - odo_prev->t) / span;
-    return odo_prev->distance_m + w * (odo_next->distance_m - odo_prev->distance_m);
   }
 };
 
@@ -100,7 +91,7 @@ bool TripEpochSource::next(engine::EpochInput& e) {
   const double dt = m.gnss_pending && have_odo ? m.gnssTime() - m.odo_next->t : 0.0;
   if (m.gnss_pending && (!have_odo || dt < -kSameEpochS)) {  // GNSS epoch between readings
     e.time = m.gnssTime();
-    e.odometer_m = m.interpolate(e.time);
+    e.odometer_m = m.resampler.distanceAt(e.time);
     m.takeGnss(e);
     return true;
   }
@@ -108,7 +99,6 @@ bool TripEpochSource::next(engine::EpochInput& e) {
   e.time = m.odo_next->t;
   e.odometer_m = m.odo_next->distance_m;
   if (m.gnss_pending && std::fabs(dt) <= kSameEpochS) m.takeGnss(e);
-  m.odo_prev = m.odo_next;
   m.readOdometer();
   return true;
 }
