@@ -4,20 +4,23 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cleaned_distances.hpp"
 #include "ommgps/core/geodesy.hpp"
-#include "ommgps/odometer/epoch_increments.hpp"
 #include "ommgps/odometer/odometer_calibration.hpp"
 #include "test_support.hpp"
 
 using namespace ommgps;
 using namespace ommgps::odometer;
+using ommgps::test::RawReading;
 
 namespace {
 
@@ -39,8 +42,8 @@ std::vector<std::vector<double>> rows(const std::string& file, const std::string
 }
 
 // Wheel speed (odom3 column vx) integrated by the trapezoid rule: a cumulative odometer.
-std::vector<OdometerReading> integratedWheelSpeed() {
-  std::vector<OdometerReading> r;
+std::vector<RawReading> integratedWheelSpeed() {
+  std::vector<RawReading> r;
   double distance = 0.0, t_prev = 0.0, v_prev = 0.0;
   for (const auto& row : rows("Berlin_Potsdamer_Platz_Input.txt", "odom3")) {
     if (!r.empty()) distance += 0.5 * (row[1] + v_prev) * (row[0] - t_prev);
@@ -69,22 +72,25 @@ std::vector<Vec3> truthAtSeconds(int last) {
 struct Trip {
   int last = 0;                // last whole second with odometry
   std::vector<double> dd, dD;  // index s: travel over (s - 1, s]; index 0 unused
+  long epochs_without_distance = 0;
   CounterEventCounts counts;
 };
 
 Trip loadTrip() {
-  const std::vector<OdometerReading> readings = integratedWheelSpeed();
+  const std::vector<RawReading> readings = integratedWheelSpeed();
   Trip trip;
   trip.last = static_cast<int>(std::floor(readings.back().t - kT0));
   std::vector<GpsTime> epochs;
   for (int s = 0; s <= trip.last; ++s) epochs.push_back(kT0 + double(s));
-  const EpochIncrements inc = incrementsAtEpochs(readings, epochs, {});
-  trip.counts = inc.counts;
+  const auto odometer = ommgps::test::cleanedDistancesAt(readings, epochs);
+  trip.counts = odometer.counts;
   const std::vector<Vec3> truth = truthAtSeconds(trip.last);
+  const std::vector<std::optional<double>>& d = odometer.at_epoch_m;
+  trip.epochs_without_distance = std::count(d.begin(), d.end(), std::nullopt);
   trip.dd.assign(1, 0.0);
   trip.dD.assign(1, 0.0);
   for (int s = 1; s <= trip.last; ++s) {
-    trip.dd.push_back(*inc.epochs[s].dd_m);
+    trip.dd.push_back(d[s] && d[s - 1] ? *d[s] - *d[s - 1] : std::nan(""));
     trip.dD.push_back((truth[s] - truth[s - 1]).norm());
   }
   return trip;
@@ -109,7 +115,7 @@ TEST(SmartLocCalibration, WheelOdometerScaleAgainstTheReference) {
   REQUIRE_SMARTLOC();
   const Trip trip = loadTrip();
   ASSERT_EQ(trip.last, 282);
-  EXPECT_EQ(trip.counts.gaps, 0);
+  ASSERT_EQ(trip.epochs_without_distance, 0);
   EXPECT_EQ(trip.counts.reversals, 0);
   OdometerCalibration cal{paperLiteral()};
   double sum_dd_dD = 0.0, sum_dd2 = 0.0, raw = 0.0, calibrated = 0.0, true_m = 0.0;
@@ -150,6 +156,7 @@ TEST(SmartLocCalibration, WheelOdometerScaleAgainstTheReference) {
 TEST(SmartLocCalibration, HeldFactorBridgesOutages) {
   REQUIRE_SMARTLOC();
   const Trip trip = loadTrip();
+  ASSERT_EQ(trip.epochs_without_distance, 0);
   OdometerCalibration cal{paperLiteral()};
   double raw_err = 0.0, held_err = 0.0, bridged = 0.0;
   for (int s = 1; s <= trip.last; ++s) {

@@ -34,8 +34,6 @@ struct CounterEventCounts {
   long wraps = 0;
   long resets = 0;
   long reversals = 0;
-  long gaps = 0;          // epochs without an odometer distance (incrementsAtEpochs)
-  long interpolated = 0;  // epochs whose distance was interpolated between readings
 };
 
 struct CounterStep {
