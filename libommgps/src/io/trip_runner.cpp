@@ -1,14 +1,13 @@
 #include "ommgps/io/trip_runner.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <numeric>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/odometer_bridging.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
+#include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
 
@@ -44,63 +43,6 @@ void count(const engine::EpochSolution& e, TripRunReport& r) {
   }
   if (e.cor_corrected) ++c.vdgps_corrected;
 }
-
-// The beacons' normal intersects with the route line, near where the output track was at
-// their detection times so that a route passing a beacon twice takes the right leg. The
-// beacons are few and known up front; of the track, each keeps the chainage of the first
-// epoch at or after its time as the epochs stream by.
-class BeaconLocator {
- public:
-  explicit BeaconLocator(const std::string& path)
-      : path_(path), detections_(readBeaconCsv(path)), s_pred_(detections_.size()) {
-    order_.resize(detections_.size());
-    std::iota(order_.begin(), order_.end(), std::size_t{0});
-    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-      return detections_[a].time < detections_[b].time;
-    });
-  }
-
-  void add(const evaluation::TrackEpoch& e) {
-    for (; next_ < order_.size() && !(e.t < detections_[order_[next_]].time); ++next_) {
-      s_pred_[order_[next_]] = e.chainage_m;
-    }
-  }
-
-  // The beacons with their ids and times only, for the evaluators until located.
-  std::vector<evaluation::Beacon> detections() const {
-    std::vector<evaluation::Beacon> out;
-    for (const auto& b : detections_) out.push_back({b.id, b.time, Vec2::Zero(), 0.0, {}});
-    return out;
-  }
-
-  // InputError for a beacon too far from the route line.
-  std::vector<evaluation::Beacon> locate(const geo::Route& route,
-                                         const geo::RouteParameters& rp) const {
-    std::vector<evaluation::Beacon> out;
-    for (std::size_t i = 0; i < detections_.size(); ++i) {
-      const BeaconDetection& b = detections_[i];
-      const auto& s_pred = s_pred_[i];
-      geo::Snap snap =
-          route.snap(b.position, s_pred ? rp.windowAround(*s_pred) : geo::ChainageWindow{}, s_pred);
-      if (snap.distance > rp.beacon_max_offset_m) snap = route.snap(b.position);  // track far off
-      if (snap.distance > rp.beacon_max_offset_m) {
-        throw InputError(path_, b.line,
-                         "beacon '" + b.id + "' is " + std::to_string(snap.distance) +
-                             " m from the route line: expected at most " +
-                             std::to_string(rp.beacon_max_offset_m) + " m (wrong CRS or route?)");
-      }
-      out.push_back({b.id, b.time, snap.at.point, snap.at.s2, snap.tangent});
-    }
-    return out;
-  }
-
- private:
-  std::string path_;
-  std::vector<BeaconDetection> detections_;
-  std::vector<std::optional<double>> s_pred_;  // as detections_: the track's chainage then
-  std::vector<std::size_t> order_;             // detections_ by time
-  std::size_t next_ = 0;                       // into order_: the first without s_pred_
-};
 
 // The truth trajectory read alongside one output track. Each track has a reader of its own:
 // the post-processed track arrives late (bridged), and a shared reader would have to keep
@@ -175,7 +117,7 @@ class TripEvaluation {
  public:
   TripEvaluation(const TripRunOptions& o, const geo::Route& route, const RunParameters& params)
       : route_(route), rp_(params.engine.route) {
-    if (!o.beacons.empty()) locator_.emplace(o.beacons);
+    if (!o.beacons.empty()) locator_.emplace(readBeaconCsv(o.beacons), o.beacons);
     setUp(ommgps_, o.truth, params.evaluation);
     if (o.postprocess) setUp(postprocessed_, o.truth, params.evaluation);
   }
