@@ -4,8 +4,10 @@
 #include "ommgps/evaluation/track_geometry.hpp"
 #include "ommgps/geo/route.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
+#include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/run_parameters.hpp"
+#include "ommgps/io/trip_setup.hpp"
 
 #include "processing/algorithm.hpp"
 #include "processing/algorithms.hpp"
@@ -18,9 +20,12 @@
 #include <QFile>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
 
 #include "processing/feedback_progress.hpp"
 #include "processing/output_style.hpp"
+#include "processing/route_layer.hpp"
 #include "processing/run_parameter_inputs.hpp"
 #include "processing/table_fields.hpp"
 
@@ -131,39 +136,67 @@ TrackLine trackLine(const std::vector<evaluation::TrackEpoch>& track) {
   return t;
 }
 
-// Each detection's normal intersect with the track line, near where the track was at its
-// time (a route passing a beacon twice takes the right leg), its chainage along R
-// interpolated between the epochs around it. A detection outside the track's time span has
+// The beacon detections and what names them in error messages (the CSV, the layer).
+struct Detections {
+  std::vector<io::BeaconDetection> beacons;
+  std::string source;
+};
+
+// The beacons on R as Match trip builds it from the same route line (io::TripSetup; without
+// the DTM, whose heights change neither the foot points nor the 2D chainage), located as
+// runTrip locates them.
+std::vector<evaluation::Beacon> onRoute(Detections d, io::RouteLine route,
+                                        const std::vector<evaluation::TrackEpoch>& track,
+                                        const geo::RouteParameters& rp) {
+  const io::TripSetup setup(std::move(route), io::TripSetupOptions{}, rp);
+  io::BeaconLocator locator(std::move(d.beacons), d.source);
+  for (const auto& e : track) locator.add(e);
+  return locator.locate(setup.route(), rp);
+}
+
+// Without the route, the track line stands for R: the detections within the track's time
+// span are located on it as on R, each with R's chainage interpolated between the track
+// line's vertices around its foot point (a chord at a bend). A detection outside the span has
 // no OMMGPS estimate; its own point is the truth of its GPS-only error.
-std::vector<evaluation::Beacon> beaconTruth(const std::vector<io::BeaconDetection>& detections,
+std::vector<evaluation::Beacon> onTrackLine(const Detections& d,
                                             const std::vector<evaluation::TrackEpoch>& track,
-                                            const TrackLine& line, const geo::RouteParameters& rp) {
+                                            const geo::RouteParameters& rp) {
+  const TrackLine line = trackLine(track);
+  const auto within = [&](const io::BeaconDetection& b) {
+    return !(b.time < track.front().t) && !(track.back().t < b.time);
+  };
+  std::vector<io::BeaconDetection> inside;
+  std::copy_if(d.beacons.begin(), d.beacons.end(), std::back_inserter(inside), within);
+  io::BeaconLocator locator(std::move(inside), d.source);
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    evaluation::TrackEpoch e = track[i];
+    e.chainage_m = line.line->chainage2d(line.vertex[i]);  // along the track line
+    locator.add(e);
+  }
+  const std::vector<evaluation::Beacon> located = locator.locate(*line.line, rp);
   std::vector<evaluation::Beacon> out;
-  for (const auto& b : detections) {
-    if (b.time < track.front().t || track.back().t < b.time) {  // off the track: no estimate
+  auto next = located.begin();
+  for (const auto& b : d.beacons) {
+    if (!within(b)) {
       out.push_back({b.id, b.time, b.position, std::nan(""), std::nullopt});
       continue;
     }
-    const auto after = std::lower_bound(track.begin(), track.end(), b.time,
-                                        [](const auto& e, const GpsTime& t) { return e.t < t; });
-    const std::size_t k =
-        line.vertex[std::min<std::size_t>(after - track.begin(), track.size() - 1)];
-    const double s_pred = line.line->chainage2d(k);
-    geo::Snap snap = line.line->snap(b.position, rp.windowAround(s_pred), s_pred);
-    if (snap.distance > rp.beacon_max_offset_m) snap = line.line->snap(b.position);
-    if (snap.distance > rp.beacon_max_offset_m) {
-      throw InputError("beacon '" + b.id + "'", "is " + std::to_string(snap.distance) +
-                                                    " m from the positions' track: "
-                                                    "expected at most " +
-                                                    std::to_string(rp.beacon_max_offset_m) +
-                                                    " m (wrong CRS or trip?)");
-    }
-    const std::size_t s = snap.at.segment;
-    out.push_back({b.id, b.time, snap.at.point,
-                   evaluation::lerp(line.chainage[s], line.chainage[s + 1], snap.at.u),
-                   snap.tangent});
+    evaluation::Beacon on_line = *next++;
+    const geo::RoutePosition at = line.line->atChainage2d(on_line.chainage_m);
+    on_line.chainage_m =
+        evaluation::lerp(line.chainage[at.segment], line.chainage[at.segment + 1], at.u);
+    out.push_back(std::move(on_line));
   }
   return out;
+}
+
+// The run parameters this algorithm reads: the evaluation's, and those that build R and
+// locate the beacons on it (named as in Match trip, so that the two can be given the same).
+bool readsParameter(const io::ParameterInfo& p) {
+  static const char* const kRoute[] = {"offset_m", "miter_limit", "chainage_window_back_m",
+                                       "chainage_window_ahead_m", "beacon_max_offset_m"};
+  return p.group == "eval" || (p.group == "route" && std::find(std::begin(kRoute), std::end(kRoute),
+                                                               p.name) != std::end(kRoute));
 }
 
 const char* const kStatisticsColumns[] = {"set", "n", "mean", "sd", "range", "min", "max"};
@@ -230,8 +263,13 @@ class EvaluateBeacons : public Algorithm {
                   QgsProcessingFeedback* feedback) override;
 
  private:
-  std::vector<io::BeaconDetection> detections(const QVariantMap& parameters,
-                                              QgsProcessingContext& context) const;
+  Detections detections(const QVariantMap& parameters, QgsProcessingContext& context) const;
+  std::vector<evaluation::Beacon> locatedBeacons(const QVariantMap& parameters,
+                                                 QgsProcessingContext& context,
+                                                 const QgsFeatureSource& positions,
+                                                 const std::vector<evaluation::TrackEpoch>& track,
+                                                 const geo::RouteParameters& rp,
+                                                 FeedbackProgress& progress) const;
 };
 
 }  // namespace
@@ -242,15 +280,24 @@ QString EvaluateBeacons::helpSummary() const {
       "paper: the position at each detection time, interpolated between the epochs around it, "
       "against the beacon's normal intersect with the route line; the same for the raw GPS "
       "fixes (\"GPS only\"); and the statistics of the errors, all of them and after the "
-      "cut-off rule.</p><p>The route line is the track of the positions themselves (they lie "
-      "on it): exact on straight stretches; at a bend between two epochs the chord is used, "
-      "a few centimetres off the route line at 1 s epochs. A beacon detected before the first "
-      "or after the last position has no estimate, and its GPS-only error is measured to the "
-      "beacon's own point. Evaluation parameters are named "
-      "as in Match trip (EVAL_CUTOFF_RULE ...).</p>");
+      "cut-off rule.</p><p>Give INPUT, the route Match trip was given (with the same REVERSE "
+      "and ROUTE_ parameters), and the beacons are located on its offset line as Match trip "
+      "locates them: the errors are then those of its own beacon evaluation. Without INPUT "
+      "the route line is the track of the positions themselves (they lie on it): exact on "
+      "straight stretches, the chord at a bend between two epochs (up to a few decimetres "
+      "off the route line at 1 s epochs); a beacon detected before the first or after the "
+      "last position then has no estimate, and its GPS-only error is measured to the "
+      "beacon's own point. Evaluation parameters are named as in Match trip "
+      "(EVAL_CUTOFF_RULE ...).</p>");
 }
 
 void EvaluateBeacons::initAlgorithm(const QVariantMap&) {
+  addRouteParameters(
+      QObject::tr("Optional: the route line layer Match trip was given (same CRS as the "
+                  "positions), with the same REVERSE and ROUTE_ parameters; the beacons are "
+                  "then located on its offset line exactly as Match trip locates them. "
+                  "Without it, on the track of the positions."),
+      true);
   addDocumented(new QgsProcessingParameterFeatureSource(QStringLiteral("POSITIONS"),
                                                         QObject::tr("Matched positions"),
                                                         {QgsProcessing::TypeVectorPoint}),
@@ -280,8 +327,7 @@ void EvaluateBeacons::initAlgorithm(const QVariantMap&) {
                     QgsProcessingParameterField::Any, false, true),
                 QObject::tr("Detection time: date-time, or ISO 8601 text (GPS time)."));
   const io::ParameterRegistry registry;
-  for (RunParameterInput& input :
-       runParameterInputs(registry, [](const io::ParameterInfo& p) { return p.group == "eval"; })) {
+  for (RunParameterInput& input : runParameterInputs(registry, readsParameter)) {
     QgsProcessingParameterDefinition* d = input.definition.release();
     addDocumented(d, d->help(), input.advanced);
   }
@@ -305,8 +351,8 @@ void EvaluateBeacons::initAlgorithm(const QVariantMap&) {
                                           QObject::tr("GPS-only mean error (m)")));
 }
 
-std::vector<io::BeaconDetection> EvaluateBeacons::detections(const QVariantMap& parameters,
-                                                             QgsProcessingContext& context) const {
+Detections EvaluateBeacons::detections(const QVariantMap& parameters,
+                                       QgsProcessingContext& context) const {
   const QString csv = parameterAsFile(parameters, QStringLiteral("BEACONS"), context);
   std::unique_ptr<QgsProcessingFeatureSource> layer(
       parameterAsSource(parameters, QStringLiteral("BEACON_LAYER"), context));
@@ -314,7 +360,7 @@ std::vector<io::BeaconDetection> EvaluateBeacons::detections(const QVariantMap& 
     throw InputError("parameters BEACONS and BEACON_LAYER",
                      "give exactly one: a beacons CSV or a beacon point layer");
   }
-  if (!csv.isEmpty()) return io::readBeaconCsv(csv.toStdString());
+  if (!csv.isEmpty()) return {io::readBeaconCsv(csv.toStdString()), csv.toStdString()};
   const int id = layer->fields().lookupField(
       parameterAsString(parameters, QStringLiteral("BEACON_ID_FIELD"), context));
   const int time = layer->fields().lookupField(
@@ -324,14 +370,33 @@ std::vector<io::BeaconDetection> EvaluateBeacons::detections(const QVariantMap& 
                      "has no such id or time field (BEACON_ID_FIELD, "
                      "BEACON_TIME_FIELD)");
   }
-  std::vector<io::BeaconDetection> out;
+  Detections out{{}, layerName(*layer)};
   QgsFeatureIterator it = layer->getFeatures();
   for (QgsFeature f; it.nextFeature(f);) {
-    out.push_back({f.attribute(id).toString().toStdString(),
-                   timeOf(f.attribute(time), featureName(*layer, f)), pointOf(*layer, f),
-                   static_cast<long>(f.id())});
+    out.beacons.push_back({f.attribute(id).toString().toStdString(),
+                           timeOf(f.attribute(time), featureName(*layer, f)), pointOf(*layer, f),
+                           static_cast<long>(f.id())});
   }
   return out;
+}
+
+std::vector<evaluation::Beacon> EvaluateBeacons::locatedBeacons(
+    const QVariantMap& parameters, QgsProcessingContext& context, const QgsFeatureSource& positions,
+    const std::vector<evaluation::TrackEpoch>& track, const geo::RouteParameters& rp,
+    FeedbackProgress& progress) const {
+  Detections d = detections(parameters, context);
+  std::unique_ptr<QgsProcessingFeatureSource> route(
+      parameterAsSource(parameters, QStringLiteral("INPUT"), context));
+  if (!route) return onTrackLine(d, track, rp);
+  if (route->sourceCrs() != positions.sourceCrs()) {
+    throw InputError(layerName(*route),
+                     QStringLiteral("is in %1 but the positions are in %2: "
+                                    "give the route Match trip was given")
+                         .arg(route->sourceCrs().authid(), positions.sourceCrs().authid())
+                         .toStdString());
+  }
+  const bool reverse = parameterAsBool(parameters, QStringLiteral("REVERSE"), context);
+  return onRoute(std::move(d), readRouteLine(*route, reverse, progress), track, rp);
 }
 
 QVariantMap EvaluateBeacons::run(const QVariantMap& parameters, QgsProcessingContext& context,
@@ -348,7 +413,7 @@ QVariantMap EvaluateBeacons::run(const QVariantMap& parameters, QgsProcessingCon
   }
   progress.throwIfCanceled();
   const std::vector<evaluation::Beacon> beacons =
-      beaconTruth(detections(parameters, context), track, trackLine(track), params.engine.route);
+      locatedBeacons(parameters, context, *positions, track, params.engine.route, progress);
   const evaluation::BeaconReport report =
       evaluation::evaluateBeacons(track, raw, beacons, params.evaluation);
 

@@ -85,10 +85,10 @@ void Algorithm::addDocumented(QgsProcessingParameterDefinition* parameter, const
   addParameter(parameter);
 }
 
-void Algorithm::addRouteParameters(const QString& input_help) {
-  addDocumented(new QgsProcessingParameterFeatureSource(QStringLiteral("INPUT"),
-                                                        QObject::tr("Route centre-line"),
-                                                        {QgsProcessing::TypeVectorLine}),
+void Algorithm::addRouteParameters(const QString& input_help, bool optional) {
+  addDocumented(new QgsProcessingParameterFeatureSource(
+                    QStringLiteral("INPUT"), QObject::tr("Route centre-line"),
+                    {QgsProcessing::TypeVectorLine}, QVariant(), optional),
                 input_help);
   addDocumented(
       new QgsProcessingParameterBoolean(

@@ -50,7 +50,8 @@ class Algorithm : public QgsProcessingAlgorithm {
 
   // The route centre-line every trip algorithm starts from: INPUT (line layer, help text
   // given) and REVERSE (travel against the digitised direction); read with readRouteLine().
-  void addRouteParameters(const QString& input_help);
+  // optional: INPUT may be left empty (an algorithm that can do without the route).
+  void addRouteParameters(const QString& input_help, bool optional = false);
   // DTM: an optional raster layer of ground heights (help text given).
   void addDtmParameter(const QString& help);
 

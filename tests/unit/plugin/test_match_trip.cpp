@@ -289,10 +289,64 @@ TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
   expectSamePositions(features(run.outputs["OUTPUT"]), runDirectRinex());
 }
 
-// "Evaluate accuracy at beacons" on the positions and raw fixes Match trip wrote: the beacon
-// errors runTrip's own evaluation gave, but for the route line it takes from the track
-// (chords between epochs instead of the offset route: on this trip one beacon, at a bend,
-// moves by 0.19 m; hence the tolerance kChord).
+// The beacons and statistics of an "Evaluate accuracy at beacons" run against runTrip's own
+// beacon evaluation, to `tolerance` metres; on_route: the truth points too (x, y, chainage)
+// and the along- and cross-track errors, which the track line moves at bends.
+void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
+                                const ommgps::io::TripRunReport& direct, double tolerance,
+                                bool on_route) {
+  const auto& expected = *direct.ommgps.beacons;
+  const auto got = features(run.outputs["OUTPUT"]);
+  ASSERT_EQ(got.size(), expected.beacons.size());
+  ASSERT_EQ(direct.beacons.size(), expected.beacons.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    const auto& b = expected.beacons[i];
+    const auto& truth = direct.beacons[i];
+    EXPECT_EQ(got[i].attribute("id").toString().toStdString(), b.id);
+    std::vector<std::pair<const char*, double>> fields{{"error_m", b.error_m},
+                                                       {"gps_error_m", b.gps_error_m}};
+    if (on_route) {
+      fields.insert(fields.end(), {{"x", truth.truth.x()},
+                                   {"y", truth.truth.y()},
+                                   {"chainage", truth.chainage_m},
+                                   {"along_m", b.along_m},
+                                   {"cross_m", b.cross_m.value_or(std::nan(""))}});
+    }
+    for (const auto& [field, value] : fields) {
+      if (std::isfinite(value)) {
+        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, tolerance) << field << " " << i;
+      } else {
+        EXPECT_TRUE(got[i].attribute(field).isNull()) << field << " " << i;
+      }
+    }
+  }
+  EXPECT_NEAR(run.outputs["MEAN_ERROR"].toDouble(), expected.ommgps.mean, tolerance);
+  EXPECT_NEAR(run.outputs["GPS_ONLY_MEAN_ERROR"].toDouble(), expected.gps_only.mean, tolerance);
+  const auto rows = features(run.outputs["STATISTICS"]);
+  ASSERT_EQ(rows.size(), 3u);
+  const std::pair<const char*, const ommgps::evaluation::ErrorStatistics*> sets[] = {
+      {"ommgps", &expected.ommgps},
+      {"ommgps_95", &expected.ommgps_cutoff.kept},
+      {"gps_only", &expected.gps_only}};
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& s = *sets[i].second;
+    EXPECT_EQ(rows[i].attribute("set").toString().toStdString(), sets[i].first);
+    EXPECT_EQ(rows[i].attribute("n").toLongLong(), static_cast<long long>(s.n));
+    for (const auto& [column, value] : {std::pair{"mean", s.mean},
+                                        {"sd", s.sd},
+                                        {"range", s.range},
+                                        {"min", s.min},
+                                        {"max", s.max}}) {
+      EXPECT_NEAR(rows[i].attribute(column).toDouble(), value, tolerance)
+          << sets[i].first << " " << column;
+    }
+  }
+}
+
+// "Evaluate accuracy at beacons" on the positions and raw fixes Match trip wrote, without
+// the route: the beacon errors runTrip's own evaluation gave, but for the route line it
+// takes from the track (chords between epochs instead of the offset route: on this trip one
+// beacon, at a bend, moves by 0.19 m; hence the tolerance kChord).
 TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
   const auto match = runAlgorithm("matchtrip", rinexParameters());
   ASSERT_TRUE(match.ok) << match.errors.toStdString();
@@ -302,36 +356,8 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
       {"STATISTICS", out("statistics.gpkg")}, {"OUTPUT_HTML", out("report.html")}};
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  const Direct direct = runDirectRinex();
-  const auto& expected = *direct.report.ommgps.beacons;
   const double kChord = 0.25;  // m
-  const auto got = features(run.outputs["OUTPUT"]);
-  ASSERT_EQ(got.size(), expected.beacons.size());
-  for (size_t i = 0; i < got.size(); ++i) {
-    const auto& b = expected.beacons[i];
-    EXPECT_EQ(got[i].attribute("id").toString().toStdString(), b.id);
-    for (const auto& [field, value] :
-         {std::pair{"error_m", b.error_m}, {"gps_error_m", b.gps_error_m}}) {
-      if (std::isfinite(value)) {
-        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, kChord) << field << " " << i;
-      } else {
-        EXPECT_TRUE(got[i].attribute(field).isNull()) << field << " " << i;
-      }
-    }
-  }
-  EXPECT_NEAR(run.outputs["MEAN_ERROR"].toDouble(), expected.ommgps.mean, kChord);
-  EXPECT_NEAR(run.outputs["GPS_ONLY_MEAN_ERROR"].toDouble(), expected.gps_only.mean, kChord);
-  const auto rows = features(run.outputs["STATISTICS"]);
-  ASSERT_EQ(rows.size(), 3u);
-  const std::pair<const char*, const ommgps::evaluation::ErrorStatistics*> sets[] = {
-      {"ommgps", &expected.ommgps},
-      {"ommgps_95", &expected.ommgps_cutoff.kept},
-      {"gps_only", &expected.gps_only}};
-  for (size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(rows[i].attribute("set").toString().toStdString(), sets[i].first);
-    EXPECT_EQ(rows[i].attribute("n").toLongLong(), static_cast<long long>(sets[i].second->n));
-    EXPECT_NEAR(rows[i].attribute("max").toDouble(), sets[i].second->max, kChord);
-  }
+  expectRunTripsBeaconErrors(run, runDirectRinex().report, kChord, false);
   EXPECT_TRUE(fs::exists(out_ / "report.html"));
 
   auto neither = p;
@@ -339,6 +365,23 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
   const auto bad = runAlgorithm("evaluatebeacons", neither);
   EXPECT_FALSE(bad.ok);
   EXPECT_TRUE(bad.errors.contains("exactly one")) << bad.errors.toStdString();
+}
+
+// The same with the route Match trip was given (INPUT): the beacons are located on its
+// offset line as runTrip locates them, so every error and statistic is runTrip's (equal to
+// the last bit on this trip; 1e-9 m allows for the GeoPackage's round trip of the positions).
+TEST_F(MatchTripTest, EvaluateBeaconsWithTheRouteIsRunTripsEvaluation) {
+  const auto match = runAlgorithm("matchtrip", rinexParameters());
+  ASSERT_TRUE(match.ok) << match.errors.toStdString();
+  const QVariantMap p{{"INPUT", QString::fromStdString(kRoute.string())},
+                      {"POSITIONS", match.outputs["OUTPUT"]},
+                      {"RAW_FIXES", match.outputs["RAW_FIXES"]},
+                      {"BEACONS", file(Files::kBeacons)},
+                      {"OUTPUT", out("accuracy.gpkg")},
+                      {"STATISTICS", out("statistics.gpkg")}};
+  const auto run = runAlgorithm("evaluatebeacons", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  expectRunTripsBeaconErrors(run, runDirectRinex().report, 1e-9, true);
 }
 
 // "Compute GPS positions" against io::SppRun on the same RINEX files and DTM (the registry's
