@@ -382,6 +382,18 @@ TEST_F(MatchTripTest, EvaluateBeaconsWithTheRouteIsRunTripsEvaluation) {
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
   expectRunTripsBeaconErrors(run, runDirectRinex().report, 1e-9, true);
+
+  // A route in another CRS than the positions is not the one Match trip was given.
+  auto other_crs = p;
+  other_crs["INPUT"] = ommgps::test::addMemoryLayer("LineString?crs=EPSG:3857",
+                                                    {"LINESTRING(0 0, 100 0)"}, "mercator")
+                           ->id();
+  const auto bad = runAlgorithm("evaluatebeacons", other_crs);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_TRUE(
+      bad.errors.contains("layer 'mercator': is in EPSG:3857 but the positions are in "
+                          "EPSG:27700"))
+      << bad.errors.toStdString();
 }
 
 // "Compute GPS positions" against io::SppRun on the same RINEX files and DTM (the registry's
