@@ -88,7 +88,11 @@ QVariantMap evaluateBeaconsParameters(const TripInputs& in, const QString& posit
                                       const QString& raw_fixes_layer,
                                       const QgsProcessingAlgorithm& algorithm,
                                       QgsProject* project) {
-  QVariantMap p{{"POSITIONS", positions_layer}, {"BEACONS", in.beacons}};
+  // The match's route: the beacons are then located on R exactly as Match trip does.
+  QVariantMap p{{"POSITIONS", positions_layer},
+                {"BEACONS", in.beacons},
+                {"INPUT", in.route_layer},
+                {"REVERSE", in.reverse}};
   if (!raw_fixes_layer.isEmpty()) p.insert("RAW_FIXES", raw_fixes_layer);
   // A GeoPackage of its own: SQLite fails ("unable to open database file") when one is
   // written while its positions layer is read in the same run.

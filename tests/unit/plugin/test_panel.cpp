@@ -399,6 +399,8 @@ TEST_F(PanelTest, ParametersFollowTheInputsAndTheOutputGeoPackage) {
   EXPECT_EQ(e["POSITIONS"].toString(), "positions-id");
   EXPECT_EQ(e["RAW_FIXES"].toString(), "raw-id");
   EXPECT_EQ(e["BEACONS"].toString(), "/trip/beacons.csv");
+  EXPECT_EQ(e["INPUT"].toString(), "route-id");  // beacons located on the match's R
+  EXPECT_FALSE(e["REVERSE"].toBool());
   EXPECT_EQ(sinkOf(e["OUTPUT"]),
             "ogr:dbname='/out/trip4_beacons.gpkg' table=\"beacon_accuracy\" (geom)");
   EXPECT_EQ(sinkOf(e["STATISTICS"]), "ogr:dbname='/out/trip4_beacons.gpkg' table=\"statistics\"");
@@ -431,6 +433,10 @@ TEST_F(PanelRunTest, WithBeaconsAlsoEvaluatesAndFillsTheTables) {
   EXPECT_EQ(QgsProject::instance()->mapLayer(r.statistics->id()), r.statistics.data());
   EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(),
             QString::number(r.evaluation.value("MEAN_ERROR").toDouble(), 'f', 1));
+  // Given the match's route, the evaluation locates the beacons as Match trip does.
+  EXPECT_GT(r.match.value("MEAN_ERROR").toDouble(), 0.0);
+  EXPECT_NEAR(r.evaluation.value("MEAN_ERROR").toDouble(), r.match.value("MEAN_ERROR").toDouble(),
+              1e-9);
   EXPECT_EQ(dock_->accuracyTable()->item(1, 2)->text(),
             QString::number(r.evaluation.value("GPS_ONLY_MEAN_ERROR").toDouble(), 'f', 1));
   const auto& series = dock_->errorPlot()->series();  // GPS, odometer, OMMGPS, GPS only
