@@ -1,6 +1,7 @@
 #include "ommgps/engine/ommgps_engine.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/gnss/spp_correction.hpp"
@@ -104,6 +105,7 @@ struct OmmgpsEngine::State {
   void remember(const EpochSolution& out, const EpochInput& in);
   Geodetic antennaAt(const Vec2& en, double ground) const;  // WGS84, ground: DTM height H
   Vec3 antennaEcef(const geo::RoutePosition& p) const;
+  Vec3 fixEcef(const gnss::PositionFix& f) const;
 };
 
 std::optional<double> OmmgpsEngine::State::groundHeight(const Vec2& en) const {
@@ -151,6 +153,13 @@ std::optional<gnss::SppAiding> OmmgpsEngine::State::aiding(const std::optional<d
   return aid;
 }
 
+// A given fix in ECEF: at its own height, else at the antenna above the DTM.
+Vec3 OmmgpsEngine::State::fixEcef(const gnss::PositionFix& f) const {
+  const Vec2 en = context.frames.toGrid({f.lat, f.lon, 0.0});
+  return f.height ? context.frames.toEcef(en, *f.height)
+                  : geodeticToEcef(antennaAt(en, groundHeight(en).value_or(0.0)));
+}
+
 // Step 2: Raw from the observations (observed receives the satellites and the solve), or
 // the given fix; then the 100 m gate. True when there is a Raw within the gate.
 bool OmmgpsEngine::State::solveRaw(const EpochInput& in, const gnss::SppAiding* aid,
@@ -174,20 +183,22 @@ bool OmmgpsEngine::State::solveRaw(const EpochInput& in, const gnss::SppAiding* 
     raw.height_aided = spp->height_aided;
     for (const auto& s : spp->satellites) raw.satellites.push_back(s.sat);
   } else if (in.fix) {
-    const auto& f = *in.fix;
-    const Vec2 en = context.frames.toGrid({f.lat, f.lon, 0.0});
-    raw.ecef = f.height ? context.frames.toEcef(en, *f.height)
-                        : geodeticToEcef(antennaAt(en, groundHeight(en).value_or(0.0)));
-    raw.nsat = f.nsat;
-    raw.pdop = f.pdop;
-    raw.hdop = f.hdop;
+    raw.nsat = in.fix->nsat;
+    raw.pdop = in.fix->pdop;
+    raw.hdop = in.fix->hdop;
   } else {
     out.no_raw_reason = "no GPS data at this epoch";
     return false;
   }
-  const geo::GridPoint grid = context.frames.fromEcef(raw.ecef);
-  raw.en = grid.en;
-  raw.h_ellipsoidal = grid.h_ellipsoidal;
+  try {
+    if (!in.observations) raw.ecef = fixEcef(*in.fix);
+    const geo::GridPoint grid = context.frames.fromEcef(raw.ecef);
+    raw.en = grid.en;
+    raw.h_ellipsoidal = grid.h_ellipsoidal;
+  } catch (const std::domain_error& e) {  // a wild fix or solution, far from the route
+    out.no_raw_reason = std::string("not on the route's grid: ") + e.what();
+    return false;
+  }
   raw.centreline_distance_m = context.centreline.snap(raw.en).distance;
   raw.within_gate = matching::withinGate(params.criteria, raw.centreline_distance_m);
   out.raw = raw;

@@ -146,6 +146,34 @@ TEST(EngineFixMode, FarFixesAreOutsideTheGate) {
   EXPECT_LT(r.errors[12], 4.0);
 }
 
+TEST(EngineFixMode, AFixOffTheRoutesGridIsNoRawAndTheTripGoesOn) {
+  // A wild fix (lat 5.159, lon 91: the Bay of Bengal, far outside British National Grid,
+  // found by the trip fuzzer) has no grid position: that epoch has no Raw, nothing throws.
+  const Trip trip;
+  engine::OmmgpsEngine engine({trip.centreline, trip.route, trip.frames}, {});
+  engine::EpochSolution e;
+  for (int t = 0; t <= 12; ++t) {
+    gnss::PositionFix f = trip.fix(t);
+    if (t == 10) {
+      f.lat = 5.159 * kDegToRad;
+      f.lon = 91.0 * kDegToRad;
+    }
+    engine::EpochInput in;
+    in.time = f.time;
+    in.fix = &f;
+    in.odometer_m = kOdoScale * kSpeed * t;
+    e = engine.push(in);
+    if (t == 10) {
+      EXPECT_FALSE(e.raw);
+      EXPECT_NE(e.no_raw_reason.find("not on the route's grid"), std::string::npos)
+          << e.no_raw_reason;
+      EXPECT_EQ(e.source, engine::PositionSource::odometer);
+    }
+  }
+  ASSERT_TRUE(e.position);
+  EXPECT_LT((e.position->point - trip.truth(12.0)).norm(), 5.0);
+}
+
 TEST(EngineFixMode, NonFiniteInputsAreInputErrors) {
   const Trip trip;
   engine::OmmgpsEngine engine({trip.centreline, trip.route, trip.frames}, {});
