@@ -34,6 +34,7 @@ struct TripEpochSource::Impl {
   gnss::ObservationEpoch obs_next, obs_current;
   gnss::PositionFix fix_next, fix_current;
   bool gnss_pending = false;
+  std::optional<GpsTime> last_gnss;  // of the last GNSS epoch given out
   std::optional<odometer::CleanedReading> odo_next;
 
   void readGnss() {
@@ -50,7 +51,14 @@ struct TripEpochSource::Impl {
     resampler.add(*odo_next);
   }
 
+  // A reading at t within odo_merge_s of the GNSS epoch before or after it.
+  bool nearGnss(const GpsTime& t) const {
+    const double merge = streams.odo_merge_s;
+    return (gnss_pending && gnssTime() - t <= merge) || (last_gnss && t - *last_gnss <= merge);
+  }
+
   void takeGnss(engine::EpochInput& e) {
+    last_gnss = e.time;
     if (obs) {
       std::swap(obs_current, obs_next);
       e.observations = &obs_current;
@@ -85,22 +93,27 @@ TripEpochSource::~TripEpochSource() = default;
 
 bool TripEpochSource::next(engine::EpochInput& e) {
   Impl& m = *impl_;
-  e = engine::EpochInput{};
-  const bool have_odo = m.odo_next.has_value();
-  if (!m.gnss_pending && !have_odo) return false;
-  const double dt = m.gnss_pending && have_odo ? m.gnssTime() - m.odo_next->t : 0.0;
-  if (m.gnss_pending && (!have_odo || dt < -kSameEpochS)) {  // GNSS epoch between readings
-    e.time = m.gnssTime();
-    e.odometer_m = m.resampler.distanceAt(e.time);
-    m.takeGnss(e);
-    return true;
+  for (;;) {
+    e = engine::EpochInput{};
+    const bool have_odo = m.odo_next.has_value();
+    if (!m.gnss_pending && !have_odo) return false;
+    const double dt = m.gnss_pending && have_odo ? m.gnssTime() - m.odo_next->t : 0.0;
+    if (m.gnss_pending && (!have_odo || dt < -kSameEpochS)) {  // GNSS epoch between readings
+      e.time = m.gnssTime();
+      e.odometer_m = m.resampler.distanceAt(e.time);
+      m.takeGnss(e);
+      return true;
+    }
+    // An odometer reading, with the GNSS epoch of the same time if there is one; a reading
+    // just off a GNSS epoch only feeds the resampler.
+    e.time = m.odo_next->t;
+    e.odometer_m = m.odo_next->distance_m;
+    const bool same = m.gnss_pending && std::fabs(dt) <= kSameEpochS;
+    const bool merged = !same && m.nearGnss(e.time);
+    if (same) m.takeGnss(e);
+    m.readOdometer();
+    if (!merged) return true;
   }
-  // An odometer reading, with the GNSS epoch of the same time if there is one.
-  e.time = m.odo_next->t;
-  e.odometer_m = m.odo_next->distance_m;
-  if (m.gnss_pending && std::fabs(dt) <= kSameEpochS) m.takeGnss(e);
-  m.readOdometer();
-  return true;
 }
 
 const odometer::CounterEventCounts& TripEpochSource::odometerEvents() const {

@@ -1,1 +1,2 @@
-ommgps_test(test_io_trip SOURCES test_csv_readers.cpp test_nmea_reader.cpp LIBS ommgps::io)
+ommgps_test(test_io_trip SOURCES test_csv_readers.cpp test_nmea_reader.cpp test_trip_epoch_source.cpp
+  LIBS ommgps::io)

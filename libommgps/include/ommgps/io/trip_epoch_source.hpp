@@ -1,7 +1,7 @@
 #pragma once
 // The epochs of a trip, streamed in time order from the files: the GNSS epochs (RINEX
 // observations or fixes) merged with the odometer readings, so that an odometer reading
-// without a GNSS epoch is still an epoch (the vehicle is positioned every second). The
+// far from any GNSS epoch (an outage) is still an epoch: the vehicle is always positioned. The
 // odometer is cleaned (wrap, reset, reversal) in reading order and interpolated onto GNSS
 // epochs that fall between readings.
 
@@ -25,6 +25,11 @@ struct TripStreams {
   std::string odometer;           // odometer CSV, or empty
   double pulses_per_metre = 0.0;  // for a `count` odometer; 0: from odo_m_per_count
   double odo_time_offset_s = 0.0;
+  // s. An odometer reading this close to a GNSS epoch is not an epoch of its own: the GNSS
+  // epoch takes its distance, interpolated. Otherwise an odometer logged off the GNSS
+  // seconds would put an odometer-only epoch between every two GNSS epochs, and no fix
+  // would have a previous Raw to be tested against [R].
+  double odo_merge_s = 0.5;
   odometer::OdometerCounterParams counter;
 };
 
