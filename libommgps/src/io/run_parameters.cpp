@@ -363,6 +363,8 @@ void addOdometer(TableBuilder& t) {
   t.real("odo_max_interp_gap_s", "s", "odometer readings farther apart are a gap",
          FIELD(odometer.max_interp_gap_s), 0.0);
   t.real("odo_time_offset_s", "s", "added to odometer times", FIELD(odo_time_offset_s));
+  t.real("odo_merge_s", "s", "odometer readings this close to a GNSS epoch only give it a distance",
+         FIELD(odo_merge_s), 0.0);
 }
 
 void addEvaluation(TableBuilder& t) {

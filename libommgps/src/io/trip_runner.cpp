@@ -160,6 +160,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   TripStreams streams = o.streams;
   streams.counter = params.odometer;
   streams.odo_time_offset_s = params.odo_time_offset_s;
+  streams.odo_merge_s = params.odo_merge_s;
   if (!streams.observations.empty() && !setup.navigation()) {
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
   }

@@ -19,6 +19,11 @@ struct RunParameters {
   odometer::OdometerCounterParams odometer;
   evaluation::EvaluationParams evaluation;
   double odo_time_offset_s = 0.0;  // s, added to odometer times to make them GPST [R] §1.2
+  // s. An odometer reading this close to a GNSS epoch is not an epoch of its own: the GNSS
+  // epoch takes its distance, interpolated. Otherwise an odometer logged off the GNSS
+  // seconds would put an odometer-only epoch between every two GNSS epochs, and no fix
+  // would have a previous Raw to be tested against [R].
+  double odo_merge_s = 0.5;
 };
 
 struct ParameterInfo {

@@ -22,14 +22,10 @@ struct TripStreams {
   std::string observations;  // RINEX observation file, or empty
   std::string fixes;         // fixes file (see fix_source.hpp), or empty
   std::string fix_time_field = "time";
-  std::string odometer;           // odometer CSV, or empty
-  double pulses_per_metre = 0.0;  // for a `count` odometer; 0: from odo_m_per_count
-  double odo_time_offset_s = 0.0;
-  // s. An odometer reading this close to a GNSS epoch is not an epoch of its own: the GNSS
-  // epoch takes its distance, interpolated. Otherwise an odometer logged off the GNSS
-  // seconds would put an odometer-only epoch between every two GNSS epochs, and no fix
-  // would have a previous Raw to be tested against [R].
-  double odo_merge_s = 0.5;
+  std::string odometer;            // odometer CSV, or empty
+  double pulses_per_metre = 0.0;   // for a `count` odometer; 0: from odo_m_per_count
+  double odo_time_offset_s = 0.0;  // s, RunParameters::odo_time_offset_s
+  double odo_merge_s = 0.5;        // s, RunParameters::odo_merge_s
   odometer::OdometerCounterParams counter;
 };
 
