@@ -67,7 +67,8 @@ def main(exe, data, work, *match_options):
     tracks = {}
     for layer in ("positions", "postprocessed"):
         tracks[layer] = {round(seconds(tm[11:]), 1): err(seconds(tm[11:]), (x, y))
-                         for tm, x, y in con.execute("select time, x, y from %s" % layer)}
+                         for tm, x, y in con.execute("select time, x, y from %s" % layer)
+                         if x is not None}  # an epoch without a position has NULL x, y
     common = [k for k in rtk if all(k in tr for tr in tracks.values())]
     ref = np.mean([rtk[k] for k in common])
     print("smartLoc Berlin Potsdamer Platz, %d epochs in all, %d solved by rnx2rtkp" % (len(t), len(rtk)))
