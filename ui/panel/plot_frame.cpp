@@ -1,5 +1,9 @@
 #include "panel/plot_frame.hpp"
 
+#include <QPair>
+#include <QSet>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ommgps::plugin {
@@ -25,6 +29,38 @@ QVector<double> niceTicks(double lo, double hi, int target) {
   QVector<double> ticks;
   for (long i = first; i <= last; ++i) ticks << i * step;
   return ticks;
+}
+
+QPolygonF pixelEnvelope(const QPolygonF& line) {
+  QPolygonF out;
+  for (int i = 0; i < line.size();) {
+    const double column = std::floor(line[i].x());
+    int lowest = i, highest = i, last = i;
+    for (; last + 1 < line.size() && std::floor(line[last + 1].x()) == column; ++last) {
+      if (line[last + 1].y() < line[lowest].y()) lowest = last + 1;
+      if (line[last + 1].y() > line[highest].y()) highest = last + 1;
+    }
+    std::array<int, 4> keep = {i, lowest, highest, last};
+    std::sort(keep.begin() + 1, keep.end() - 1);  // the extremes in the order they come
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      if (k == 0 || keep[k] != keep[k - 1]) out << line[keep[k]];
+    }
+    i = last + 1;
+  }
+  return out;
+}
+
+QVector<QPointF> distinctPixels(const QVector<QPointF>& points) {
+  QVector<QPointF> out;
+  QSet<QPair<long, long>> marked;
+  for (const QPointF& p : points) {
+    const QPair<long, long> pixel(std::lround(p.x()), std::lround(p.y()));
+    if (!marked.contains(pixel)) {
+      marked.insert(pixel);
+      out << p;
+    }
+  }
+  return out;
 }
 
 PlotFrame::PlotFrame(const QRectF& area, double x_lo, double x_hi, double y_lo, double y_hi)

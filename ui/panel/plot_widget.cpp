@@ -153,15 +153,15 @@ void PlotWidget::drawAxes(QPainter& painter, const PlotFrame& f) const {
 
 void PlotWidget::drawSeries(QPainter& painter, const PlotFrame& f, const PlotSeries& s) const {
   painter.setPen(QPen(s.color, 1.2));
+  QPolygonF pixels;
+  for (const PlotPoint& p : s.points) pixels << f.toPixel(p.x, p.y);
   if (s.style == PlotSeries::Style::kLine) {
-    QPolygonF line;
-    for (const PlotPoint& p : s.points) line << f.toPixel(p.x, p.y);
     painter.setBrush(Qt::NoBrush);
-    painter.drawPolyline(line);
+    painter.drawPolyline(pixelEnvelope(pixels));
     return;
   }
   painter.setBrush(s.color);
-  for (const PlotPoint& p : s.points) drawMarker(painter, f.toPixel(p.x, p.y), s.style);
+  for (const QPointF& p : distinctPixels(pixels)) drawMarker(painter, p, s.style);
 }
 
 void PlotWidget::drawLegend(QPainter& painter, const PlotFrame& f) const {

@@ -23,10 +23,13 @@
 #include <qgsrenderer.h>
 
 #include <QEventLoop>
+#include <QMap>
 #include <QMouseEvent>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
+#include <algorithm>
+#include <cmath>
 
 #include "../../test_support.hpp"
 #include "processing/provider_registration.hpp"
@@ -141,6 +144,37 @@ TEST(PlotFrame, MapsTheTickRangeOntoThePlotArea) {
   EXPECT_EQ(f.toPixel(0, 0), QPointF(50, 110));
   EXPECT_EQ(f.toPixel(100, 10), QPointF(250, 10));
   EXPECT_EQ(f.toPixel(50, 5), QPointF(150, 60));
+}
+
+TEST(PlotFrame, AnEnvelopeKeepsEachPixelColumnsFirstLowestHighestAndLast) {
+  // A day of 1 s epochs across 400 px: a sine with a fast wobble, 216 points per column.
+  QPolygonF line;
+  for (int i = 0; i < 86400; ++i) {
+    const double x = 10.0 + 400.0 * i / 86400.0;
+    line << QPointF(x, 100.0 + 50.0 * std::sin(x / 30.0) + 5.0 * std::sin(i * 0.7));
+  }
+  const QPolygonF e = ommgps::plugin::pixelEnvelope(line);
+  EXPECT_LE(e.size(), 4 * 401);
+  EXPECT_EQ(e.front(), line.front());
+  EXPECT_EQ(e.back(), line.back());
+  QMap<int, QPair<double, double>> want, got;  // per column: lowest, highest y
+  const auto span = [](QMap<int, QPair<double, double>>& m, const QPointF& p) {
+    const int c = static_cast<int>(std::floor(p.x()));
+    auto it = m.find(c);
+    if (it == m.end()) it = m.insert(c, {p.y(), p.y()});
+    it->first = std::min(it->first, p.y());
+    it->second = std::max(it->second, p.y());
+  };
+  for (const QPointF& p : line) span(want, p);
+  for (const QPointF& p : e) span(got, p);
+  EXPECT_EQ(got, want);
+  for (int i = 1; i < e.size(); ++i) EXPECT_GE(e[i].x(), e[i - 1].x());  // order kept
+}
+
+TEST(PlotFrame, DistinctPixelsDropMarkersOnAPixelAlreadyMarked) {
+  const QVector<QPointF> p = {{1.2, 1.2}, {1.4, 0.8}, {2.6, 1.0}, {1.0, 1.0}, {2.6, 2.6}};
+  EXPECT_EQ(ommgps::plugin::distinctPixels(p),
+            QVector<QPointF>({{1.2, 1.2}, {2.6, 1.0}, {2.6, 2.6}}));
 }
 
 TEST_F(PanelTest, RawDistanceSeriesAreInChainageOrderAndColouredBySource) {
