@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/trip_runner.hpp"
@@ -86,7 +89,8 @@ void expectSameTruth(const TrajectoryErrors& streamed, const TrajectoryErrors& b
 class TripRunnerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(test::scratchDir("trip-runner"));
+    // ctest runs each case as its own process, in parallel: a folder for each.
+    dir_ = new fs::path(test::scratchDir("trip-runner-" + std::to_string(::getpid())));
     const fs::path route = *dir_ / "route.geojson";
     std::ofstream(route) << kRouteJson;
     auto p = sim::presetParameters("suburban");
@@ -102,6 +106,7 @@ class TripRunnerTest : public ::testing::Test {
   static void TearDownTestSuite() {
     delete truth_;
     delete setup_;
+    fs::remove_all(*dir_);
     delete dir_;
   }
 
