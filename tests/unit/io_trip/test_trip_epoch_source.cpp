@@ -30,7 +30,10 @@ struct Epoch {
 // Fixes at the given seconds and odometer readings of 10 m per second at the others; the
 // cleaned distance counts from the first reading.
 std::vector<Epoch> epochsOf(const std::vector<double>& fixes, const std::vector<double>& readings) {
-  const auto dir = test::scratchDir("trip-epoch-source");
+  // A folder per test: ctest runs the cases as parallel processes.
+  const auto dir =
+      test::scratchDir(std::string("trip-epoch-source-") +
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::ofstream f(dir / "fixes.csv"), o(dir / "odometer.csv");
   f << "time,lat,lon\n";
   for (double t : fixes) f << stamp(t) << ",51.5,-0.12\n";
