@@ -4,6 +4,8 @@
 #include <ogr_spatialref.h>
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <list>
 #include <mutex>
 #include <unordered_map>
@@ -26,11 +28,29 @@ std::string wktOf(const OGRSpatialReference& srs) {
   return out;
 }
 
-// A square tile of heights (raw band values), read in one RasterIO call.
+// Whether float holds every value of a band type exactly (24-bit significand): such bands
+// are cached as float, half the memory of double and no conversion when read.
+bool floatIsExact(GDALDataType type) {
+  return type == GDT_Byte || type == GDT_UInt16 || type == GDT_Int16 || type == GDT_Float32;
+}
+
+// A square tile of heights (raw band values), read in one RasterIO call into a buffer of
+// block_size x block_size nodes (row stride block_size), so any buffer fits any block.
 struct Block {
-  int x0 = 0, y0 = 0, w = 0, h = 0;
-  std::vector<double> values;
-  double at(int col, int row) const { return values[(row - y0) * w + (col - x0)]; }
+  int x0 = 0, y0 = 0, stride = 0;
+  GDALDataType type = GDT_Float64;    // GDT_Float32 or GDT_Float64: what `data` holds
+  std::unique_ptr<std::byte[]> data;  // not zero-filled: RasterIO overwrites what is read
+  double at(int col, int row) const {
+    const std::size_t k = static_cast<std::size_t>(row - y0) * stride + (col - x0);
+    if (type == GDT_Float32) return load<float>(k);
+    return load<double>(k);
+  }
+  template <typename T>
+  double load(std::size_t k) const {
+    T v;
+    std::memcpy(&v, data.get() + k * sizeof(T), sizeof(T));
+    return v;
+  }
 };
 }  // namespace
 
@@ -44,6 +64,7 @@ struct Terrain::Impl {
   bool has_nodata = false;
   double nodata = 0.0;
   bool float32 = false;
+  GDALDataType stored = GDT_Float64;  // the type of the cached node values
   double scale = 1.0, offset = 0.0;
   std::string crs_name;
   std::optional<CrsTransform> to_raster;
@@ -79,6 +100,7 @@ struct Terrain::Impl {
     nodata = band->GetNoDataValue(&has);
     has_nodata = has != 0;
     float32 = band->GetRasterDataType() == GDT_Float32;
+    stored = floatIsExact(band->GetRasterDataType()) ? GDT_Float32 : GDT_Float64;
     scale = band->GetScale();
     offset = band->GetOffset();
   }
@@ -100,6 +122,25 @@ struct Terrain::Impl {
     return v == nodata || (float32 && static_cast<float>(v) == static_cast<float>(nodata));
   }
 
+  // A buffer for the next block: the least recently used block's once the cache is full.
+  Block freeBlock() const {
+    if (lru.size() >= std::max<std::size_t>(1, options.cache_blocks)) {
+      Block b = std::move(lru.back().second);
+      index.erase(lru.back().first);
+      lru.pop_back();
+      return b;
+    }
+    const std::size_t bytes = static_cast<std::size_t>(options.block_size) * options.block_size *
+                              GDALGetDataTypeSizeBytes(stored);
+    ++stats.block_buffers;
+    stats.cache_bytes += bytes;
+    Block b;
+    b.type = stored;
+    b.stride = options.block_size;
+    b.data.reset(new std::byte[bytes]);
+    return b;
+  }
+
   const Block& blockAt(int col, int row) const {
     const int bs = options.block_size;
     const int bx = col / bs, by = row / bs;
@@ -108,14 +149,13 @@ struct Terrain::Impl {
       lru.splice(lru.begin(), lru, hit->second);
       return hit->second->second;
     }
-    Block b;
+    Block b = freeBlock();
     b.x0 = bx * bs;
     b.y0 = by * bs;
-    b.w = std::min(bs, cols - b.x0);
-    b.h = std::min(bs, rows - b.y0);
-    b.values.resize(static_cast<std::size_t>(b.w) * b.h);
-    if (band->RasterIO(GF_Read, b.x0, b.y0, b.w, b.h, b.values.data(), b.w, b.h, GDT_Float64, 0, 0,
-                       nullptr) != CE_None) {
+    const int w = std::min(bs, cols - b.x0), h = std::min(bs, rows - b.y0);
+    const int node_bytes = GDALGetDataTypeSizeBytes(b.type);
+    if (band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data.get(), w, h, b.type, node_bytes,
+                       static_cast<GSpacing>(b.stride) * node_bytes, nullptr) != CE_None) {
       fail("read error at pixel (" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
            "): " + CPLGetLastErrorMsg());
     }
@@ -125,10 +165,6 @@ struct Terrain::Impl {
     ++stats.block_reads;
     lru.emplace_front(key, std::move(b));
     index[key] = lru.begin();
-    if (lru.size() > std::max<std::size_t>(1, options.cache_blocks)) {
-      index.erase(lru.back().first);
-      lru.pop_back();
-    }
     return lru.front().second;
   }
 

@@ -18,6 +18,7 @@ struct RasterSpec {
   double cell = 10.0;
   int cols = 50, rows = 40;
   double nodata = -9999.0;
+  GDALDataType type = GDT_Float64;  // of the band; GDAL rounds the values into it
 };
 
 // value(x, y) at pixel centres; return spec.nodata to make a hole.
@@ -25,7 +26,7 @@ inline void writeRaster(const std::string& path, const RasterSpec& s,
                         const std::function<double(double, double)>& value) {
   GDALAllRegister();
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
-  GDALDataset* ds = drv->Create(path.c_str(), s.cols, s.rows, 1, GDT_Float64, nullptr);
+  GDALDataset* ds = drv->Create(path.c_str(), s.cols, s.rows, 1, s.type, nullptr);
   double gt[6] = {s.x0, s.cell, 0.0, s.y0, 0.0, -s.cell};
   ds->SetGeoTransform(gt);
   OGRSpatialReference srs;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "ommgps/core/input_error.hpp"
@@ -161,6 +162,81 @@ TEST(Terrain, GdalKeepsNoCopyOfTheBlocksItRead) {
   }
   EXPECT_GE(t.stats().block_reads, 8u);  // the diagonal crossed many blocks
   EXPECT_EQ(GDALGetCacheUsed64(), before);
+}
+
+// A band of `type` whose node (i, j) holds value(i, j), read back through GDAL's own RasterIO
+// as the truth, and the Terrain's height at every node and cell middle.
+void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& value,
+                      std::size_t bytes_per_node) {
+  SCOPED_TRACE(GDALGetDataTypeName(type));
+  test::RasterSpec s = londonSpec();
+  s.type = type;
+  s.cols = 90;
+  s.rows = 70;
+  const auto path = (test::scratchDir("terrain-types") / "band.tif").string();
+  const auto ij = [&](double x, double y) {
+    return value(static_cast<int>((x - s.x0) / s.cell), static_cast<int>((s.y0 - y) / s.cell));
+  };
+  test::writeRaster(path, s, ij);
+  TerrainOptions o;
+  o.block_size = 32;
+  const Terrain t(path, "", o);
+  GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(path.c_str(), GA_ReadOnly));
+  ASSERT_NE(ds, nullptr);
+  double gt[6];
+  ds->GetGeoTransform(gt);
+  for (int j = 0; j + 1 < s.rows; ++j) {
+    for (int i = 0; i + 1 < s.cols; ++i) {
+      const double v = gdalValue(ds, i, j);
+      ASSERT_EQ(t.height(centre(gt, i, j)).value_or(NAN), v) << i << ", " << j;
+      const double mean = 0.25 * (v + gdalValue(ds, i + 1, j) + gdalValue(ds, i, j + 1) +
+                                  gdalValue(ds, i + 1, j + 1));
+      const Vec2 mid = 0.5 * (centre(gt, i, j) + centre(gt, i + 1, j + 1));
+      ASSERT_NEAR(t.height(mid).value_or(NAN), mean, 1e-9 * (1 + std::fabs(mean)));
+    }
+  }
+  GDALClose(ds);
+  EXPECT_EQ(t.stats().block_buffers, 9u);  // 3 x 3 blocks of 32 x 32 nodes, all cached
+  EXPECT_EQ(t.stats().cache_bytes, 9u * 32 * 32 * bytes_per_node);
+}
+
+TEST(Terrain, BandsFloatHoldsExactlyAreCachedAsFloatWithTheirValues) {
+  // Float32 values that no shorter float rounds to, and the full range of the integer types.
+  expectNodesExact(
+      GDT_Float32, [](int i, int j) { return 1000.0 / 3.0 + i * 0.1 - j * 1e-3; }, 4);
+  expectNodesExact(
+      GDT_Int16, [](int i, int j) { return -32767 + 700 * i + 7 * j; }, 4);
+  expectNodesExact(
+      GDT_UInt16, [](int i, int j) { return 65535 - 727 * i - 5 * j; }, 4);
+  expectNodesExact(
+      GDT_Byte, [](int i, int j) { return (3 * i + j) % 256; }, 4);
+}
+
+TEST(Terrain, BandsFloatWouldRoundKeepTheirDoubles) {
+  // 20.1 + ... and 2^24 + 1 are not floats: cached as float they would come back changed.
+  expectNodesExact(
+      GDT_Float64, [](int i, int j) { return 20.1 + i * 1e-7 + j * 1e-3; }, 8);
+  expectNodesExact(
+      GDT_Int32, [](int i, int j) { return 16777217 + 2 * i + 1000 * j; }, 8);
+}
+
+TEST(Terrain, EvictedBlockBuffersAreReusedForTheNextBlock) {
+  const auto path = (test::scratchDir("terrain-reuse") / "plane.tif").string();
+  test::RasterSpec s = londonSpec();
+  test::writeRaster(path, s, plane);
+  TerrainOptions o;
+  o.block_size = 16;
+  o.cache_blocks = 2;
+  const Terrain t(path, "EPSG:27700", o);
+  // Along a row of nodes: 13 blocks of 16 columns, each read once into one of 2 buffers,
+  // the last column's 8 nodes in a buffer that held 16 columns of another block before.
+  for (int i = 0; i < s.cols; ++i) {
+    const double e = s.x0 + (i + 0.5) * s.cell, n = s.y0 - 40.5 * s.cell;
+    ASSERT_NEAR(t.height({e, n}).value_or(NAN), plane(e, n), 1e-9) << i;
+  }
+  EXPECT_EQ(t.stats().block_reads, 13u);
+  EXPECT_EQ(t.stats().block_buffers, 2u);
+  EXPECT_EQ(t.stats().cache_bytes, 2u * 16 * 16 * sizeof(double));
 }
 
 TEST(Terrain, RealRastersMatchGdalAtNodesAndInterpolateBetween) {

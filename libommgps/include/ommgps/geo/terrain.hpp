@@ -31,6 +31,11 @@ struct TerrainStats {
   std::size_t outside = 0;      // outside the node grid (or not transformable)
   std::size_t nodata = 0;       // at least one of the 4 nodes is NODATA
   std::size_t block_reads = 0;  // blocks read from the file (cache misses)
+  // Block buffers allocated: at most cache_blocks, a read beyond that reuses an evicted one.
+  std::size_t block_buffers = 0;
+  // Bytes of those buffers: 4 a node for bands float holds exactly (8/16-bit integers,
+  // Float32), 8 for the others (32-bit integers, Float64), whose values float would round.
+  std::size_t cache_bytes = 0;
 };
 
 class Terrain {
