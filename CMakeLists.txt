@@ -34,6 +34,7 @@ find_package(PROJ REQUIRED CONFIG)
 find_package(GDAL REQUIRED)
 find_package(GEOS REQUIRED CONFIG)
 find_package(ZLIB REQUIRED)
+find_package(SQLite3 REQUIRED)  # the GeoPackage R-tree bulk load writes SQLite directly
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(libommgps)

@@ -31,7 +31,7 @@ ommgps_module(odometer DEPENDS ommgps::geo)
 ommgps_module(engine DEPENDS ommgps::matching ommgps::odometer)
 ommgps_module(evaluation DEPENDS ommgps::geo)
 ommgps_module(io DEPENDS ommgps::engine ommgps::evaluation
-              PRIVATE_DEPENDS GDAL::GDAL ZLIB::ZLIB nlohmann_json::nlohmann_json)
+              PRIVATE_DEPENDS GDAL::GDAL SQLite::SQLite3 ZLIB::ZLIB nlohmann_json::nlohmann_json)
 ommgps_module(simulation DEPENDS ommgps::io PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 
 add_library(ommgps INTERFACE)

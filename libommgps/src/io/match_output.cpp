@@ -283,7 +283,8 @@ void MatchOutput::add(const EpochSolution& e) {
   impl_->row(kPositions, at, rowOf(kPositionColumns, e), {}, "");
   if (e.raw) {
     const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
-    impl_->row(kRaw, raw, rowOf(kRawColumns, e), fieldsOf(kRawColumns), "raw_fixes");
+    static const std::vector<FieldDef> kRawFields = fieldsOf(kRawColumns);
+    impl_->row(kRaw, raw, rowOf(kRawColumns, e), kRawFields, "raw_fixes");
   }
 }
 

@@ -3,11 +3,13 @@
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
+#include "ommgps/io/geopackage_rtree.hpp"
 
 namespace ommgps::io {
 namespace {
@@ -15,8 +17,8 @@ OGRFieldType ogrType(FieldType t) {
   switch (t) {
     case FieldType::kReal:
       return OFTReal;
-    case FieldType::kInteger:
-      return OFTInteger64;
+    case FieldType::kInteger:  // 32 bits: GDAL 3.6 formats every Integer64 as text to bind it
+      return OFTInteger;
     case FieldType::kString:
     case FieldType::kTime:  // GPS time is not UTC: ISO text keeps readers from converting it
       return OFTString;
@@ -42,7 +44,11 @@ void setField(OGRFeature& f, int i, const FieldValue& v) {
   if (const auto* d = std::get_if<double>(&v)) {
     f.SetField(i, *d);
   } else if (const auto* n = std::get_if<std::int64_t>(&v)) {
-    f.SetField(i, static_cast<GIntBig>(*n));
+    if (*n < std::numeric_limits<int>::min() || *n > std::numeric_limits<int>::max()) {
+      throw std::invalid_argument(std::string("field '") + f.GetFieldDefnRef(i)->GetNameRef() +
+                                  "': " + std::to_string(*n) + " does not fit 32 bits");
+    }
+    f.SetField(i, static_cast<int>(*n));
   } else if (const auto* s = std::get_if<std::string>(&v)) {
     f.SetField(i, s->c_str());
   } else {
@@ -59,6 +65,8 @@ struct VectorWriter::Impl {
   std::vector<OGRLayer*> layers;
   std::vector<bool> with_z;
   bool in_transaction = false;
+  bool geopackage = false;
+  std::vector<RtreeTable> packed_indexes;  // point layers, indexed once the file is closed
 
   bool hasZ(int index) const {
     return index >= 0 && index < static_cast<int>(with_z.size()) && with_z[index];
@@ -115,6 +123,7 @@ VectorWriter::VectorWriter(const std::string& path, const std::string& crs,
   if (impl_->srs.SetFromUserInput(crs.c_str()) != OGRERR_NONE) {
     throw InputError(path, "unknown output CRS '" + crs.substr(0, 60) + "'");
   }
+  impl_->geopackage = driver == "GPKG";
   CPLErrorReset();
   impl_->dataset = drv->Create(impl_->output.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr);
   if (!impl_->dataset) {
@@ -127,10 +136,17 @@ VectorWriter::~VectorWriter() = default;
 int VectorWriter::addLayer(const std::string& name, GeometryType geometry,
                            const std::vector<FieldDef>& fields) {
   impl_->endTransaction();  // some drivers cannot create layers inside a transaction
-  OGRLayer* l = impl_->dataset->CreateLayer(name.c_str(), &impl_->srs, ogrType(geometry), nullptr);
+  // GDAL would fill a point layer's R-tree row by row at close; commit() packs it instead.
+  const bool packed = impl_->geopackage &&
+                      (geometry == GeometryType::kPoint || geometry == GeometryType::kPoint25D);
+  const char* no_index[] = {"SPATIAL_INDEX=NO", nullptr};
+  OGRLayer* l = impl_->dataset->CreateLayer(name.c_str(), &impl_->srs, ogrType(geometry),
+                                            const_cast<char**>(packed ? no_index : nullptr));
   if (!l) {
     throw InputError(impl_->path, "cannot create layer '" + name + "': " + CPLGetLastErrorMsg());
   }
+  if (packed)
+    impl_->packed_indexes.push_back({l->GetName(), l->GetFIDColumn(), l->GetGeometryColumn()});
   for (const auto& f : fields) {
     OGRFieldDefn defn(f.name.c_str(), ogrType(f.type));
     if (l->CreateField(&defn) != OGRERR_NONE) {
@@ -175,6 +191,8 @@ void VectorWriter::commit() {
   if (CPLGetLastErrorType() >= CE_Failure) {
     throw std::runtime_error(impl_->path + ": cannot finish: " + CPLGetLastErrorMsg());
   }
+  for (const auto& t : impl_->packed_indexes)
+    buildPackedRtree(impl_->output.tempPath().string(), t);
   impl_->output.commit();
 }
 

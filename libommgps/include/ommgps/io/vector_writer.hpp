@@ -13,7 +13,8 @@
 
 namespace ommgps::io {
 
-enum class FieldType { kReal, kInteger, kString, kTime };  // kTime: ISO text, GPS time scale
+// kInteger: 32-bit signed (a wider value is refused); kTime: ISO text, GPS time scale.
+enum class FieldType { kReal, kInteger, kString, kTime };
 
 struct FieldDef {
   std::string name;
