@@ -30,9 +30,9 @@ std::vector<OptionSpec> parameterOptionSpecs() {
   };
 }
 
-io::TripSetupOptions setupOptions(const CliArgs& args) {
+io::TripSetupOptions setupOptions(const CliArgs& args, bool route_required) {
   io::TripSetupOptions o;
-  o.route = args.require("route");
+  o.route = route_required ? args.require("route") : args.get("route").value_or("");
   o.route_options.layer = args.get("layer").value_or("");
   o.route_options.shape_id = args.get("shape-id").value_or("");
   o.route_options.reverse = args.has("reverse");

@@ -13,7 +13,8 @@ namespace ommgps::cli {
 std::vector<OptionSpec> routeOptionSpecs();  // --route --layer --shape-id --reverse --crs --dtm ...
 std::vector<OptionSpec> parameterOptionSpecs();  // --config --param
 
-io::TripSetupOptions setupOptions(const CliArgs& args);
+// route_required: --route must be given (else it may be empty, e.g. given per trip).
+io::TripSetupOptions setupOptions(const CliArgs& args, bool route_required = true);
 io::RunParameters runParameters(const CliArgs& args);
 
 // Runs the trip, showing progress on a terminal, and prints the paper-style tables.

@@ -1,0 +1,4 @@
+# The command-line front end, run as a program (its peer: the same engine one trip at a time).
+ommgps_test(test_cli_batch SOURCES test_batch.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_batch ommgps_cli)
+target_compile_definitions(test_cli_batch PRIVATE OMMGPS_CLI="$<TARGET_FILE:ommgps_cli>")
