@@ -12,7 +12,11 @@
 // memory (the child's rusage), and the ratios ours / rnx2rtkp.
 //
 // Usage: ommgps-bench [--ommgps PATH] [--data DIR] [--work DIR] [--hours 1,2,4,8,24]
-//                     [--preset NAME] [--repeat N] [--clock cpu|wall]
+//                     [--preset NAME] [--repeat N] [--clock cpu|wall] [--fleet 8x1]
+//
+// The fleet row (--fleet TRIPSxHOURS, 0 for none) matches that many consecutive windows of
+// the long trip with `ommgps batch` in one process, as a batch server would a fleet's day,
+// against parse, spp and rnx2rtkp run once per trip (their CPU times summed).
 
 #include <algorithm>
 #include <cmath>
@@ -89,7 +93,9 @@ struct Settings {
   std::vector<double> hours;
   std::string preset;
   int repeat = 1;
-  bool wall_clock = false;  // rates from wall time rather than the child's CPU time
+  bool wall_clock = false;   // rates from wall time rather than the child's CPU time
+  int fleet_trips = 8;       // the fleet row: this many consecutive trips ...
+  double fleet_hours = 1.0;  // ... of this length, cut from the long trip
 };
 
 // Runs `run` `repeat` times: the fastest wall time, the largest peak memory.
@@ -188,39 +194,45 @@ Row measureSpp(const Settings& s, const std::string& name, const fs::path& obs,
   return r;
 }
 
-Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pulses_per_metre) {
-  char name[32];
-  std::snprintf(name, sizeof name, "sim-%gh", hours);
-  const fs::path trip = s.work / (s.preset + "-" + name);
+GpsTime firstObservation(const fs::path& sim) {
   const std::optional<GpsTime> start =
       ommgps::gnss::RinexObservationReader((sim / TripFiles::kObservations).string())
           .header()
           .first_obs;
   if (!start) throw std::runtime_error("no TIME OF FIRST OBS in the simulated trip");
-  const auto cut = ommgps::bench::cutTrip(sim, trip, *start + hours * 3600.0);
-  const fs::path obs = trip / TripFiles::kObservations, nav = sim / TripFiles::kNavigation;
-  Row r = measureSpp(s, name, obs, nav);
+  return *start;
+}
+
+// `ommgps match` or `ommgps batch` with the route, DTM and navigation of the long trip.
+std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& sim,
+                                            const char* command, double pulses_per_metre) {
+  return {s.ommgps,
+          command,
+          "--route",
+          (sim / TripFiles::kRoute).string(),
+          "--dtm",
+          (sim / TripFiles::kDtm).string(),
+          "--nav",
+          (sim / TripFiles::kNavigation).string(),
+          "--pulses-per-metre",
+          std::to_string(pulses_per_metre),
+          "--quiet"};
+}
+
+Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pulses_per_metre) {
+  char name[32];
+  std::snprintf(name, sizeof name, "sim-%gh", hours);
+  const fs::path trip = s.work / (s.preset + "-" + name);
+  const GpsTime start = firstObservation(sim);
+  const auto cut = ommgps::bench::cutTrip(sim, trip, start, start + hours * 3600.0);
+  const fs::path obs = trip / TripFiles::kObservations;
+  Row r = measureSpp(s, name, obs, sim / TripFiles::kNavigation);
   r.has_match = true;
-  const std::string sim_dir = sim.string() + "/", trip_dir = trip.string() + "/";
-  std::vector<std::string> match = {s.ommgps,
-                                    "match",
-                                    "--route",
-                                    sim_dir + TripFiles::kRoute,
-                                    "--dtm",
-                                    sim_dir + TripFiles::kDtm,
-                                    "--obs",
-                                    obs.string(),
-                                    "--nav",
-                                    nav.string(),
-                                    "--odometer",
-                                    trip_dir + TripFiles::kOdometer,
-                                    "--pulses-per-metre",
-                                    std::to_string(pulses_per_metre),
-                                    "--truth",
-                                    trip_dir + TripFiles::kTruth,
-                                    "--report",
-                                    trip_dir + "report.json",
-                                    "--quiet"};
+  const std::string trip_dir = trip.string() + "/";
+  std::vector<std::string> match = sharedMatchOptions(s, sim, "match", pulses_per_metre);
+  match.insert(match.end(),
+               {"--obs", obs.string(), "--odometer", trip_dir + TripFiles::kOdometer, "--truth",
+                trip_dir + TripFiles::kTruth, "--report", trip_dir + "report.json"});
   // A short trip may pass no beacon; match refuses an empty beacon file.
   if (cut.beacons > 0) match.insert(match.end(), {"--beacons", trip_dir + TripFiles::kBeacons});
   const auto run = [&](const char* out) {
@@ -230,6 +242,59 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
   };
   r.match = run("match.gpkg");
   r.match_csv = run("match.csv");
+  return r;
+}
+
+// Separate processes, one after the other: their times add up, the largest peak counts.
+void addUp(Process& total, const Process& p) {
+  total.seconds += p.seconds;
+  total.cpu_seconds += p.cpu_seconds;
+  total.peak_mb = std::max(total.peak_mb, p.peak_mb);
+  if (p.exit_code != 0) total.exit_code = p.exit_code;
+}
+
+// A fleet: consecutive windows of the long trip, matched by `ommgps batch` in one process,
+// against parse, spp and rnx2rtkp run per trip as before (one process each, times summed).
+Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre) {
+  char name[32];
+  std::snprintf(name, sizeof name, "fleet-%dx%gh", s.fleet_trips, s.fleet_hours);
+  Row r;
+  r.name = name;
+  r.has_match = true;
+  r.parse.exit_code = r.spp.exit_code = r.rtk.exit_code = 0;
+  const GpsTime start = firstObservation(sim);
+  const fs::path gpkg_list = s.work / (std::string(name) + "-gpkg.csv");
+  const fs::path csv_list = s.work / (std::string(name) + "-csv.csv");
+  std::ofstream gpkg(gpkg_list), csv(csv_list);
+  for (auto* list : {&gpkg, &csv}) *list << "id,obs,odometer,truth,beacons,report,out\n";
+  for (int k = 0; k < s.fleet_trips; ++k) {
+    const std::string id = std::string(name) + "-" + std::to_string(k + 1);
+    const fs::path trip = s.work / (s.preset + "-" + id);
+    const GpsTime from = start + k * s.fleet_hours * 3600.0;
+    const auto cut = ommgps::bench::cutTrip(sim, trip, from, from + s.fleet_hours * 3600.0);
+    const Row one =
+        measureSpp(s, id, trip / TripFiles::kObservations, sim / TripFiles::kNavigation);
+    r.epochs += one.epochs;
+    addUp(r.parse, one.parse);
+    addUp(r.spp, one.spp);
+    addUp(r.rtk, one.rtk);
+    const std::string t = trip.string() + "/";
+    const std::string row = id + "," + t + TripFiles::kObservations + "," + t +
+                            TripFiles::kOdometer + "," + t + TripFiles::kTruth + "," +
+                            (cut.beacons > 0 ? t + TripFiles::kBeacons : "") + "," + t +
+                            "report.json," + t;
+    gpkg << row << "match.gpkg\n";
+    csv << row << "match.csv\n";
+  }
+  gpkg.close();
+  csv.close();
+  const auto run = [&](const fs::path& list) {
+    std::vector<std::string> argv = sharedMatchOptions(s, sim, "batch", pulses_per_metre);
+    argv.insert(argv.end(), {"--trips", list.string()});
+    return measured(s, argv, s.work / (list.stem().string() + ".log"));
+  };
+  r.match = run(gpkg_list);
+  r.match_csv = run(csv_list);
   return r;
 }
 
@@ -245,12 +310,23 @@ int main(int argc, char** argv) {
   s.preset = option(argc, argv, "preset", "suburban");
   s.repeat = std::max(1, std::stoi(option(argc, argv, "repeat", "1")));
   s.wall_clock = option(argc, argv, "clock", "cpu") == "wall";
+  const std::string fleet = option(argc, argv, "fleet", "8x1");  // trips x hours, 0: none
+  s.fleet_trips = std::stoi(fleet);
+  if (const auto x = fleet.find('x'); x != std::string::npos)
+    s.fleet_hours = std::stod(fleet.substr(x + 1));
   fs::create_directories(s.work);
   try {
     const fs::path sim = simulateLongTrip(s);
     const double ppm = ommgps::sim::presetParameters(s.preset).odometer.pulses_per_metre;
     printHeader();
     for (double h : s.hours) printRow(s, measureTrip(s, sim, h, ppm));
+    const double longest = *std::max_element(s.hours.begin(), s.hours.end());
+    if (s.fleet_trips > 0 && s.fleet_trips * s.fleet_hours <= longest) {
+      printRow(s, measureFleet(s, sim, ppm));
+    } else if (s.fleet_trips > 0) {
+      std::printf("fleet: %d x %g h does not fit in the longest trip (%g h); see --fleet\n",
+                  s.fleet_trips, s.fleet_hours, longest);
+    }
     const fs::path esbc = s.data / "static/esbc-2020-177";
     const fs::path obs = esbc / "ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz";
     if (fs::exists(obs)) {
@@ -267,7 +343,8 @@ int main(int argc, char** argv) {
       "the process; spp and rnx2rtkp: GPS only, L1, mask 15, broadcast iono, Saastamoinen, no\n"
       "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, truth and beacon\n"
       "evaluation, report) writing a GeoPackage; csv: the same writing CSV tables, the peer of\n"
-      "rnx2rtkp's text output.\n"
+      "rnx2rtkp's text output. fleet: the trips matched by one `ommgps batch`; its other\n"
+      "columns add up one process per trip.\n"
       "The station has no route or odometer: parse and SPP only. Work folder: %s\n",
       s.wall_clock ? "wall" : "CPU (user + system)", s.work.c_str());
   return 0;

@@ -27,7 +27,8 @@ GpsTime epochTime(const std::string& line) {
   return GpsTime::fromCalendar(c);
 }
 
-long cutObservations(const fs::path& from, const fs::path& to, const GpsTime& end) {
+long cutObservations(const fs::path& from, const fs::path& to, const GpsTime& start,
+                     const GpsTime& end) {
   std::ifstream in = openIn(from);
   std::ofstream out(to);
   std::string line;
@@ -36,12 +37,15 @@ long cutObservations(const fs::path& from, const fs::path& to, const GpsTime& en
     if (line.find("END OF HEADER") != std::string::npos) break;
   }
   long epochs = 0;
+  bool keep = false;  // the records of an epoch in the window
   while (std::getline(in, line)) {
     if (line.rfind("> ", 0) == 0) {
-      if (epochTime(line) >= end) break;
-      ++epochs;
+      const GpsTime t = epochTime(line);
+      if (t >= end) break;
+      keep = t >= start;
+      epochs += keep;
     }
-    out << line << '\n';
+    if (keep) out << line << '\n';
   }
   return epochs;
 }
@@ -57,9 +61,10 @@ std::string field(const std::string& row, int column) {
   return row.substr(begin, row.find(',', begin) - begin);
 }
 
-// The header and the rows before `end` of a CSV whose column `time_column` is an ISO time.
+// The header and the rows in [start, end) of a CSV whose column `time_column` is an ISO time.
 // Returns the number of rows kept.
-long cutCsv(const fs::path& from, const fs::path& to, int time_column, const GpsTime& end) {
+long cutCsv(const fs::path& from, const fs::path& to, int time_column, const GpsTime& start,
+            const GpsTime& end) {
   std::ifstream in = openIn(from);
   std::ofstream out(to);
   std::string line;
@@ -68,7 +73,7 @@ long cutCsv(const fs::path& from, const fs::path& to, int time_column, const Gps
   while (std::getline(in, line)) {
     const auto t = GpsTime::parseIso(field(line, time_column));
     if (!t) throw std::runtime_error(from.string() + ": no time in row '" + line + "'");
-    if (*t < end) {
+    if (*t >= start && *t < end) {
       out << line << '\n';
       ++rows;
     }
@@ -78,14 +83,15 @@ long cutCsv(const fs::path& from, const fs::path& to, int time_column, const Gps
 
 }  // namespace
 
-CutCounts cutTrip(const fs::path& from, const fs::path& to, GpsTime end) {
+CutCounts cutTrip(const fs::path& from, const fs::path& to, GpsTime start, GpsTime end) {
   using sim::TripFiles;
   fs::create_directories(to);
-  cutCsv(from / TripFiles::kOdometer, to / TripFiles::kOdometer, 0, end);
-  cutCsv(from / TripFiles::kTruth, to / TripFiles::kTruth, 0, end);
+  cutCsv(from / TripFiles::kOdometer, to / TripFiles::kOdometer, 0, start, end);
+  cutCsv(from / TripFiles::kTruth, to / TripFiles::kTruth, 0, start, end);
   CutCounts n;
-  n.beacons = cutCsv(from / TripFiles::kBeacons, to / TripFiles::kBeacons, 1, end);  // id,time,x,y
-  n.epochs = cutObservations(from / TripFiles::kObservations, to / TripFiles::kObservations, end);
+  n.beacons = cutCsv(from / TripFiles::kBeacons, to / TripFiles::kBeacons, 1, start, end);
+  n.epochs =
+      cutObservations(from / TripFiles::kObservations, to / TripFiles::kObservations, start, end);
   return n;
 }
 
