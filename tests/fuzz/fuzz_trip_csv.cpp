@@ -1,4 +1,5 @@
-// The trip CSV readers (odometer, beacons, truth, fixes) on the same bytes: they share the
+// The trip CSV readers (odometer, beacons, truth, fixes, and the trip list of `ommgps
+// batch`) on the same bytes: they share the
 // table parser, and each adds its own columns, conversions and time-order checks. Each one
 // reads the whole file; InputError is the expected answer to bad bytes.
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include "ommgps/io/beacon_csv_reader.hpp"
 #include "ommgps/io/fix_csv_reader.hpp"
 #include "ommgps/io/odometer_csv_reader.hpp"
+#include "ommgps/io/trip_list.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
 
 namespace {
@@ -34,6 +36,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   readAll<io::FixCsvReader, gnss::PositionFix>(path);
   try {
     io::readBeaconCsv(path);
+  } catch (const InputError&) {
+  }
+  try {
+    io::readTripList(path);
   } catch (const InputError&) {
   }
   return 0;
