@@ -5,8 +5,8 @@
 // navigation file) and for the real 24 h ESBC station file, it runs as separate child
 // processes: (a) parsing the RINEX observations alone, (b) `ommgps spp`, (c) the whole
 // `ommgps match` pipeline writing a GeoPackage and, as rnx2rtkp writes text, CSV tables
-// (simulated trips only: the station has no route or odometer), and rnx2rtkp's SPP of the
-// same files with the same models. Each row gives epochs per second
+// (the station as a parked bus: a route through it and a still odometer), and rnx2rtkp's
+// SPP of the same files with the same models. Each row gives epochs per second
 // (epochs of the file / CPU time of the whole process, start-up included; --clock wall for
 // wall time, which on a shared machine also counts waiting for a core) and peak resident
 // memory (the child's rusage), and the ratios ours / rnx2rtkp.
@@ -19,10 +19,12 @@
 // against parse, spp and rnx2rtkp run once per trip (their CPU times summed).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
@@ -219,6 +222,19 @@ std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& s
           "--quiet"};
 }
 
+// `match` (an `ommgps match` command line without --out) writing a GeoPackage, then CSV.
+void measureMatch(const Settings& s, Row& r, const std::vector<std::string>& match,
+                  const fs::path& trip) {
+  const auto run = [&](const std::string& out) {
+    std::vector<std::string> argv = match;
+    argv.insert(argv.end(), {"--out", (trip / out).string()});
+    return measured(s, argv, s.work / (r.name + "." + out + ".log"));
+  };
+  r.has_match = true;
+  r.match = run("match.gpkg");
+  r.match_csv = run("match.csv");
+}
+
 Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pulses_per_metre) {
   char name[32];
   std::snprintf(name, sizeof name, "sim-%gh", hours);
@@ -227,7 +243,6 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
   const auto cut = ommgps::bench::cutTrip(sim, trip, start, start + hours * 3600.0);
   const fs::path obs = trip / TripFiles::kObservations;
   Row r = measureSpp(s, name, obs, sim / TripFiles::kNavigation);
-  r.has_match = true;
   const std::string trip_dir = trip.string() + "/";
   std::vector<std::string> match = sharedMatchOptions(s, sim, "match", pulses_per_metre);
   match.insert(match.end(),
@@ -235,13 +250,64 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
                 trip_dir + TripFiles::kTruth, "--report", trip_dir + "report.json"});
   // A short trip may pass no beacon; match refuses an empty beacon file.
   if (cut.beacons > 0) match.insert(match.end(), {"--beacons", trip_dir + TripFiles::kBeacons});
-  const auto run = [&](const char* out) {
-    std::vector<std::string> argv = match;
-    argv.insert(argv.end(), {"--out", trip_dir + out});
-    return measured(s, argv, s.work / (std::string(name) + "." + out + ".log"));
-  };
-  r.match = run("match.gpkg");
-  r.match_csv = run("match.csv");
+  measureMatch(s, r, match, trip);
+  return r;
+}
+
+// The WGS84 UTM zone (EPSG code) of a point and its easting and northing there, from PROJ's
+// cs2cs as a child: this program stays free of PROJ and GDAL, whose start-up would otherwise
+// be counted in its own parse column.
+std::pair<int, std::array<double, 2>> utmOf(double lat_deg, double lon_deg, const fs::path& dir) {
+  const int epsg = (lat_deg >= 0 ? 32600 : 32700) + static_cast<int>((lon_deg + 180.0) / 6.0) + 1;
+  const fs::path in = dir / "latlon.txt", log = dir / "cs2cs.log";
+  std::ofstream(in) << std::setprecision(12) << lat_deg << " " << lon_deg << "\n";
+  const Process p = ommgps::bench::runChild(
+      {"cs2cs", "-f", "%.4f", "EPSG:4326", "EPSG:" + std::to_string(epsg), in.string()}, log);
+  std::array<double, 2> en{};
+  if (p.exit_code != 0 || !(std::ifstream(log) >> en[0] >> en[1])) {
+    throw std::runtime_error("cs2cs (proj-bin) could not project the station; see " + log.string());
+  }
+  return {epsg, en};
+}
+
+// The station as a parked bus, so that the whole match runs on its real day of observations:
+// a 2 km east-west route in its UTM zone whose offset line (5 m left, the north side) runs
+// through the antenna, an odometer that stays at 0 and the antenna as the truth, every 30 s.
+// Criterion 3 passes without CDOP redundancy, which a bus standing still never has.
+Row measureStation(const Settings& s, const fs::path& obs, const fs::path& nav) {
+  Row r = measureSpp(s, "esbc-24h-30s", obs, nav);
+  const auto header = ommgps::gnss::RinexObservationReader(obs.string()).header();
+  if (!header.approx_position || !header.first_obs) {
+    throw std::runtime_error(obs.string() + ": no APPROX POSITION XYZ or TIME OF FIRST OBS");
+  }
+  const fs::path trip = s.work / "esbc-parked";
+  fs::create_directories(trip);
+  const ommgps::Geodetic g = ommgps::ecefToGeodetic(*header.approx_position);
+  const auto [utm, en] = utmOf(g.lat * 180.0 / M_PI, g.lon * 180.0 / M_PI, trip);
+  std::ofstream(trip / "route.geojson")
+      << std::fixed << "{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\","
+      << "\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::" << utm
+      << "\"}},\"features\":[{\"type\":\"Feature\",\"properties\":{},\"geometry\":{\"type\":"
+      << "\"LineString\",\"coordinates\":[[" << en[0] - 1000.0 << "," << en[1] - 5.0 << "],["
+      << en[0] + 1000.0 << "," << en[1] - 5.0 << "]]}}]}\n";
+  {
+    std::ofstream odometer(trip / "odometer.csv"), truth(trip / "truth.csv");
+    odometer << "time,distance_m\n";
+    truth << std::fixed << "time,x,y\n";
+    for (int k = 0; k <= 2880; ++k) {
+      const std::string t = (*header.first_obs + 30.0 * k).iso();
+      odometer << t << ",0\n";
+      truth << t << "," << en[0] << "," << en[1] << "\n";
+    }
+  }
+  measureMatch(
+      s, r,
+      {s.ommgps, "match", "--route", (trip / "route.geojson").string(), "--obs", obs.string(),
+       "--nav", nav.string(), "--odometer", (trip / "odometer.csv").string(), "--truth",
+       (trip / "truth.csv").string(), "--report", (trip / "report.json").string(), "--quiet",
+       // Standing still, every CDOP sample has the same route normal: no redundancy.
+       "--param", "cdop_insufficient_policy=pass"},
+      trip);
   return r;
 }
 
@@ -330,7 +396,7 @@ int main(int argc, char** argv) {
     const fs::path esbc = s.data / "static/esbc-2020-177";
     const fs::path obs = esbc / "ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz";
     if (fs::exists(obs)) {
-      printRow(s, measureSpp(s, "esbc-24h-30s", obs, esbc / "ESBC00DNK_R_20201770000_01D_MN.rnx"));
+      printRow(s, measureStation(s, obs, esbc / "ESBC00DNK_R_20201770000_01D_MN.rnx"));
     } else {
       std::printf("esbc: real data set absent (%s), see ../shared/data/README.md\n", obs.c_str());
     }
@@ -345,7 +411,8 @@ int main(int argc, char** argv) {
       "evaluation, report) writing a GeoPackage; csv: the same writing CSV tables, the peer of\n"
       "rnx2rtkp's text output. fleet: the trips matched by one `ommgps batch`; its other\n"
       "columns add up one process per trip.\n"
-      "The station has no route or odometer: parse and SPP only. Work folder: %s\n",
+      "The station is matched as a parked bus (a route through it, a still odometer, its\n"
+      "position as truth). Work folder: %s\n",
       s.wall_clock ? "wall" : "CPU (user + system)", s.work.c_str());
   return 0;
 }
