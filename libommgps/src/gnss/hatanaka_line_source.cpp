@@ -73,6 +73,7 @@ class CompactRinexLineSource final : public LineSource {
 
   const std::string& name() const override { return in_->name(); }
   long lineNumber() const override { return in_->lineNumber(); }
+  double fractionRead() const override { return in_->fractionRead(); }
 
  protected:
   bool readLine(std::string& line) override {

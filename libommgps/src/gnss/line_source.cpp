@@ -2,8 +2,10 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "ommgps/core/input_error.hpp"
 
@@ -46,6 +48,9 @@ class GzipFileLineSource final : public LineSource {
     file_ = gzopen(path.c_str(), "rb");
     if (file_ == nullptr) throw InputError(path, "cannot open the file for reading");
     gzbuffer(file_, 1 << 17);
+    std::error_code unknown;  // a size that cannot be read only leaves the share at 0
+    const auto size = std::filesystem::file_size(path, unknown);
+    size_ = unknown ? 0.0 : static_cast<double>(size);
   }
   ~GzipFileLineSource() override { gzclose(file_); }
   GzipFileLineSource(const GzipFileLineSource&) = delete;
@@ -53,6 +58,9 @@ class GzipFileLineSource final : public LineSource {
 
   const std::string& name() const override { return path_; }
   long lineNumber() const override { return line_number_; }
+  double fractionRead() const override {
+    return size_ > 0.0 ? std::min(1.0, static_cast<double>(gzoffset(file_)) / size_) : 0.0;
+  }
 
  protected:
   bool readLine(std::string& line) override {
@@ -89,6 +97,7 @@ class GzipFileLineSource final : public LineSource {
   std::string path_;
   gzFile file_ = nullptr;
   long line_number_ = 0;
+  double size_ = 0.0;  // bytes of the file
 };
 
 }  // namespace

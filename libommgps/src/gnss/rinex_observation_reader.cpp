@@ -512,6 +512,10 @@ bool RinexObservationReader::next(ObservationEpoch& epoch) {
 const DefectTally& RinexObservationReader::defects() const {
   return impl_->defects;
 }
+double RinexObservationReader::fractionRead() const {
+  return impl_->lines->fractionRead();
+}
+
 long RinexObservationReader::epochsRead() const {
   return impl_->epochs;
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <map>
 
 #include "ommgps/gnss/rinex_observation_reader.hpp"
@@ -285,4 +287,71 @@ TEST(RinexObservationReader, Rinex3EventsChangeTypesAndSite) {
 }
 
 }  // namespace
+}  // namespace ommgps::gnss
+
+namespace ommgps::gnss {
+namespace {
+
+// The hand-made BeiDou file's header and then `epochs` one-satellite epochs a second apart:
+// every epoch is the same number of bytes, so after epoch k the reader has consumed the
+// header plus k such records (and buffered some more).
+std::string longFile(const std::string& folder, int epochs, std::size_t& header_bytes,
+                     std::size_t& record_bytes) {
+  std::ifstream in(rinexTestFile("beidou_bdt_r305.obs"));
+  std::string text, line;
+  while (std::getline(in, line)) {
+    text += line + "\n";
+    if (line.find("END OF HEADER") != std::string::npos) break;
+  }
+  header_bytes = text.size();
+  for (int k = 0; k < epochs; ++k) {
+    char record[96];
+    std::snprintf(record, sizeof record, "> 2020 06 25 %02d %02d %02d.0000000  0  1\n%s\n",
+                  k / 3600, k / 60 % 60, k % 60, "C06  37000000.500 6");
+    record_bytes = std::strlen(record);
+    text += record;
+  }
+  const auto path = test::scratchDir(folder) / "long.obs";
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+TEST(RinexObservationReader, FractionReadFollowsTheBytesOfAPlainFile) {
+  std::size_t header = 0, record = 0;
+  const int epochs = 30000;
+  const std::string plain = longFile("rinex-fraction", epochs, header, record);
+  const double size = double(header + epochs * record);
+  constexpr double kReadAhead = 2 << 17;  // zlib reads a plain file up to twice its buffer ahead
+  RinexObservationReader reader(plain);
+  ObservationEpoch e;
+  double last = 0.0;
+  for (long k = 1; reader.next(e); ++k) {
+    const double consumed = (header + k * record) / size;
+    EXPECT_GE(reader.fractionRead(), consumed) << k;
+    EXPECT_LE(reader.fractionRead(), consumed + kReadAhead / size) << k;
+    EXPECT_GE(reader.fractionRead(), last);
+    last = reader.fractionRead();
+  }
+  EXPECT_EQ(last, 1.0);
+}
+
+TEST(RinexObservationReader, FractionReadOfAGzipDayIsHalfWayAtNoon) {
+  OMMGPS_REQUIRE_SHARED("static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz");
+  RinexObservationReader reader(
+      sharedFile("static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz"));
+  ObservationEpoch e;
+  double last = 0.0;
+  while (reader.next(e)) {
+    EXPECT_GE(reader.fractionRead(), last);
+    last = reader.fractionRead();
+    if (reader.epochsRead() == 1440) {  // 12:00 of 2880 epochs 30 s apart
+      EXPECT_NEAR(last, 0.5, 0.05);
+    }
+  }
+  EXPECT_EQ(reader.epochsRead(), 2880);
+  EXPECT_EQ(last, 1.0);
+}
+
 }  // namespace ommgps::gnss

@@ -22,6 +22,9 @@ class LineSource {
   virtual const std::string& name() const = 0;
   // 1-based number, in the underlying file, of the last line consumed; 0 before the first.
   virtual long lineNumber() const = 0;
+  // Share of the file's bytes consumed so far, 0 to 1, for progress bars: a compressed file
+  // counts its compressed bytes, so the share follows the file, not its lines.
+  virtual double fractionRead() const = 0;
 
  protected:
   virtual bool readLine(std::string& line) = 0;

@@ -64,8 +64,9 @@ class RinexObservationReader {
   bool next(ObservationEpoch& epoch);
 
   const DefectTally& defects() const;
-  long epochsRead() const;    // epochs delivered so far
-  long eventRecords() const;  // epoch-flag 2-5 records met so far
+  long epochsRead() const;      // epochs delivered so far
+  double fractionRead() const;  // share of the file read so far, 0 to 1 (LineSource)
+  long eventRecords() const;    // epoch-flag 2-5 records met so far
   const std::string& path() const;
 
  private:
