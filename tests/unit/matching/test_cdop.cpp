@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <vector>
+
+#include <Eigen/LU>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/matching/cdop_window.hpp"
@@ -184,6 +187,50 @@ TEST(Cdop, RobustOptionDropsAPastJumpButNeverTheCurrentEpoch) {
   const CdopResult current = solveCdop(bendWithJump(9), p);
   EXPECT_TRUE(current.used[9]);
   EXPECT_EQ(current.used_count(), 10u);
+}
+
+namespace {
+
+// The externally studentised residuals of a unit-weight window by the hat-matrix identities,
+// without any refit: t_i = |e_i| / (s_(i) sqrt(1 - h_i)), h_i = n_i^T N^-1 n_i and
+// s_(i)^2 = (sum e^2 - e_i^2 / (1 - h_i)) / (dof - 1), e the full fit's residuals.
+std::vector<double> studentisedByHatMatrix(const std::vector<CdopSample>& w) {
+  Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
+  Vec2 u = Vec2::Zero();
+  for (const CdopSample& s : w) {
+    n += s.normal * s.normal.transpose();
+    u += s.offset * s.normal;
+  }
+  const Eigen::Matrix2d q = n.inverse();
+  const Vec2 b = q * u;
+  double ssr = 0.0;
+  for (const CdopSample& s : w) ssr += std::pow(s.offset - s.normal.dot(b), 2);
+  const double dof = double(w.size()) - 2.0;
+  std::vector<double> t;
+  for (const CdopSample& s : w) {
+    const double e = s.offset - s.normal.dot(b), h = s.normal.dot(q * s.normal);
+    const double s_del = std::sqrt((ssr - e * e / (1.0 - h)) / (dof - 1.0));
+    t.push_back(std::abs(e) / (s_del * std::sqrt(1.0 - h)));
+  }
+  return t;
+}
+
+}  // namespace
+
+// The robust test statistic equals the closed form to 1e-9: a threshold just below the
+// jump's statistic drops it, one just above keeps every sample.
+TEST(Cdop, RobustStatisticIsTheExternallyStudentisedResidual) {
+  const std::vector<CdopSample> w = bendWithJump(4);
+  const std::vector<double> t = studentisedByHatMatrix(w);
+  ASSERT_EQ(std::max_element(t.begin(), t.end() - 1) - t.begin(), 4);
+  ASSERT_GT(t[4], 10.0);
+  CdopParams p = withRobust(true);
+  p.robust_max_norm_resid = t[4] * (1.0 - 1e-9);
+  const CdopResult dropped = solveCdop(w, p);
+  EXPECT_FALSE(dropped.used[4]);
+  EXPECT_EQ(dropped.used_count(), 9u);
+  p.robust_max_norm_resid = t[4] * (1.0 + 1e-9);
+  EXPECT_EQ(solveCdop(w, p).used_count(), 10u);
 }
 
 TEST(Cdop, BadSamplesAreRejected) {
