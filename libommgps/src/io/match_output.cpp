@@ -4,6 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
+#include <variant>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
@@ -25,12 +28,23 @@ FieldValue integer(long v) {
 FieldValue text(std::string_view s) {
   return FieldValue(std::string(s));
 }
+// The ISO text of t. The rows of one epoch (positions, raw_fixes, its post-processed
+// anchor) ask for the same time in turn, so the last one formatted is kept.
+FieldValue isoText(const GpsTime& t) {
+  thread_local std::optional<GpsTime> last;
+  thread_local std::string iso;
+  if (last != t) {
+    iso = t.iso();
+    last = t;
+  }
+  return FieldValue(iso);
+}
 FieldValue check(const matching::CriterionCheck& c) {
   return c.evaluated ? real(c.value) : FieldValue();
 }
 
 const std::vector<EpochColumn> kPositionColumns = {
-    {"time", FieldType::kTime, [](const EpochSolution& e) { return text(e.time.iso()); }},
+    {"time", FieldType::kTime, [](const EpochSolution& e) { return isoText(e.time); }},
     {"x", FieldType::kReal,
      [](const EpochSolution& e) {
        return e.position ? real(e.position->point.x()) : FieldValue();
@@ -104,7 +118,7 @@ const std::vector<EpochColumn> kPositionColumns = {
 };
 
 const std::vector<EpochColumn> kRawColumns = {
-    {"time", FieldType::kTime, [](const EpochSolution& e) { return text(e.time.iso()); }},
+    {"time", FieldType::kTime, [](const EpochSolution& e) { return isoText(e.time); }},
     {"x", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->en.x()); }},
     {"y", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->en.y()); }},
     {"h", FieldType::kReal, [](const EpochSolution& e) { return real(e.raw->h_ellipsoidal); }},
@@ -138,44 +152,68 @@ const std::vector<FieldDef> kBeaconFields = {
     {"source", FieldType::kString},    {"gps_error_m", FieldType::kReal},
     {"gps_method", FieldType::kString}};
 
-// A table as CSV text, written through a temporary file.
+// A table as CSV text, written through a temporary file. Rows are formatted into one
+// buffer and written in large blocks: an ostream insertion per value costs more than the
+// formatting itself.
 class CsvTableOutput {
  public:
   CsvTableOutput(const std::filesystem::path& path, const std::vector<FieldDef>& fields)
       : output_(path), out_(output_.tempPath()) {
     if (!out_) throw InputError(path.string(), "cannot create the output file");
-    for (size_t i = 0; i < fields.size(); ++i) out_ << (i ? "," : "") << fields[i].name;
-    out_ << "\n";
+    for (size_t i = 0; i < fields.size(); ++i) {
+      if (i) buf_ += ',';
+      buf_ += fields[i].name;
+    }
+    buf_ += '\n';
   }
   void row(const std::vector<FieldValue>& values) {
     for (size_t i = 0; i < values.size(); ++i) {
-      if (i) out_ << ',';
-      if (const auto* d = std::get_if<double>(&values[i])) {
-        char buf[32];  // as printf's %.10g, without its cost per value
-        const auto r = std::to_chars(buf, buf + sizeof buf, *d, std::chars_format::general, 10);
-        out_.write(buf, r.ptr - buf);
-      } else if (const auto* n = std::get_if<std::int64_t>(&values[i])) {
-        out_ << *n;
-      } else if (const auto* s = std::get_if<std::string>(&values[i])) {
-        out_ << (s->find_first_of(",\"\n") == std::string::npos ? *s : quote(*s));
-      }
+      if (i) buf_ += ',';
+      std::visit([this](const auto& v) { append(v); }, values[i]);
     }
-    out_ << '\n';
+    buf_ += '\n';
+    if (buf_.size() >= kBlockBytes) flush();
   }
   void commit() {
+    flush();
     out_.close();
     if (!out_) throw InputError(output_.finalPath().string(), "writing the output failed");
     output_.commit();
   }
 
  private:
-  static std::string quote(const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
+  static constexpr size_t kBlockBytes = 1 << 16;
+
+  void append(std::monostate) {}  // NULL: an empty field
+  void append(double d) {
+    char text[32];  // as printf's %.10g, without its cost per value
+    const auto r = std::to_chars(text, text + sizeof text, d, std::chars_format::general, 10);
+    buf_.append(text, r.ptr);
   }
+  void append(std::int64_t n) {
+    char text[24];
+    buf_.append(text, std::to_chars(text, text + sizeof text, n).ptr);
+  }
+  void append(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) {
+      buf_ += s;
+      return;
+    }
+    buf_ += '"';
+    for (char c : s) {
+      if (c == '"') buf_ += '"';  // "" is a literal quote
+      buf_ += c;
+    }
+    buf_ += '"';
+  }
+  void flush() {
+    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+  }
+
   AtomicOutput output_;
   std::ofstream out_;
+  std::string buf_;
 };
 
 enum Table { kPositions, kRaw, kPostprocessed, kBeacons, kTables };
@@ -195,11 +233,16 @@ std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns) {
   return f;
 }
 
+void fillRow(const std::vector<EpochColumn>& columns, const EpochSolution& e,
+             std::vector<FieldValue>& row) {
+  row.resize(columns.size());
+  for (size_t i = 0; i < columns.size(); ++i) row[i] = columns[i].value(e);
+}
+
 std::vector<FieldValue> rowOf(const std::vector<EpochColumn>& columns, const EpochSolution& e) {
-  std::vector<FieldValue> v;
-  v.reserve(columns.size());
-  for (const auto& c : columns) v.push_back(c.value(e));
-  return v;
+  std::vector<FieldValue> row;
+  fillRow(columns, e, row);
+  return row;
 }
 const std::vector<FieldDef>& postprocessedFields() {
   return kPostprocessedFields;
@@ -210,7 +253,7 @@ const std::vector<FieldDef>& beaconFields() {
 
 std::vector<FieldValue> postprocessedRow(const GpsTime& t, const geo::RoutePosition& p,
                                          std::optional<double> z) {
-  return {text(t.iso()), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)};
+  return {isoText(t), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)};
 }
 
 std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
@@ -218,7 +261,7 @@ std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
   static const char* kSource[] = {"gps", "odometer", "mixed"};
   static const char* kGpsMethod[] = {"none", "interpolated", "nearest"};
   return {text(b.id),
-          text(b.t.iso()),
+          isoText(b.t),
           real(truth.truth.x()),
           real(truth.truth.y()),
           real(truth.chainage_m),
@@ -237,6 +280,7 @@ struct MatchOutput::Impl {
   int layers[kTables] = {-1, -1, -1, -1};
   std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
+  std::vector<FieldValue> epoch_row;  // kept across epochs, so its storage is reused
 
   // xyz absent: a GeoPackage feature with a NULL geometry (a CSV row has no geometry).
   void row(Table t, const std::optional<Vec3>& xyz, const std::vector<FieldValue>& values,
@@ -280,11 +324,13 @@ void MatchOutput::add(const EpochSolution& e) {
   if (e.position) {
     at = Vec3(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
   }
-  impl_->row(kPositions, at, rowOf(kPositionColumns, e), {}, "");
+  fillRow(kPositionColumns, e, impl_->epoch_row);
+  impl_->row(kPositions, at, impl_->epoch_row, {}, "");
   if (e.raw) {
     const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
     static const std::vector<FieldDef> kRawFields = fieldsOf(kRawColumns);
-    impl_->row(kRaw, raw, rowOf(kRawColumns, e), kRawFields, "raw_fixes");
+    fillRow(kRawColumns, e, impl_->epoch_row);
+    impl_->row(kRaw, raw, impl_->epoch_row, kRawFields, "raw_fixes");
   }
 }
 

@@ -26,6 +26,9 @@ const std::vector<EpochColumn>& rawFixColumns();
 std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns);
 std::vector<FieldValue> rowOf(const std::vector<EpochColumn>& columns,
                               const engine::EpochSolution& epoch);
+// rowOf into `row`, whose storage is reused: for a writer called once per epoch.
+void fillRow(const std::vector<EpochColumn>& columns, const engine::EpochSolution& epoch,
+             std::vector<FieldValue>& row);
 // The columns of the postprocessed and beacons tables and one row of each, for callers
 // that write the tables elsewhere (the QGIS plugin's sinks).
 const std::vector<FieldDef>& postprocessedFields();
