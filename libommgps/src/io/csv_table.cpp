@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -11,11 +12,10 @@
 namespace ommgps::io {
 namespace {
 
-std::string trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
+void trimInPlace(std::string& s) {
   const auto last = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(first, last - first + 1));
+  s.erase(last == std::string::npos ? 0 : last + 1);
+  s.erase(0, s.find_first_not_of(" \t\r"));
 }
 
 bool sameName(std::string_view a, std::string_view b) {
@@ -25,33 +25,57 @@ bool sameName(std::string_view a, std::string_view b) {
          });
 }
 
-// Splits one line; double quotes protect delimiters and "" is a literal quote.
-std::vector<std::string> split(const std::string& line, char delimiter) {
-  std::vector<std::string> out;
-  std::string cur;
+// Splits one line into out[0, count), returned, reusing the strings' storage from line to
+// line; each field is trimmed. Double quotes protect delimiters and "" is a literal quote.
+size_t splitInto(const std::string& line, char delimiter, std::vector<std::string>& out) {
+  const char specials[] = {delimiter, '"', '\0'};
+  size_t count = 0;
+  const auto nextField = [&]() -> std::string& {
+    if (count == out.size()) out.emplace_back();
+    out[count].clear();
+    return out[count++];
+  };
+  std::string* cur = &nextField();
   bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == delimiter) {
-      out.push_back(trim(cur));
-      cur.clear();
+  for (size_t i = 0; i < line.size();) {
+    const size_t stop = quoted ? line.find('"', i) : line.find_first_of(specials, i);
+    cur->append(line, i, stop - i);  // a run of plain characters at once
+    if (stop == std::string::npos) break;
+    i = stop + 1;
+    if (quoted && i < line.size() && line[i] == '"') {
+      *cur += '"';
+      ++i;
+    } else if (line[stop] == '"') {
+      quoted = !quoted;
     } else {
-      cur += c;
+      trimInPlace(*cur);
+      cur = &nextField();
     }
   }
-  out.push_back(trim(cur));
-  return out;
+  trimInPlace(*cur);
+  return count;
+}
+
+// strtod's number, for text the fast path leaves: a sign '+', hex, blanks, zero, subnormal
+// (which sets ERANGE), out of range or not a number at all. Nullopt where it is refused.
+std::optional<double> strtodNumber(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return v;
+}
+
+// The number of text exactly as strtod reads it (both are correctly rounded), at
+// from_chars's cost for the plain decimals of normal magnitude that make up a trip file.
+std::optional<double> parseNumber(const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (r.ec == std::errc() && r.ptr == end && std::isnormal(v)) return v;
+  return strtodNumber(text);
 }
 
 bool blank(const std::string& line) {
@@ -73,7 +97,7 @@ CsvTable::CsvTable(std::string path) : path_(std::move(path)), in_(path_, std::i
   const size_t semis = std::count(line.begin(), line.end(), ';');
   const size_t tabs = std::count(line.begin(), line.end(), '\t');
   delimiter_ = tabs > commas && tabs > semis ? '\t' : (semis > commas ? ';' : ',');
-  header_ = split(line, delimiter_);
+  header_.resize(splitInto(line, delimiter_, header_));
 }
 
 std::optional<size_t> CsvTable::find(std::string_view name) const {
@@ -93,11 +117,10 @@ size_t CsvTable::require(std::string_view name, std::string_view expected_column
 }
 
 bool CsvTable::next() {
-  std::string line;
-  while (std::getline(in_, line)) {
+  while (std::getline(in_, line_text_)) {
     ++line_;
-    if (blank(line)) continue;
-    fields_ = split(line, delimiter_);
+    if (blank(line_text_)) continue;
+    field_count_ = splitInto(line_text_, delimiter_, fields_);
     return true;
   }
   return false;
@@ -105,7 +128,7 @@ bool CsvTable::next() {
 
 const std::string& CsvTable::field(size_t column) const {
   static const std::string kEmpty;
-  return column < fields_.size() ? fields_[column] : kEmpty;
+  return column < field_count_ ? fields_[column] : kEmpty;
 }
 
 void CsvTable::fail(size_t column, const std::string& expected) const {
@@ -119,13 +142,9 @@ void CsvTable::fail(size_t column, const std::string& expected) const {
 double CsvTable::number(size_t column) const {
   const std::string& text = field(column);
   if (text.empty()) fail(column, "a number");
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-    fail(column, "a finite number");
-  }
-  return v;
+  const std::optional<double> v = parseNumber(text);
+  if (!v) fail(column, "a finite number");
+  return *v;
 }
 
 std::optional<double> CsvTable::optionalNumber(size_t column) const {

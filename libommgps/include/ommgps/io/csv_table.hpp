@@ -42,7 +42,9 @@ class CsvTable {
   std::ifstream in_;
   char delimiter_ = ',';
   std::vector<std::string> header_;
-  std::vector<std::string> fields_;
+  std::string line_text_;            // the current line, its storage reused
+  std::vector<std::string> fields_;  // [0, field_count_): the current row, storage reused
+  size_t field_count_ = 0;
   long line_ = 0;
 };
 
