@@ -65,6 +65,7 @@ struct Terrain::Impl {
   double nodata = 0.0;
   bool float32 = false;
   GDALDataType stored = GDT_Float64;  // the type of the cached node values
+  bool file_blocks = false;           // cache blocks are the file's own, in its type
   double scale = 1.0, offset = 0.0;
   std::string crs_name;
   std::optional<CrsTransform> to_raster;
@@ -101,6 +102,10 @@ struct Terrain::Impl {
     has_nodata = has != 0;
     float32 = band->GetRasterDataType() == GDT_Float32;
     stored = floatIsExact(band->GetRasterDataType()) ? GDT_Float32 : GDT_Float64;
+    int file_bw = 0, file_bh = 0;
+    band->GetBlockSize(&file_bw, &file_bh);
+    file_blocks = file_bw == options.block_size && file_bh == options.block_size &&
+                  band->GetRasterDataType() == stored;
     scale = band->GetScale();
     offset = band->GetOffset();
   }
@@ -141,6 +146,16 @@ struct Terrain::Impl {
     return b;
   }
 
+  // A file block decodes straight into the buffer (its edge blocks padded to the full size);
+  // other layouts and types go through RasterIO, which converts and copies via GDAL's cache.
+  bool readInto(Block& b, int bx, int by) const {
+    if (file_blocks) return band->ReadBlock(bx, by, b.data.get()) == CE_None;
+    const int w = std::min(b.stride, cols - b.x0), h = std::min(b.stride, rows - b.y0);
+    const int node_bytes = GDALGetDataTypeSizeBytes(b.type);
+    return band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data.get(), w, h, b.type, node_bytes,
+                          static_cast<GSpacing>(b.stride) * node_bytes, nullptr) == CE_None;
+  }
+
   const Block& blockAt(int col, int row) const {
     const int bs = options.block_size;
     const int bx = col / bs, by = row / bs;
@@ -152,10 +167,7 @@ struct Terrain::Impl {
     Block b = freeBlock();
     b.x0 = bx * bs;
     b.y0 = by * bs;
-    const int w = std::min(bs, cols - b.x0), h = std::min(bs, rows - b.y0);
-    const int node_bytes = GDALGetDataTypeSizeBytes(b.type);
-    if (band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data.get(), w, h, b.type, node_bytes,
-                       static_cast<GSpacing>(b.stride) * node_bytes, nullptr) != CE_None) {
+    if (!readInto(b, bx, by)) {
       fail("read error at pixel (" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
            "): " + CPLGetLastErrorMsg());
     }

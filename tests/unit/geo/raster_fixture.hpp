@@ -19,6 +19,7 @@ struct RasterSpec {
   int cols = 50, rows = 40;
   double nodata = -9999.0;
   GDALDataType type = GDT_Float64;  // of the band; GDAL rounds the values into it
+  int tile = 0;                     // > 0: tiled, tile x tile pixels (a multiple of 16)
 };
 
 // value(x, y) at pixel centres; return spec.nodata to make a hole.
@@ -26,7 +27,11 @@ inline void writeRaster(const std::string& path, const RasterSpec& s,
                         const std::function<double(double, double)>& value) {
   GDALAllRegister();
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
-  GDALDataset* ds = drv->Create(path.c_str(), s.cols, s.rows, 1, s.type, nullptr);
+  const std::string size = std::to_string(s.tile);
+  const std::string bx = "BLOCKXSIZE=" + size, by = "BLOCKYSIZE=" + size;
+  const char* tiled[] = {"TILED=YES", bx.c_str(), by.c_str(), nullptr};
+  GDALDataset* ds = drv->Create(path.c_str(), s.cols, s.rows, 1, s.type,
+                                const_cast<char**>(s.tile > 0 ? tiled : nullptr));
   double gt[6] = {s.x0, s.cell, 0.0, s.y0, 0.0, -s.cell};
   ds->SetGeoTransform(gt);
   OGRSpatialReference srs;

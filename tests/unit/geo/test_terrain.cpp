@@ -166,11 +166,13 @@ TEST(Terrain, GdalKeepsNoCopyOfTheBlocksItRead) {
 
 // A band of `type` whose node (i, j) holds value(i, j), read back through GDAL's own RasterIO
 // as the truth, and the Terrain's height at every node and cell middle.
+// tile > 0: a tiled GeoTIFF whose tiles are the cache's blocks.
 void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& value,
-                      std::size_t bytes_per_node) {
-  SCOPED_TRACE(GDALGetDataTypeName(type));
+                      std::size_t bytes_per_node, int tile = 0) {
+  SCOPED_TRACE(std::string(GDALGetDataTypeName(type)) + " tile " + std::to_string(tile));
   test::RasterSpec s = londonSpec();
   s.type = type;
+  s.tile = tile;
   s.cols = 90;
   s.rows = 70;
   const auto path = (test::scratchDir("terrain-types") / "band.tif").string();
@@ -180,6 +182,7 @@ void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& 
   test::writeRaster(path, s, ij);
   TerrainOptions o;
   o.block_size = 32;
+  const GIntBig gdal_cache = GDALGetCacheUsed64();
   const Terrain t(path, "", o);
   GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(path.c_str(), GA_ReadOnly));
   ASSERT_NE(ds, nullptr);
@@ -196,6 +199,7 @@ void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& 
     }
   }
   GDALClose(ds);
+  EXPECT_EQ(GDALGetCacheUsed64(), gdal_cache);
   EXPECT_EQ(t.stats().block_buffers, 9u);  // 3 x 3 blocks of 32 x 32 nodes, all cached
   EXPECT_EQ(t.stats().cache_bytes, 9u * 32 * 32 * bytes_per_node);
 }
@@ -218,6 +222,16 @@ TEST(Terrain, BandsFloatWouldRoundKeepTheirDoubles) {
       GDT_Float64, [](int i, int j) { return 20.1 + i * 1e-7 + j * 1e-3; }, 8);
   expectNodesExact(
       GDT_Int32, [](int i, int j) { return 16777217 + 2 * i + 1000 * j; }, 8);
+}
+
+TEST(Terrain, FileTilesAreDecodedStraightIntoTheCache) {
+  // 90 x 70 nodes in 32 x 32 tiles: the edge tiles hold 26 columns and 6 rows, padded.
+  const auto value = [](int i, int j) { return 1000.0 / 3.0 + i * 0.1 - j * 1e-3; };
+  expectNodesExact(GDT_Float32, value, 4, 32);
+  expectNodesExact(GDT_Float64, value, 8, 32);
+  // Tiles in a type the cache converts: read through RasterIO, the same values.
+  expectNodesExact(
+      GDT_Int16, [](int i, int j) { return -32767 + 700 * i + 7 * j; }, 4, 32);
 }
 
 TEST(Terrain, EvictedBlockBuffersAreReusedForTheNextBlock) {
