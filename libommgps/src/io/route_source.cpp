@@ -128,29 +128,38 @@ int utmZoneOf(const SourceParts& s) {
   return geo::utmEpsg(ll->x(), ll->y());
 }
 
-// The projected CRS the route is worked in, with a note where it was not the source's own.
-std::string targetCrs(const SourceParts& s, const std::string& requested, bool gtfs,
-                      std::vector<std::string>& notes) {
+// The projected CRS the route is worked in: as given (text) and as PROJ describes it, with a
+// note where it was not the source's own. Each CRS is described once.
+struct TargetCrs {
+  std::string text;
+  geo::CrsInfo info;
+};
+
+TargetCrs targetCrs(const SourceParts& s, const std::string& requested, bool gtfs,
+                    std::vector<std::string>& notes) {
   if (requested == "utm" || (gtfs && requested.empty())) {
     const std::string utm = geo::utmDescription(utmZoneOf(s));
     notes.push_back(std::string(gtfs ? "GTFS is WGS84 longitude/latitude: " : "") +
                     "route projected to " + utm + ", the UTM zone picked for its centroid");
-    return utm.substr(0, utm.find(' '));
+    const std::string code = utm.substr(0, utm.find(' '));
+    return {code, geo::describeCrs(code)};
   }
   if (!requested.empty()) {
-    if (geo::describeCrs(requested).horizontal != geo::CrsKind::kProjected) {
+    TargetCrs t{requested, geo::describeCrs(requested)};
+    if (t.info.horizontal != geo::CrsKind::kProjected) {
       throw InputError("--crs " + requested,
                        "is not a projected CRS (easting, northing in metres)");
     }
-    return requested;
+    return t;
   }
-  if (geo::describeCrs(s.crs).horizontal == geo::CrsKind::kGeographic) {
+  TargetCrs t{s.crs, geo::describeCrs(s.crs)};
+  if (t.info.horizontal == geo::CrsKind::kGeographic) {
     throw InputError(s.label,
                      "is in a geographic CRS (degrees); the route needs a projected CRS "
                      "in metres: use --crs " +
                          geo::utmDescription(utmZoneOf(s)) + " or --crs utm");
   }
-  return s.crs;
+  return t;
 }
 
 std::vector<Polyline> project(const std::vector<Polyline>& parts, const std::string& from,
@@ -182,9 +191,9 @@ RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
   }
   RouteLine r;
   r.description = s.description;
-  const std::string target = targetCrs(s, o.crs, gtfs, r.notes);
+  const TargetCrs target = targetCrs(s, o.crs, gtfs, r.notes);
   const geo::JoinedLine joined =
-      geo::joinInTravelOrder(project(s.parts, s.crs, target, s.label), o.reverse);
+      geo::joinInTravelOrder(project(s.parts, s.crs, target.text, s.label), o.reverse);
   r.vertices = joined.vertices;
   r.max_gap_m = joined.max_gap_m;
   if (joined.reversed_parts > 0) {
@@ -196,9 +205,8 @@ RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
                       std::to_string(joined.max_gap_m) + " m");
   }
   if (o.reverse) r.notes.push_back("travel direction reversed (--reverse)");
-  const geo::CrsInfo info = geo::describeCrs(target);
-  r.crs = info.wkt;
-  r.crs_name = info.name;
+  r.crs = target.info.wkt;
+  r.crs_name = target.info.name;
   return r;
 }
 
