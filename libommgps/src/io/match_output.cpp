@@ -10,6 +10,7 @@
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
+#include "ommgps/io/decimal_text.hpp"
 
 namespace ommgps::io {
 namespace {
@@ -187,8 +188,7 @@ class CsvTableOutput {
   void append(std::monostate) {}  // NULL: an empty field
   void append(double d) {
     char text[32];  // as printf's %.10g, without its cost per value
-    const auto r = std::to_chars(text, text + sizeof text, d, std::chars_format::general, 10);
-    buf_.append(text, r.ptr);
+    buf_.append(text, writeDecimal10(text, text + sizeof text, d));
   }
   void append(std::int64_t n) {
     char text[24];
