@@ -12,10 +12,25 @@
 namespace ommgps::io {
 namespace {
 
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
 void trimInPlace(std::string& s) {
-  const auto last = s.find_last_not_of(" \t\r");
-  s.erase(last == std::string::npos ? 0 : last + 1);
-  s.erase(0, s.find_first_not_of(" \t\r"));
+  size_t end = s.size(), first = 0;
+  while (end > 0 && isBlank(s[end - 1])) --end;
+  while (first < end && isBlank(s[first])) ++first;
+  s.erase(end);
+  s.erase(0, first);
+}
+
+// The next quote, or delimiter outside quotes, at or after i; npos if none. A loop, as
+// find_first_of with a set is several times slower on these short lines.
+size_t nextSpecial(const std::string& line, size_t i, char delimiter, bool quoted) {
+  for (; i < line.size(); ++i) {
+    if (line[i] == '"' || (!quoted && line[i] == delimiter)) return i;
+  }
+  return std::string::npos;
 }
 
 bool sameName(std::string_view a, std::string_view b) {
@@ -28,7 +43,6 @@ bool sameName(std::string_view a, std::string_view b) {
 // Splits one line into out[0, count), returned, reusing the strings' storage from line to
 // line; each field is trimmed. Double quotes protect delimiters and "" is a literal quote.
 size_t splitInto(const std::string& line, char delimiter, std::vector<std::string>& out) {
-  const char specials[] = {delimiter, '"', '\0'};
   size_t count = 0;
   const auto nextField = [&]() -> std::string& {
     if (count == out.size()) out.emplace_back();
@@ -38,7 +52,7 @@ size_t splitInto(const std::string& line, char delimiter, std::vector<std::strin
   std::string* cur = &nextField();
   bool quoted = false;
   for (size_t i = 0; i < line.size();) {
-    const size_t stop = quoted ? line.find('"', i) : line.find_first_of(specials, i);
+    const size_t stop = nextSpecial(line, i, delimiter, quoted);
     cur->append(line, i, stop - i);  // a run of plain characters at once
     if (stop == std::string::npos) break;
     i = stop + 1;
@@ -79,7 +93,7 @@ std::optional<double> parseNumber(const std::string& text) {
 }
 
 bool blank(const std::string& line) {
-  return line.find_first_not_of(" \t\r") == std::string::npos;
+  return std::all_of(line.begin(), line.end(), isBlank);
 }
 
 }  // namespace
