@@ -146,6 +146,8 @@ QVariantMap ComputeGpsPositions::run(const QVariantMap& parameters, QgsProcessin
   io::SppRun spp(o);
   const io::SppRunSummary summary = spp.run([&](const GpsTime& t, const gnss::SppSolution& s) {
     if (progress.canceled()) return false;
+    // The share of the file read: counting epochs first would read the file twice.
+    progress.step(std::lround(1000.0 * spp.observations().fractionRead()), 1000);
     QgsFeature f(fields);
     const Geodetic g = ecefToGeodetic(s.position);
     QgsAttributes a;

@@ -404,8 +404,10 @@ TEST_F(MatchTripTest, ComputeGpsPositionsIsSppRunEpochByEpoch) {
                       {"DTM", file(Files::kDtm)},
                       {"OUTPUT_CRS", "EPSG:4979"},
                       {"OUTPUT", out("spp.gpkg")}};
-  const auto run = runAlgorithm("computegpspositions", p);
+  ommgps::test::RecordingFeedback feedback;
+  const auto run = runAlgorithm("computegpspositions", p, &feedback);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  EXPECT_GE(feedback.progress(), 99.0);  // the share of the RINEX file read
   ommgps::io::SppRunOptions o;
   o.observations = (*trip_ / Files::kObservations).string();
   o.navigation = {(*trip_ / Files::kNavigation).string()};
@@ -444,6 +446,9 @@ TEST_F(MatchTripTest, ComputeGpsPositionsIsSppRunEpochByEpoch) {
   auto cancelled = p;
   cancelled["OUTPUT"] = out("spp_cancelled.gpkg");
   EXPECT_FALSE(runAlgorithm("computegpspositions", cancelled, &cancel_at_start).ok);
+  EXPECT_FALSE(fs::exists(out_ / "spp_cancelled.gpkg"));
+  ommgps::test::RecordingFeedback cancel_half_way(50.0);  // fires only if progress is shown
+  EXPECT_FALSE(runAlgorithm("computegpspositions", cancelled, &cancel_half_way).ok);
   EXPECT_FALSE(fs::exists(out_ / "spp_cancelled.gpkg"));
   auto no_navigation = p;
   no_navigation.remove("NAVIGATION");
