@@ -32,6 +32,16 @@ CrsKind kindOf(PJ_CONTEXT* ctx, const PJ* crs) {
   }
 }
 
+// The middle of the CRS's area of use (WGS84 lon/lat), where the chosen operations are probed.
+Vec2 areaCentre(PJ_CONTEXT* ctx, const PJ* crs) {
+  double west = 0, south = 0, east = 0, north = 0;
+  if (!proj_get_area_of_use(ctx, crs, &west, &south, &east, &north, nullptr) || west < -180.0) {
+    return {0.0, 0.0};
+  }
+  if (east < west) east += 360.0;  // an area across the antimeridian
+  return {0.5 * (west + east), 0.5 * (south + north)};
+}
+
 std::string idOf(const PJ* crs) {
   const char* auth = proj_get_id_auth_name(crs, 0);
   const char* code = proj_get_id_code(crs, 0);
@@ -49,6 +59,7 @@ CrsInfo describeCrs(const std::string& text) {
   info.wkt = detail::wkt(ctx.get(), crs.get());
   info.horizontal = info.kind;
   info.horizontal_wkt = info.wkt;
+  info.area_centre = areaCentre(ctx.get(), crs.get());
   if (info.kind == CrsKind::kCompound) {
     const PjPtr horizontal(proj_crs_get_sub_crs(ctx.get(), crs.get(), 0));
     info.horizontal = horizontal ? kindOf(ctx.get(), horizontal.get()) : CrsKind::kOther;

@@ -1,6 +1,5 @@
 #include "ommgps/geo/frames.hpp"
 
-#include <proj.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,7 +8,6 @@
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
-#include "proj_context.hpp"
 
 namespace ommgps::geo {
 namespace {
@@ -29,19 +27,6 @@ std::string metres(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f m", v);
   return text;
-}
-
-// The middle of the CRS's area of use (WGS84 lon/lat), where the chosen operations are probed.
-Vec2 areaCentre(const std::string& crs_wkt) {
-  const detail::ContextPtr ctx = detail::makeContext({});
-  const detail::PjPtr crs = detail::createCrs(ctx.get(), crs_wkt);
-  double west = 0, south = 0, east = 0, north = 0;
-  if (!proj_get_area_of_use(ctx.get(), crs.get(), &west, &south, &east, &north, nullptr) ||
-      west < -180.0) {
-    return {0.0, 0.0};
-  }
-  if (east < west) east += 360.0;  // an area across the antimeridian
-  return {0.5 * (west + east), 0.5 * (south + north)};
 }
 }  // namespace
 
@@ -130,7 +115,7 @@ struct Frames::Impl {
   bool tryCompound(const FramesOptions& o) {
     geoid.emplace(kWgs84LonLatH, crs.wkt, o.search_paths);
     geoid_gives_height = true;
-    const Vec2 c = areaCentre(crs.wkt);
+    const Vec2& c = crs.area_centre;
     const auto probe = geoid->forward(Vec3(c.x(), c.y(), 0.0));
     if (probe && !geoid->lastOperationIsBallpark()) {
       geoid_description = "vertical datum of the CRS: " + geoid->lastOperation();
@@ -155,8 +140,7 @@ Frames::Frames(const std::string& crs, FramesOptions options) : impl_(std::make_
     throw InputError("CRS '" + m.crs.name + "'", "is not a projected CRS (easting, northing)");
   }
   m.horizontal.emplace(kWgs84LonLat, m.crs.horizontal_wkt, options.search_paths);
-  const Vec2 c = areaCentre(m.crs.wkt);
-  if (m.horizontal->forward(c) && m.horizontal->lastOperationIsBallpark()) {
+  if (m.horizontal->forward(m.crs.area_centre) && m.horizontal->lastOperationIsBallpark()) {
     m.warnings.push_back("PROJ knows no datum transformation from WGS84 to '" + m.crs.name +
                          "': positions may be off by metres");
   }

@@ -62,6 +62,18 @@ TEST(CrsTransform, DescribesAndPicksUtmZones) {
   EXPECT_THROW(describeCrs("EPSG:999999"), InputError);
 }
 
+TEST(CrsTransform, DescribesTheMiddleOfTheAreaOfUse) {
+  // EPSG's bounding boxes: 27700 49.75..61.01 N, 9 W..2.01 E; 3851 (NZCS2000) 55.95..25.88 S,
+  // 160.6 E across the antimeridian to 171.2 W. A PROJ string has no area of use.
+  const Vec2 bng = describeCrs("EPSG:27700").area_centre;
+  EXPECT_NEAR(bng.x(), -3.495, 1e-12);
+  EXPECT_NEAR(bng.y(), 55.38, 1e-12);
+  const Vec2 nz = describeCrs("EPSG:3851").area_centre;
+  EXPECT_NEAR(nz.x(), 174.7, 1e-12);
+  EXPECT_NEAR(nz.y(), -40.915, 1e-12);
+  EXPECT_EQ(describeCrs("+proj=utm +zone=30 +datum=WGS84 +type=crs").area_centre, Vec2(0, 0));
+}
+
 TEST(Frames, RoundTripsBelowAMillimetre) {
   const Frames f("EPSG:27700");
   for (double e = 525000; e <= 535000; e += 2500) {

@@ -23,6 +23,8 @@ struct CrsInfo {
   std::string wkt;                       // WKT2:2019, for writing outputs
   CrsKind horizontal = CrsKind::kOther;  // of the horizontal part (the CRS itself if not compound)
   std::string horizontal_wkt;            // WKT of that horizontal part
+  // WGS84 longitude, latitude (degrees) of the middle of its area of use; (0, 0) if unknown.
+  Vec2 area_centre{0.0, 0.0};
 };
 
 // Throws InputError("CRS '<text>'", ...) when PROJ does not know the CRS. `text` is anything
