@@ -8,9 +8,9 @@
 // Streaming: epochs are buffered only between anchors, so memory is bounded by the longest
 // GPS outage, not the trip.
 
-#include <deque>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "ommgps/engine/epoch_solution.hpp"
 #include "ommgps/geo/route.hpp"
@@ -43,9 +43,9 @@ class OdometerBridging {
   const geo::Route& route_;
   Sink sink_;
   std::optional<geo::RoutePosition> last_anchor_;
-  std::deque<Pending> pending_;
-  double odometer_m_ = 0.0;  // since the last anchor
-  double factor_ = 1.0;      // last causal factor, for the stretch before the first anchor
+  std::vector<Pending> pending_;  // cleared per bridge, its capacity kept: no allocation per epoch
+  double odometer_m_ = 0.0;       // since the last anchor
+  double factor_ = 1.0;           // last causal factor, for the stretch before the first anchor
 };
 
 }  // namespace ommgps::engine
