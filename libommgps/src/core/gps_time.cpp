@@ -12,7 +12,7 @@ namespace {
 constexpr int64_t kSecondsPerDay = 86400;
 
 // Days from 1970-01-01 for a proleptic Gregorian date (Howard Hinnant's algorithm).
-int64_t daysFromCivil(int y, int m, int d) {
+constexpr int64_t daysFromCivil(int y, int m, int d) {
   y -= m <= 2;
   const int64_t era = (y >= 0 ? y : y - 399) / 400;
   const int64_t yoe = y - era * 400;
@@ -33,7 +33,9 @@ void civilFromDays(int64_t z, int& y, int& m, int& d) {
   y = static_cast<int>(yoe + era * 400 + (m <= 2));
 }
 
-const int64_t kGpsEpochDays = daysFromCivil(1980, 1, 6);
+// constexpr: a GpsTime made during another file's static initialisation needs it already.
+constexpr int64_t kGpsEpochDays = daysFromCivil(1980, 1, 6);
+static_assert(kGpsEpochDays == 3657, "1980-01-06 is day 3657 of the Unix epoch");
 
 int64_t secondsSinceGpsEpoch(int y, int mo, int d, int h, int mi) {
   return (daysFromCivil(y, mo, d) - kGpsEpochDays) * kSecondsPerDay + h * 3600 + mi * 60;
