@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ommgps::io {
@@ -324,19 +325,22 @@ std::size_t rootNodeSize(Database& db, const std::string& rtree) {
 
 }  // namespace
 
-void buildPackedRtree(const std::string& path, const RtreeTable& t) {
+void buildPackedRtrees(const std::string& path, const std::vector<RtreeTable>& tables) {
+  if (tables.empty()) return;
   Database db(path);
-  const std::string rtree = "rtree_" + t.table + "_" + t.geometry_column;
-  db.exec("BEGIN");
-  db.exec("CREATE VIRTUAL TABLE " + quoted(rtree) + " USING rtree(id, minx, maxx, miny, maxy)");
-  std::vector<Cell> cells = readCells(db, t);
-  if (!cells.empty()) {
-    const std::size_t node_size = rootNodeSize(db, rtree);  // SQLite's choice for the page size
-    const std::size_t fanout = (node_size - kNodeHeaderBytes) / kCellBytes;
-    writeTree(db, rtree, packTree(std::move(cells), fanout), node_size);
+  db.exec("BEGIN");  // one transaction for all of them: one journal and sync, not one a table
+  for (const RtreeTable& t : tables) {
+    const std::string rtree = "rtree_" + t.table + "_" + t.geometry_column;
+    db.exec("CREATE VIRTUAL TABLE " + quoted(rtree) + " USING rtree(id, minx, maxx, miny, maxy)");
+    std::vector<Cell> cells = readCells(db, t);
+    if (!cells.empty()) {
+      const std::size_t node_size = rootNodeSize(db, rtree);  // SQLite's choice for the page size
+      const std::size_t fanout = (node_size - kNodeHeaderBytes) / kCellBytes;
+      writeTree(db, rtree, packTree(std::move(cells), fanout), node_size);
+    }
+    addTriggers(db, t, rtree);
+    registerExtension(db, t);
   }
-  addTriggers(db, t, rtree);
-  registerExtension(db, t);
   db.exec("COMMIT");
 }
 

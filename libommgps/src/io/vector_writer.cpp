@@ -191,8 +191,7 @@ void VectorWriter::commit() {
   if (CPLGetLastErrorType() >= CE_Failure) {
     throw std::runtime_error(impl_->path + ": cannot finish: " + CPLGetLastErrorMsg());
   }
-  for (const auto& t : impl_->packed_indexes)
-    buildPackedRtree(impl_->output.tempPath().string(), t);
+  buildPackedRtrees(impl_->output.tempPath().string(), impl_->packed_indexes);
   impl_->output.commit();
 }
 

@@ -239,7 +239,7 @@ TEST(PackedRtree, AGeometryItCannotBoxIsReportedByTableAndFeature) {
     db.exec("INSERT INTO lines VALUES (2, X'0102')");
   }
   try {
-    buildPackedRtree(path.string(), {"lines", "fid", "geom"});
+    buildPackedRtrees(path.string(), {{"lines", "fid", "geom"}});
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("table 'lines', feature 1"), std::string::npos)

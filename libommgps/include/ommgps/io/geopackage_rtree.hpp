@@ -6,6 +6,7 @@
 // gpkg_extensions are added: the file reads and edits as if GDAL had built the index.
 
 #include <string>
+#include <vector>
 
 namespace ommgps::io {
 
@@ -15,10 +16,11 @@ struct RtreeTable {
   std::string geometry_column;  // GeoPackage geometry blobs: points, or with an envelope
 };
 
-// Indexes t in the GeoPackage at `path`, which must be closed by every other writer and must
-// not have this index yet. NULL and empty geometries are not indexed, as the extension says.
-// Throws std::runtime_error naming the file and table if SQLite fails or a geometry is
-// neither a point nor carries an envelope in its header.
-void buildPackedRtree(const std::string& path, const RtreeTable& t);
+// Indexes the tables in the GeoPackage at `path`, in one transaction. The file must be closed
+// by every other writer and the tables must not have this index yet. NULL and empty
+// geometries are not indexed, as the extension says. Throws std::runtime_error naming the
+// file and table if SQLite fails or a geometry is neither a point nor carries an envelope in
+// its header; the file is then as it was.
+void buildPackedRtrees(const std::string& path, const std::vector<RtreeTable>& tables);
 
 }  // namespace ommgps::io
