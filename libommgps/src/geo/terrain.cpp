@@ -3,11 +3,15 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <sys/mman.h>
+
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <list>
 #include <mutex>
+#include <new>
 #include <unordered_map>
 
 #include "ommgps/core/input_error.hpp"
@@ -38,8 +42,8 @@ bool floatIsExact(GDALDataType type) {
 // block_size x block_size nodes (row stride block_size), so any buffer fits any block.
 struct Block {
   int x0 = 0, y0 = 0, stride = 0;
-  GDALDataType type = GDT_Float64;    // GDT_Float32 or GDT_Float64: what `data` holds
-  std::unique_ptr<std::byte[]> data;  // not zero-filled: RasterIO overwrites what is read
+  GDALDataType type = GDT_Float64;  // GDT_Float32 or GDT_Float64: what `data` holds
+  std::byte* data = nullptr;        // in the Terrain's BufferArena; never zero-filled
   double at(int col, int row) const {
     const std::size_t k = static_cast<std::size_t>(row - y0) * stride + (col - x0);
     if (type == GDT_Float32) return load<float>(k);
@@ -48,9 +52,39 @@ struct Block {
   template <typename T>
   double load(std::size_t k) const {
     T v;
-    std::memcpy(&v, data.get() + k * sizeof(T), sizeof(T));
+    std::memcpy(&v, data + k * sizeof(T), sizeof(T));
     return v;
   }
+};
+
+// Block buffers carved from 2 MiB chunks that the kernel is asked to back with huge pages: on
+// the bench VM a fresh 256 KB buffer in 4 KiB pages took 64 page faults, which cost about a
+// third of what decoding its tile did. Buffers live as long as the Terrain (evicted ones are
+// reused), so the arena only grows, by at most one partly used chunk beyond the cache bound.
+class BufferArena {
+ public:
+  std::byte* take(std::size_t bytes) {
+    if (used_ + bytes > chunk_bytes_) {
+      chunk_bytes_ = (bytes + kChunk - 1) / kChunk * kChunk;
+      chunks_.emplace_back(static_cast<std::byte*>(std::aligned_alloc(kChunk, chunk_bytes_)));
+      if (!chunks_.back()) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+      madvise(chunks_.back().get(), chunk_bytes_, MADV_HUGEPAGE);  // advice: failure is fine
+#endif
+      used_ = 0;
+    }
+    std::byte* p = chunks_.back().get() + used_;
+    used_ += bytes;
+    return p;
+  }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t{2} << 20;  // x86-64 huge page
+  struct Free {
+    void operator()(std::byte* p) const { std::free(p); }
+  };
+  std::vector<std::unique_ptr<std::byte, Free>> chunks_;
+  std::size_t chunk_bytes_ = 0, used_ = 0;
 };
 }  // namespace
 
@@ -71,6 +105,7 @@ struct Terrain::Impl {
   std::optional<CrsTransform> to_raster;
   mutable TerrainStats stats;
   // LRU: most recently used block first; the map points into the list.
+  mutable BufferArena arena;  // declared before the blocks that point into it
   mutable std::list<std::pair<long long, Block>> lru;
   mutable std::unordered_map<long long, std::list<std::pair<long long, Block>>::iterator> index;
 
@@ -142,17 +177,17 @@ struct Terrain::Impl {
     Block b;
     b.type = stored;
     b.stride = options.block_size;
-    b.data.reset(new std::byte[bytes]);
+    b.data = arena.take(bytes);
     return b;
   }
 
   // A file block decodes straight into the buffer (its edge blocks padded to the full size);
   // other layouts and types go through RasterIO, which converts and copies via GDAL's cache.
   bool readInto(Block& b, int bx, int by) const {
-    if (file_blocks) return band->ReadBlock(bx, by, b.data.get()) == CE_None;
+    if (file_blocks) return band->ReadBlock(bx, by, b.data) == CE_None;
     const int w = std::min(b.stride, cols - b.x0), h = std::min(b.stride, rows - b.y0);
     const int node_bytes = GDALGetDataTypeSizeBytes(b.type);
-    return band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data.get(), w, h, b.type, node_bytes,
+    return band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data, w, h, b.type, node_bytes,
                           static_cast<GSpacing>(b.stride) * node_bytes, nullptr) == CE_None;
   }
 

@@ -253,6 +253,24 @@ TEST(Terrain, EvictedBlockBuffersAreReusedForTheNextBlock) {
   EXPECT_EQ(t.stats().cache_bytes, 2u * 16 * 16 * sizeof(double));
 }
 
+TEST(Terrain, ABlockLargerThanABufferChunkGetsOneOfItsOwn) {
+  // 600 x 600 doubles (2.9 MB) exceed the 2 MiB chunks block buffers are carved from.
+  const auto path = (test::scratchDir("terrain-big-block") / "plane.tif").string();
+  const test::RasterSpec s = londonSpec();
+  test::writeRaster(path, s, plane);
+  TerrainOptions o;
+  o.block_size = 600;
+  const Terrain t(path, "EPSG:27700", o);
+  for (int j = 0; j < s.rows; j += 7) {
+    for (int i = 0; i < s.cols; i += 5) {
+      const double e = s.x0 + (i + 0.5) * s.cell, n = s.y0 - (j + 0.5) * s.cell;
+      ASSERT_NEAR(t.height({e, n}).value_or(NAN), plane(e, n), 1e-9) << i << ", " << j;
+    }
+  }
+  EXPECT_EQ(t.stats().block_buffers, 1u);
+  EXPECT_EQ(t.stats().cache_bytes, 600u * 600 * sizeof(double));
+}
+
 TEST(Terrain, RealRastersMatchGdalAtNodesAndInterpolateBetween) {
   for (const char* name :
        {"dem-samples/olinda_dem_utm25s.tif", "dem-samples/terra_elev_luxembourg.tif"}) {
