@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -101,24 +102,39 @@ struct Settings {
   double fleet_hours = 1.0;  // ... of this length, cut from the long trip
 };
 
-// Runs `run` `repeat` times: the fastest wall time, the largest peak memory.
-template <class Run>
-Process fastest(int repeat, const Run& run) {
-  Process best;
-  for (int i = 0; i < repeat; ++i) {
-    const Process p = run();
-    if (p.exit_code != 0) return p;
-    best.seconds = i ? std::min(best.seconds, p.seconds) : p.seconds;
-    best.cpu_seconds = i ? std::min(best.cpu_seconds, p.cpu_seconds) : p.cpu_seconds;
-    best.peak_mb = std::max(best.peak_mb, p.peak_mb);
-    best.exit_code = 0;
+// The children of one row, run in rounds: each round runs every child once, so that a slow
+// spell of a shared machine (its speed drifts by half within minutes) falls on all of them
+// rather than on the repeats of one. Each child keeps its fastest run and its largest peak.
+class Rounds {
+ public:
+  void add(Process& into, std::function<Process()> run) {
+    jobs_.push_back({&into, std::move(run)});
   }
-  return best;
-}
+  void add(Process& into, std::vector<std::string> argv, fs::path log) {
+    add(into, [argv = std::move(argv), log = std::move(log)] {
+      return ommgps::bench::runChild(argv, log);
+    });
+  }
+  void run(int repeat) {
+    for (int i = 0; i < repeat; ++i) {
+      for (auto& [into, job] : jobs_) keepBest(*into, job(), i == 0);
+    }
+    jobs_.clear();
+  }
 
-Process measured(const Settings& s, const std::vector<std::string>& argv, const fs::path& log) {
-  return fastest(s.repeat, [&] { return ommgps::bench::runChild(argv, log); });
-}
+ private:
+  static void keepBest(Process& best, const Process& p, bool first) {
+    if (!first && best.exit_code != 0) return;  // a failure stays
+    if (first || p.exit_code != 0) {
+      best = p;
+      return;
+    }
+    best.seconds = std::min(best.seconds, p.seconds);
+    best.cpu_seconds = std::min(best.cpu_seconds, p.cpu_seconds);
+    best.peak_mb = std::max(best.peak_mb, p.peak_mb);
+  }
+  std::vector<std::pair<Process*, std::function<Process()>>> jobs_;
+};
 
 // The simulated trip all lengths are cut from, made once per preset and route.
 fs::path simulateLongTrip(const Settings& s) {
@@ -177,24 +193,26 @@ void printRow(const Settings& s, const Row& r) {
   }
 }
 
-// (a), (b) and rnx2rtkp on one observation file; GPS only for both SPPs.
-Row measureSpp(const Settings& s, const std::string& name, const fs::path& obs,
-               const fs::path& nav) {
-  Row r;
-  r.name = name;
-  const fs::path stem = s.work / name;
-  r.parse = measured(s, {"/proc/self/exe", kParseOnly, obs.string()}, stem.string() + ".parse.log");
-  std::ifstream log(stem.string() + ".parse.log");
-  std::string word;
-  log >> word >> r.epochs;
-  r.spp = measured(s,
-                   {s.ommgps, "spp", "--obs", obs.string(), "--nav", nav.string(), "--systems", "G",
-                    "--out", stem.string() + ".spp.csv"},
-                   stem.string() + ".spp.log");
-  r.rtk = fastest(s.repeat, [&] {
-    return ommgps::bench::runRnx2rtkpSpp(obs, {nav}, "G", stem.string() + ".pos", s.work, name);
+// (a), (b) and rnx2rtkp on one observation file, GPS only for both SPPs, into r.
+void queueSpp(Rounds& rounds, const Settings& s, Row& r, const fs::path& obs, const fs::path& nav) {
+  const std::string stem = (s.work / r.name).string();
+  rounds.add(r.parse, {"/proc/self/exe", kParseOnly, obs.string()}, stem + ".parse.log");
+  rounds.add(r.spp,
+             {s.ommgps, "spp", "--obs", obs.string(), "--nav", nav.string(), "--systems", "G",
+              "--out", stem + ".spp.csv"},
+             stem + ".spp.log");
+  rounds.add(r.rtk, [&s, obs, nav, stem, name = r.name] {
+    return ommgps::bench::runRnx2rtkpSpp(obs, {nav}, "G", stem + ".pos", s.work, name);
   });
-  return r;
+}
+
+// The epochs of a row's file, as its parse child counted them.
+long parsedEpochs(const Settings& s, const Row& r) {
+  std::ifstream log((s.work / r.name).string() + ".parse.log");
+  std::string word;
+  long epochs = 0;
+  log >> word >> epochs;
+  return epochs;
 }
 
 GpsTime firstObservation(const fs::path& sim) {
@@ -223,16 +241,14 @@ std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& s
 }
 
 // `match` (an `ommgps match` command line without --out) writing a GeoPackage, then CSV.
-void measureMatch(const Settings& s, Row& r, const std::vector<std::string>& match,
-                  const fs::path& trip) {
-  const auto run = [&](const std::string& out) {
+void queueMatch(Rounds& rounds, const Settings& s, Row& r, const std::vector<std::string>& match,
+                const fs::path& trip) {
+  r.has_match = true;
+  for (auto [into, out] : {std::pair{&r.match, "match.gpkg"}, {&r.match_csv, "match.csv"}}) {
     std::vector<std::string> argv = match;
     argv.insert(argv.end(), {"--out", (trip / out).string()});
-    return measured(s, argv, s.work / (r.name + "." + out + ".log"));
-  };
-  r.has_match = true;
-  r.match = run("match.gpkg");
-  r.match_csv = run("match.csv");
+    rounds.add(*into, std::move(argv), s.work / (r.name + "." + out + ".log"));
+  }
 }
 
 Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pulses_per_metre) {
@@ -242,7 +258,10 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
   const GpsTime start = firstObservation(sim);
   const auto cut = ommgps::bench::cutTrip(sim, trip, start, start + hours * 3600.0);
   const fs::path obs = trip / TripFiles::kObservations;
-  Row r = measureSpp(s, name, obs, sim / TripFiles::kNavigation);
+  Row r;
+  r.name = name;
+  Rounds rounds;
+  queueSpp(rounds, s, r, obs, sim / TripFiles::kNavigation);
   const std::string trip_dir = trip.string() + "/";
   std::vector<std::string> match = sharedMatchOptions(s, sim, "match", pulses_per_metre);
   match.insert(match.end(),
@@ -250,7 +269,9 @@ Row measureTrip(const Settings& s, const fs::path& sim, double hours, double pul
                 trip_dir + TripFiles::kTruth, "--report", trip_dir + "report.json"});
   // A short trip may pass no beacon; match refuses an empty beacon file.
   if (cut.beacons > 0) match.insert(match.end(), {"--beacons", trip_dir + TripFiles::kBeacons});
-  measureMatch(s, r, match, trip);
+  queueMatch(rounds, s, r, match, trip);
+  rounds.run(s.repeat);
+  r.epochs = parsedEpochs(s, r);
   return r;
 }
 
@@ -275,7 +296,10 @@ std::pair<int, std::array<double, 2>> utmOf(double lat_deg, double lon_deg, cons
 // through the antenna, an odometer that stays at 0 and the antenna as the truth, every 30 s.
 // Criterion 3 passes without CDOP redundancy, which a bus standing still never has.
 Row measureStation(const Settings& s, const fs::path& obs, const fs::path& nav) {
-  Row r = measureSpp(s, "esbc-24h-30s", obs, nav);
+  Row r;
+  r.name = "esbc-24h-30s";
+  Rounds rounds;
+  queueSpp(rounds, s, r, obs, nav);
   const auto header = ommgps::gnss::RinexObservationReader(obs.string()).header();
   if (!header.approx_position || !header.first_obs) {
     throw std::runtime_error(obs.string() + ": no APPROX POSITION XYZ or TIME OF FIRST OBS");
@@ -300,14 +324,16 @@ Row measureStation(const Settings& s, const fs::path& obs, const fs::path& nav) 
       truth << t << "," << en[0] << "," << en[1] << "\n";
     }
   }
-  measureMatch(
-      s, r,
+  queueMatch(
+      rounds, s, r,
       {s.ommgps, "match", "--route", (trip / "route.geojson").string(), "--obs", obs.string(),
        "--nav", nav.string(), "--odometer", (trip / "odometer.csv").string(), "--truth",
        (trip / "truth.csv").string(), "--report", (trip / "report.json").string(), "--quiet",
        // Standing still, every CDOP sample has the same route normal: no redundancy.
        "--param", "cdop_insufficient_policy=pass"},
       trip);
+  rounds.run(s.repeat);
+  r.epochs = parsedEpochs(s, r);
   return r;
 }
 
@@ -333,17 +359,16 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
   const fs::path csv_list = s.work / (std::string(name) + "-csv.csv");
   std::ofstream gpkg(gpkg_list), csv(csv_list);
   for (auto* list : {&gpkg, &csv}) *list << "id,obs,odometer,truth,beacons,report,out\n";
+  Rounds rounds;
+  std::vector<Row> trips(static_cast<std::size_t>(s.fleet_trips));  // stays put while queued
   for (int k = 0; k < s.fleet_trips; ++k) {
     const std::string id = std::string(name) + "-" + std::to_string(k + 1);
     const fs::path trip = s.work / (s.preset + "-" + id);
     const GpsTime from = start + k * s.fleet_hours * 3600.0;
     const auto cut = ommgps::bench::cutTrip(sim, trip, from, from + s.fleet_hours * 3600.0);
-    const Row one =
-        measureSpp(s, id, trip / TripFiles::kObservations, sim / TripFiles::kNavigation);
-    r.epochs += one.epochs;
-    addUp(r.parse, one.parse);
-    addUp(r.spp, one.spp);
-    addUp(r.rtk, one.rtk);
+    Row& one = trips[static_cast<std::size_t>(k)];
+    one.name = id;
+    queueSpp(rounds, s, one, trip / TripFiles::kObservations, sim / TripFiles::kNavigation);
     const std::string t = trip.string() + "/";
     const std::string row = id + "," + t + TripFiles::kObservations + "," + t +
                             TripFiles::kOdometer + "," + t + TripFiles::kTruth + "," +
@@ -354,13 +379,18 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
   }
   gpkg.close();
   csv.close();
-  const auto run = [&](const fs::path& list) {
+  for (auto [into, list] : {std::pair{&r.match, &gpkg_list}, {&r.match_csv, &csv_list}}) {
     std::vector<std::string> argv = sharedMatchOptions(s, sim, "batch", pulses_per_metre);
-    argv.insert(argv.end(), {"--trips", list.string()});
-    return measured(s, argv, s.work / (list.stem().string() + ".log"));
-  };
-  r.match = run(gpkg_list);
-  r.match_csv = run(csv_list);
+    argv.insert(argv.end(), {"--trips", list->string()});
+    rounds.add(*into, std::move(argv), s.work / (list->stem().string() + ".log"));
+  }
+  rounds.run(s.repeat);
+  for (const Row& one : trips) {
+    r.epochs += parsedEpochs(s, one);
+    addUp(r.parse, one.parse);
+    addUp(r.spp, one.spp);
+    addUp(r.rtk, one.rtk);
+  }
   return r;
 }
 
