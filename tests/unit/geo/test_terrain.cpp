@@ -175,7 +175,9 @@ void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& 
   s.tile = tile;
   s.cols = 90;
   s.rows = 70;
-  const auto path = (test::scratchDir("terrain-types") / "band.tif").string();
+  // A folder per test: ctest runs the tests that share this helper in parallel.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto path = (test::scratchDir("terrain-types-" + name) / "band.tif").string();
   const auto ij = [&](double x, double y) {
     return value(static_cast<int>((x - s.x0) / s.cell), static_cast<int>((s.y0 - y) / s.cell));
   };
