@@ -10,6 +10,7 @@
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
+#include "ommgps/io/csv_text.hpp"
 #include "ommgps/io/decimal_text.hpp"
 
 namespace ommgps::io {
@@ -194,18 +195,7 @@ class CsvTableOutput {
     char text[24];
     buf_.append(text, std::to_chars(text, text + sizeof text, n).ptr);
   }
-  void append(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) {
-      buf_ += s;
-      return;
-    }
-    buf_ += '"';
-    for (char c : s) {
-      if (c == '"') buf_ += '"';  // "" is a literal quote
-      buf_ += c;
-    }
-    buf_ += '"';
-  }
+  void append(const std::string& s) { appendCsvField(buf_, s); }
   void flush() {
     out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     buf_.clear();

@@ -7,11 +7,24 @@
 
 namespace ommgps::io {
 
+// Appends the field to `out` (for writers that build rows in one buffer).
+inline void appendCsvField(std::string& out, std::string_view s) {
+  if (s.find_first_of(",\"\n") == std::string_view::npos) {
+    out += s;
+    return;
+  }
+  out += '"';
+  for (char c : s) {
+    if (c == '"') out += '"';  // "" is a literal quote
+    out += c;
+  }
+  out += '"';
+}
+
 inline std::string csvField(std::string_view s) {
-  if (s.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(s);
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string_view("\"\"") : std::string_view(&c, 1);
-  return q + "\"";
+  std::string field;
+  appendCsvField(field, s);
+  return field;
 }
 
 }  // namespace ommgps::io
