@@ -83,6 +83,7 @@ class Database {
                              what.substr(0, 120) + ")");
   }
   sqlite3* handle() const { return db_; }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
@@ -166,14 +167,13 @@ std::optional<Box> boxOf(const BlobReader& blob) {
   if (flags & 0x10u) return std::nullopt;  // the empty-geometry flag
   const bool header_le = flags & 1u;
   const unsigned envelope = (flags >> 1) & 7u;
-  static const std::size_t kEnvelopeBytes[] = {0, 32, 48, 48, 64};
   if (envelope > 4) throw std::invalid_argument("bad envelope indicator");
   if (envelope > 0) {  // minx, maxx, miny, maxy first
     const double e[4] = {blob.at<double>(8, header_le), blob.at<double>(16, header_le),
                          blob.at<double>(24, header_le), blob.at<double>(32, header_le)};
     return Box{roundedDown(e[0]), roundedUp(e[1]), roundedDown(e[2]), roundedUp(e[3])};
   }
-  const std::size_t wkb = 8 + kEnvelopeBytes[envelope];
+  constexpr std::size_t wkb = 8;  // no envelope: the WKB follows the 8-byte header
   const bool wkb_le = blob.byte(wkb) == 1;
   const std::uint32_t type = blob.at<std::uint32_t>(wkb + 1, wkb_le);
   const bool point = type % 1000 == 1 || (type & 0x0fffffffu) == 1;  // ISO or extended WKB
@@ -196,9 +196,8 @@ std::vector<Cell> readCells(Database& db, const RtreeTable& t) {
         cells.push_back({fid, *box});
       }
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(std::string(sqlite3_db_filename(db.handle(), "main")) + ": table '" +
-                               t.table + "', feature " + std::to_string(fid) +
-                               ": cannot index its geometry: " + e.what());
+      throw std::runtime_error(db.path() + ": table '" + t.table + "', feature " +
+                               std::to_string(fid) + ": cannot index its geometry: " + e.what());
     }
   }
   return cells;
