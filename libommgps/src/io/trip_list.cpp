@@ -1,6 +1,7 @@
 #include "ommgps/io/trip_list.hpp"
 
 #include <filesystem>
+#include <sstream>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/csv_table.hpp"
@@ -12,7 +13,8 @@ constexpr char kExpected[] =
     "obs or fixes, odometer, out (and optionally id, nav, route, dtm, "
     "pulses_per_metre, fix_time_field, beacons, truth, report)";
 
-// A row's optional path column, resolved against the list's folder; empty when blank.
+// The current row's columns by name; paths resolved against the list's folder, empty when
+// blank or absent.
 class Row {
  public:
   Row(const CsvTable& t, const std::filesystem::path& folder) : t_(t), folder_(folder) {}
@@ -26,13 +28,11 @@ class Row {
     if (p.empty()) throw InputError(t_.path(), t_.line(), std::string("no ") + column + " given");
     return p;
   }
-  std::vector<std::string> paths(const char* column) const {
+  std::vector<std::string> paths(const char* column) const {  // separated by '|'
     std::vector<std::string> out;
-    const std::string all = text(column);
-    for (std::size_t at = 0; at <= all.size() && !all.empty();) {
-      const std::size_t end = std::min(all.find('|', at), all.size());
-      if (end > at) out.push_back(resolved(all.substr(at, end - at)));
-      at = end + 1;
+    std::istringstream all(text(column));
+    for (std::string p; std::getline(all, p, '|');) {
+      if (!p.empty()) out.push_back(resolved(p));
     }
     return out;
   }
