@@ -23,6 +23,26 @@ std::string geoidPipeline(const std::string& grid) {
          grid + " +multiplier=1 +step +proj=unitconvert +xy_in=rad +xy_out=deg";
 }
 
+// The last result of a conversion, kept because the engine converts the same point twice in
+// a row: this epoch's Ref' for the corrections, then as the next epoch's height aid.
+template <class Key, class Value>
+class LastResult {
+ public:
+  template <class Compute>
+  const Value& get(const Key& key, Compute&& compute) {
+    if (!key_ || *key_ != key) {
+      key_.reset();
+      value_ = compute();  // may throw: then nothing is kept
+      key_ = key;
+    }
+    return value_;
+  }
+
+ private:
+  std::optional<Key> key_;
+  Value value_{};
+};
+
 std::string metres(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f m", v);
@@ -58,6 +78,11 @@ struct Frames::Impl {
   std::string geoid_description;
   std::vector<std::string> warnings;
   mutable std::size_t geoid_misses = 0;
+  mutable LastResult<Vec2, Vec2> last_lonlat;        // grid E/N -> WGS84 lon/lat (deg)
+  mutable LastResult<Vec2, double> last_separation;  // WGS84 lon/lat (rad) -> N_g
+
+  Vec2 lonLat(const Vec2& en) const;
+  double separation(const Geodetic& g) const;
 
   void useConstant(double n, const std::string& why) {
     geoid.reset();
@@ -151,8 +176,8 @@ Frames::~Frames() = default;
 Frames::Frames(Frames&&) noexcept = default;
 Frames& Frames::operator=(Frames&&) noexcept = default;
 
-Geodetic Frames::geodetic(const Vec2& en, double h_ellipsoidal) const {
-  const CrsTransform& t = *impl_->horizontal;
+Vec2 Frames::Impl::lonLat(const Vec2& en) const {
+  const CrsTransform& t = *horizontal;
   auto ll = t.inverse(en);
   // PROJ inverts a Helmert to first order only (~1 mm off at the Earth's radius): one
   // fixed-point step makes this the exact inverse of toGrid, so round trips close.
@@ -161,10 +186,14 @@ Geodetic Frames::geodetic(const Vec2& en, double h_ellipsoidal) const {
   if (back) *ll += *ll - *back;
   if (!ll) {
     throw std::domain_error("grid point (" + std::to_string(en.x()) + ", " +
-                            std::to_string(en.y()) + ") is outside the domain of " +
-                            impl_->crs.name);
+                            std::to_string(en.y()) + ") is outside the domain of " + crs.name);
   }
-  return {ll->y() * kDegToRad, ll->x() * kDegToRad, h_ellipsoidal};
+  return *ll;
+}
+
+Geodetic Frames::geodetic(const Vec2& en, double h_ellipsoidal) const {
+  const Vec2& ll = impl_->last_lonlat.get(en, [&] { return impl_->lonLat(en); });
+  return {ll.y() * kDegToRad, ll.x() * kDegToRad, h_ellipsoidal};
 }
 
 Vec2 Frames::toGrid(const Geodetic& g) const {
@@ -198,12 +227,16 @@ Geodetic Frames::geodeticAtOrthometric(const Vec2& en, double h_orthometric) con
 
 double Frames::separationAt(const Geodetic& g) const {
   const Impl& m = *impl_;
-  const auto out = m.geoid->forward(Vec3(g.lon * kRadToDeg, g.lat * kRadToDeg, 0.0));
-  if (!out || (m.geoid_gives_height && m.geoid->lastOperationIsBallpark())) {
-    ++m.geoid_misses;
-    return m.constant;
+  return m.last_separation.get(Vec2(g.lon, g.lat), [&] { return m.separation(g); });
+}
+
+double Frames::Impl::separation(const Geodetic& g) const {
+  const auto out = geoid->forward(Vec3(g.lon * kRadToDeg, g.lat * kRadToDeg, 0.0));
+  if (!out || (geoid_gives_height && geoid->lastOperationIsBallpark())) {
+    ++geoid_misses;
+    return constant;
   }
-  return m.geoid_gives_height ? -out->z() : out->z();
+  return geoid_gives_height ? -out->z() : out->z();
 }
 
 const std::string& Frames::crsName() const {

@@ -89,6 +89,23 @@ TEST(Frames, RoundTripsBelowAMillimetre) {
   }
 }
 
+// Frames keeps its last conversion: asking for other points in between, or the same point
+// again, must give what a Frames that never saw the others gives.
+TEST(Frames, RepeatedAndAlternatingPointsGiveWhatAFreshFramesGives) {
+  const Frames f("EPSG:27700");
+  const Vec2 a(527000.0, 180005.0), b(531250.5, 183999.25);
+  for (const Vec2& en : {a, a, b, a, b, b, a}) {
+    const Frames fresh("EPSG:27700");
+    const Geodetic g = f.geodeticAtOrthometric(en, 30.0);
+    const Geodetic want = fresh.geodeticAtOrthometric(en, 30.0);
+    EXPECT_EQ(g.lat, want.lat);
+    EXPECT_EQ(g.lon, want.lon);
+    EXPECT_EQ(g.h, want.h);
+    EXPECT_EQ(f.geoidSeparation(en), fresh.geoidSeparation(en));
+  }
+  EXPECT_GT(std::abs(f.geodetic(a).lat - f.geodetic(b).lat), 1e-4);
+}
+
 TEST(Frames, MatchesProjAndTheWgs84Ellipsoid) {
   const Frames f("EPSG:27700");
   const CrsTransform direct("EPSG:4326", "EPSG:27700");
