@@ -1,5 +1,8 @@
 #include "ommgps/io/geopackage_rtree.hpp"
 
+#include "geopackage_blob.hpp"
+#include "sqlite_database.hpp"
+
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -62,137 +65,24 @@ Box unionOf(const std::vector<Cell>& cells) {
   return b;
 }
 
-class Database {
- public:
-  explicit Database(const std::string& path) : path_(path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-      const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      throw std::runtime_error(path + ": cannot open to build its spatial index: " + why);
-    }
-  }
-  ~Database() { sqlite3_close_v2(db_); }
-  Database(const Database&) = delete;
-  Database& operator=(const Database&) = delete;
-
-  void exec(const std::string& sql) {
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) fail(sql);
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(path_ + ": spatial index: " + sqlite3_errmsg(db_) + " (in " +
-                             what.substr(0, 120) + ")");
-  }
-  sqlite3* handle() const { return db_; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  sqlite3* db_ = nullptr;
-};
-
-class Statement {
- public:
-  Statement(Database& db, const std::string& sql) : db_(db), sql_(sql) {
-    if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &s_, nullptr) != SQLITE_OK) db.fail(sql);
-  }
-  ~Statement() { sqlite3_finalize(s_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  bool step() {  // true while rows come
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc != SQLITE_DONE) db_.fail(sql_);
-    return false;
-  }
-  void run() {  // one insert: step, then ready for the next bindings
-    step();
-    sqlite3_reset(s_);
-  }
-  void bind(int i, std::int64_t v) { sqlite3_bind_int64(s_, i, v); }
-  void bind(int i, const std::vector<unsigned char>& blob) {
-    sqlite3_bind_blob(s_, i, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
-  }
-  sqlite3_stmt* handle() const { return s_; }
-
- private:
-  Database& db_;
-  std::string sql_;
-  sqlite3_stmt* s_ = nullptr;
-};
-
-bool hostIsLittleEndian() {
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
-}
-
-// Copies n bytes, reversed unless `little_endian` is the host's order: it converts either way
-// between the host's byte order and that one.
-void copyOrdered(unsigned char* to, const void* v, std::size_t n, bool little_endian) {
-  std::memcpy(to, v, n);
-  if (little_endian != hostIsLittleEndian()) std::reverse(to, to + n);
-}
-
-std::string quoted(const std::string& identifier) {
-  std::string q = "\"";
-  for (char c : identifier) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-// Reads little- or big-endian numbers of a geometry blob, bounds-checked.
-class BlobReader {
- public:
-  BlobReader(const unsigned char* data, int size) : p_(data), n_(size < 0 ? 0 : size) {}
-  template <typename T>
-  T at(std::size_t offset, bool little_endian) const {
-    if (offset + sizeof(T) > n_) throw std::invalid_argument("geometry blob too short");
-    T v;
-    copyOrdered(reinterpret_cast<unsigned char*>(&v), p_ + offset, sizeof(T), little_endian);
-    return v;
-  }
-  unsigned char byte(std::size_t offset) const { return at<unsigned char>(offset, true); }
-
- private:
-  const unsigned char* p_;
-  std::size_t n_;
-};
-
-// The box of a GeoPackage geometry blob (GeoPackage 1.2, clause 2.1.3): the header's
-// envelope when it has one, else the coordinates of a WKB point. nullopt: an empty geometry.
-std::optional<Box> boxOf(const BlobReader& blob) {
-  if (blob.byte(0) != 'G' || blob.byte(1) != 'P') throw std::invalid_argument("not GeoPackage");
-  const unsigned flags = blob.byte(3);
-  if (flags & 0x10u) return std::nullopt;  // the empty-geometry flag
-  const bool header_le = flags & 1u;
-  const unsigned envelope = (flags >> 1) & 7u;
-  if (envelope > 4) throw std::invalid_argument("bad envelope indicator");
-  if (envelope > 0) {  // minx, maxx, miny, maxy first
-    const double e[4] = {blob.at<double>(8, header_le), blob.at<double>(16, header_le),
-                         blob.at<double>(24, header_le), blob.at<double>(32, header_le)};
-    return Box{roundedDown(e[0]), roundedUp(e[1]), roundedDown(e[2]), roundedUp(e[3])};
-  }
-  constexpr std::size_t wkb = 8;  // no envelope: the WKB follows the 8-byte header
-  const bool wkb_le = blob.byte(wkb) == 1;
-  const std::uint32_t type = blob.at<std::uint32_t>(wkb + 1, wkb_le);
-  const bool point = type % 1000 == 1 || (type & 0x0fffffffu) == 1;  // ISO or extended WKB
-  if (!point) throw std::invalid_argument("not a point and no envelope in the header");
-  const double x = blob.at<double>(wkb + 5, wkb_le), y = blob.at<double>(wkb + 13, wkb_le);
-  if (std::isnan(x) || std::isnan(y)) return std::nullopt;  // WKB's empty point
-  return Box{roundedDown(x), roundedUp(x), roundedDown(y), roundedUp(y)};
+// A geometry's envelope rounded outwards to floats; nullopt: an empty geometry.
+std::optional<Box> boxOf(const unsigned char* data, int size) {
+  const auto e = blobEnvelope(data, size);
+  if (!e) return std::nullopt;
+  return Box{roundedDown(e->minx), roundedUp(e->maxx), roundedDown(e->miny), roundedUp(e->maxy)};
 }
 
 std::vector<Cell> readCells(Database& db, const RtreeTable& t) {
-  Statement select(db, "SELECT " + quoted(t.fid_column) + ", " + quoted(t.geometry_column) +
-                           " FROM " + quoted(t.table) + " WHERE " + quoted(t.geometry_column) +
-                           " IS NOT NULL");
+  Statement select(db, "SELECT " + quotedIdentifier(t.fid_column) + ", " +
+                           quotedIdentifier(t.geometry_column) + " FROM " +
+                           quotedIdentifier(t.table) + " WHERE " +
+                           quotedIdentifier(t.geometry_column) + " IS NOT NULL");
   std::vector<Cell> cells;
   while (select.step()) {
     const std::int64_t fid = sqlite3_column_int64(select.handle(), 0);
     const auto* data = static_cast<const unsigned char*>(sqlite3_column_blob(select.handle(), 1));
     try {
-      if (const auto box = boxOf(BlobReader(data, sqlite3_column_bytes(select.handle(), 1)))) {
+      if (const auto box = boxOf(data, sqlite3_column_bytes(select.handle(), 1))) {
         cells.push_back({fid, *box});
       }
     } catch (const std::invalid_argument& e) {
@@ -255,9 +145,10 @@ std::vector<unsigned char> nodeBlob(const Node& n, std::uint16_t depth, std::siz
 
 void writeTree(Database& db, const std::string& rtree, const std::vector<std::vector<Node>>& levels,
                std::size_t node_size) {
-  Statement node(db, "INSERT OR REPLACE INTO " + quoted(rtree + "_node") + " VALUES (?, ?)");
-  Statement parent(db, "INSERT INTO " + quoted(rtree + "_parent") + " VALUES (?, ?)");
-  Statement rowid(db, "INSERT INTO " + quoted(rtree + "_rowid") + " VALUES (?, ?)");
+  Statement node(db,
+                 "INSERT OR REPLACE INTO " + quotedIdentifier(rtree + "_node") + " VALUES (?, ?)");
+  Statement parent(db, "INSERT INTO " + quotedIdentifier(rtree + "_parent") + " VALUES (?, ?)");
+  Statement rowid(db, "INSERT INTO " + quotedIdentifier(rtree + "_rowid") + " VALUES (?, ?)");
   const auto depth = static_cast<std::uint16_t>(levels.size() - 1);
   for (std::size_t l = 0; l < levels.size(); ++l) {
     for (const auto& n : levels[l]) {
@@ -277,8 +168,8 @@ void writeTree(Database& db, const std::string& rtree, const std::vector<std::ve
 // The extension's triggers (GeoPackage 1.2, annex F.3), as GDAL writes them, so that later
 // edits of the table keep the index current.
 void addTriggers(Database& db, const RtreeTable& t, const std::string& rtree) {
-  const std::string tb = quoted(t.table), r = quoted(rtree), i = quoted(t.fid_column),
-                    g = quoted(t.geometry_column);
+  const std::string tb = quotedIdentifier(t.table), r = quotedIdentifier(rtree),
+                    i = quotedIdentifier(t.fid_column), g = quotedIdentifier(t.geometry_column);
   const std::string name = rtree + "_";
   const std::string values = " VALUES (NEW." + i + ",ST_MinX(NEW." + g + "), ST_MaxX(NEW." + g +
                              "),ST_MinY(NEW." + g + "), ST_MaxY(NEW." + g + "))";
@@ -289,18 +180,19 @@ void addTriggers(Database& db, const RtreeTable& t, const std::string& rtree) {
   const std::string new_id = " WHEN OLD." + i + " != NEW." + i + " AND ";
   const std::string delete_old = "DELETE FROM " + r + " WHERE id = OLD." + i + "; ";
   const std::string trigger = "CREATE TRIGGER ";
-  db.exec(trigger + quoted(name + "insert") + " AFTER INSERT ON " + tb + " WHEN (new." + g +
-          " NOT NULL AND NOT ST_IsEmpty(NEW." + g + ")) BEGIN " + upsert);
-  db.exec(trigger + quoted(name + "update1") + " AFTER UPDATE OF " + g + " ON " + tb + same_id +
-          has_geometry + " BEGIN " + upsert);
-  db.exec(trigger + quoted(name + "update2") + " AFTER UPDATE OF " + g + " ON " + tb + same_id +
-          no_geometry + " BEGIN " + delete_old + "END");
-  db.exec(trigger + quoted(name + "update3") + " AFTER UPDATE ON " + tb + new_id + has_geometry +
-          " BEGIN " + delete_old + upsert);
-  db.exec(trigger + quoted(name + "update4") + " AFTER UPDATE ON " + tb + new_id + no_geometry +
-          " BEGIN DELETE FROM " + r + " WHERE id IN (OLD." + i + ", NEW." + i + "); END");
-  db.exec(trigger + quoted(name + "delete") + " AFTER DELETE ON " + tb + " WHEN old." + g +
-          " NOT NULL BEGIN " + delete_old + "END");
+  db.exec(trigger + quotedIdentifier(name + "insert") + " AFTER INSERT ON " + tb + " WHEN (new." +
+          g + " NOT NULL AND NOT ST_IsEmpty(NEW." + g + ")) BEGIN " + upsert);
+  db.exec(trigger + quotedIdentifier(name + "update1") + " AFTER UPDATE OF " + g + " ON " + tb +
+          same_id + has_geometry + " BEGIN " + upsert);
+  db.exec(trigger + quotedIdentifier(name + "update2") + " AFTER UPDATE OF " + g + " ON " + tb +
+          same_id + no_geometry + " BEGIN " + delete_old + "END");
+  db.exec(trigger + quotedIdentifier(name + "update3") + " AFTER UPDATE ON " + tb + new_id +
+          has_geometry + " BEGIN " + delete_old + upsert);
+  db.exec(trigger + quotedIdentifier(name + "update4") + " AFTER UPDATE ON " + tb + new_id +
+          no_geometry + " BEGIN DELETE FROM " + r + " WHERE id IN (OLD." + i + ", NEW." + i +
+          "); END");
+  db.exec(trigger + quotedIdentifier(name + "delete") + " AFTER DELETE ON " + tb + " WHEN old." +
+          g + " NOT NULL BEGIN " + delete_old + "END");
 }
 
 void registerExtension(Database& db, const RtreeTable& t) {
@@ -317,7 +209,8 @@ void registerExtension(Database& db, const RtreeTable& t) {
 }
 
 std::size_t rootNodeSize(Database& db, const std::string& rtree) {
-  Statement size(db, "SELECT length(data) FROM " + quoted(rtree + "_node") + " WHERE nodeno = 1");
+  Statement size(
+      db, "SELECT length(data) FROM " + quotedIdentifier(rtree + "_node") + " WHERE nodeno = 1");
   if (!size.step()) db.fail("the new R-tree has no root node");
   return static_cast<std::size_t>(sqlite3_column_int64(size.handle(), 0));
 }
@@ -326,11 +219,12 @@ std::size_t rootNodeSize(Database& db, const std::string& rtree) {
 
 void buildPackedRtrees(const std::string& path, const std::vector<RtreeTable>& tables) {
   if (tables.empty()) return;
-  Database db(path);
+  Database db(path, "spatial index");
   db.exec("BEGIN");  // one transaction for all of them: one journal and sync, not one a table
   for (const RtreeTable& t : tables) {
     const std::string rtree = "rtree_" + t.table + "_" + t.geometry_column;
-    db.exec("CREATE VIRTUAL TABLE " + quoted(rtree) + " USING rtree(id, minx, maxx, miny, maxy)");
+    db.exec("CREATE VIRTUAL TABLE " + quotedIdentifier(rtree) +
+            " USING rtree(id, minx, maxx, miny, maxy)");
     std::vector<Cell> cells = readCells(db, t);
     if (!cells.empty()) {
       const std::size_t node_size = rootNodeSize(db, rtree);  // SQLite's choice for the page size

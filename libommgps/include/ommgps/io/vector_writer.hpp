@@ -35,7 +35,10 @@ class VectorWriter {
   VectorWriter(const VectorWriter&) = delete;
   VectorWriter& operator=(const VectorWriter&) = delete;
 
-  // Returns the layer's index for the add* calls.
+  // Returns the layer's index for the add* calls. GeoPackage: GDAL creates the table when its
+  // first row comes or when the rows written since the last addLayer() are committed (where
+  // OGR's own row path creates it), so a layer GDAL refuses is reported then; the rows
+  // themselves go straight through SQLite (geopackage_rows.hpp), the same file as OGR writes.
   int addLayer(const std::string& name, GeometryType geometry, const std::vector<FieldDef>& fields);
   // values: one per field of the layer, in order. Z is used by the 2.5D geometry types.
   void addPoint(int layer, const Vec3& xyz, const std::vector<FieldValue>& values);
