@@ -5,6 +5,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "heap_pages.hpp"
 #include "ommgps/core/input_error.hpp"
 
 namespace ommgps::cli {
@@ -25,6 +26,7 @@ void printUsage(std::ostream& out) {
 
 int main(int argc, char** argv) {
   using namespace ommgps::cli;
+  adviseHugePagesForTheHeap();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
     printUsage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
