@@ -91,18 +91,23 @@ FieldValue converted(OGRFeature& f, int i, const FieldValue& v) {
 
 // GDAL's own connections to a GeoPackage being written do not sync: the file is a temporary
 // until commit(), whose last SQLite commit (rows or R-trees) or an fsync makes it durable
-// before the rename. Layers created when their first row comes would otherwise cost a few
-// syncs each.
-class UnsyncedGdal {
+// before the rename; layers created when their first row comes would otherwise cost a few
+// syncs each. Nor do they load SpatiaLite, whose SQL functions creating tables does not use
+// and which opens PROJ's database at every open (1 of the 2 ms of a reopen).
+class GdalWritingOptions {
  public:
-  explicit UnsyncedGdal(bool geopackage) : set_(geopackage) {
-    if (set_) CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", "OFF");
+  explicit GdalWritingOptions(bool geopackage) : set_(geopackage) {
+    if (!set_) return;
+    CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", "OFF");
+    CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", "NO");
   }
-  ~UnsyncedGdal() {
-    if (set_) CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", nullptr);
+  ~GdalWritingOptions() {
+    if (!set_) return;
+    CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", nullptr);
+    CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", nullptr);
   }
-  UnsyncedGdal(const UnsyncedGdal&) = delete;
-  UnsyncedGdal& operator=(const UnsyncedGdal&) = delete;
+  GdalWritingOptions(const GdalWritingOptions&) = delete;
+  GdalWritingOptions& operator=(const GdalWritingOptions&) = delete;
 
  private:
   bool set_;
@@ -195,7 +200,7 @@ struct VectorWriter::Impl {
     if (dataset) return;
     const char* drivers[] = {"GPKG", nullptr};
     CPLErrorReset();
-    const UnsyncedGdal unsynced(true);
+    const GdalWritingOptions options(true);
     dataset = GDALDataset::FromHandle(GDALOpenEx(
         output.tempPath().c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, drivers, nullptr, nullptr));
     if (!dataset) {
@@ -333,7 +338,7 @@ VectorWriter::VectorWriter(const std::string& path, const std::string& crs,
   }
   impl_->geopackage = driver == "GPKG";
   CPLErrorReset();
-  const UnsyncedGdal unsynced(impl_->geopackage);
+  const GdalWritingOptions options(impl_->geopackage);
   impl_->dataset = drv->Create(impl_->output.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr);
   if (!impl_->dataset) {
     throw InputError(path, std::string("cannot be created: ") + CPLGetLastErrorMsg());
