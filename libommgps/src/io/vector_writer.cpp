@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "geopackage_rows.hpp"
@@ -96,21 +97,26 @@ FieldValue converted(OGRFeature& f, int i, const FieldValue& v) {
 // and which opens PROJ's database at every open (1 of the 2 ms of a reopen).
 class GdalWritingOptions {
  public:
-  explicit GdalWritingOptions(bool geopackage) : set_(geopackage) {
-    if (!set_) return;
-    CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", "OFF");
-    CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", "NO");
+  explicit GdalWritingOptions(bool geopackage) {
+    if (!geopackage) return;
+    set("OGR_SQLITE_SYNCHRONOUS", "OFF");
+    set("SPATIALITE_LOAD", "NO");
   }
-  ~GdalWritingOptions() {
-    if (!set_) return;
-    CPLSetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", nullptr);
-    CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", nullptr);
+  ~GdalWritingOptions() {  // the thread's own settings back, if it had any
+    for (const auto& [key, value] : saved_) {
+      CPLSetThreadLocalConfigOption(key, value ? value->c_str() : nullptr);
+    }
   }
   GdalWritingOptions(const GdalWritingOptions&) = delete;
   GdalWritingOptions& operator=(const GdalWritingOptions&) = delete;
 
  private:
-  bool set_;
+  void set(const char* key, const char* value) {
+    const char* old = CPLGetThreadLocalConfigOption(key, nullptr);
+    saved_.emplace_back(key, old ? std::optional<std::string>(old) : std::nullopt);
+    CPLSetThreadLocalConfigOption(key, value);
+  }
+  std::vector<std::pair<const char*, std::optional<std::string>>> saved_;
 };
 
 void syncFile(const std::string& path, const std::string& name) {

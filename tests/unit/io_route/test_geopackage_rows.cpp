@@ -481,3 +481,14 @@ TEST(GeoPackageRows, AnUncommittedWriterLeavesThePreviousFileAndNoTemporary) {
   EXPECT_EQ(dumpSqlite(path), before);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
 }
+
+TEST(GeoPackageRows, GdalOptionsOfTheThreadAreAsTheyWereAfterwards) {
+  // VectorWriter opens GDAL's connections unsynced and without SpatiaLite, and only those.
+  CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", "YES");
+  throughVectorWriter(test::scratchDir("gpkg-rows-options") / "out.gpkg",
+                      {layer("a", GeometryType::kPoint, {}), point(0, {1, 1, 0}, {}),
+                       layer("b", GeometryType::kPoint, {}), point(1, {2, 2, 0}, {})});
+  EXPECT_STREQ(CPLGetThreadLocalConfigOption("SPATIALITE_LOAD", nullptr), "YES");
+  EXPECT_EQ(CPLGetThreadLocalConfigOption("OGR_SQLITE_SYNCHRONOUS", nullptr), nullptr);
+  CPLSetThreadLocalConfigOption("SPATIALITE_LOAD", nullptr);
+}
