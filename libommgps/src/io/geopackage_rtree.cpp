@@ -150,18 +150,30 @@ void writeTree(Database& db, const std::string& rtree, const std::vector<std::ve
   Statement parent(db, "INSERT INTO " + quotedIdentifier(rtree + "_parent") + " VALUES (?, ?)");
   Statement rowid(db, "INSERT INTO " + quotedIdentifier(rtree + "_rowid") + " VALUES (?, ?)");
   const auto depth = static_cast<std::uint16_t>(levels.size() - 1);
+  std::vector<std::pair<std::int64_t, std::int64_t>> leaf_of;  // (fid, its leaf's node)
   for (std::size_t l = 0; l < levels.size(); ++l) {
     for (const auto& n : levels[l]) {
       node.bind(1, n.number);
       node.bind(2, nodeBlob(n, n.number == 1 ? depth : 0, node_size));
       node.run();
       for (const auto& c : n.cells) {
-        Statement& link = l == 0 ? rowid : parent;  // a feature's leaf, or a child's parent
-        link.bind(1, c.id);
-        link.bind(2, n.number);
-        link.run();
+        if (l == 0) {
+          leaf_of.emplace_back(c.id, n.number);
+          continue;
+        }
+        parent.bind(1, c.id);
+        parent.bind(2, n.number);
+        parent.run();
       }
     }
+  }
+  // In fid order, each row goes to the end of the _rowid B-tree: in the leaves' spatial
+  // order every insert was a search and a page split somewhere in the middle.
+  std::sort(leaf_of.begin(), leaf_of.end());
+  for (const auto& [fid, leaf] : leaf_of) {
+    rowid.bind(1, fid);
+    rowid.bind(2, leaf);
+    rowid.run();
   }
 }
 
