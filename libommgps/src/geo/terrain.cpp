@@ -13,6 +13,7 @@
 #include <mutex>
 #include <new>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
@@ -98,8 +99,10 @@ struct Terrain::Impl {
   bool has_nodata = false;
   double nodata = 0.0;
   bool float32 = false;
-  GDALDataType stored = GDT_Float64;  // the type of the cached node values
-  bool file_blocks = false;           // cache blocks are the file's own, in its type
+  GDALDataType stored = GDT_Float64;              // the type of the cached node values
+  bool file_blocks = false;                       // cache blocks are the file's own, in its type
+  int file_bw = 0, file_bh = 0;                   // the file's block (tile or strip) size
+  mutable std::unordered_set<long long> decoded;  // file blocks in GDAL's cache: y * across + x
   double scale = 1.0, offset = 0.0;
   std::string crs_name;
   std::optional<CrsTransform> to_raster;
@@ -137,7 +140,6 @@ struct Terrain::Impl {
     has_nodata = has != 0;
     float32 = band->GetRasterDataType() == GDT_Float32;
     stored = floatIsExact(band->GetRasterDataType()) ? GDT_Float32 : GDT_Float64;
-    int file_bw = 0, file_bh = 0;
     band->GetBlockSize(&file_bw, &file_bh);
     file_blocks = file_bw == options.block_size && file_bh == options.block_size &&
                   band->GetRasterDataType() == stored;
@@ -187,8 +189,30 @@ struct Terrain::Impl {
     if (file_blocks) return band->ReadBlock(bx, by, b.data) == CE_None;
     const int w = std::min(b.stride, cols - b.x0), h = std::min(b.stride, rows - b.y0);
     const int node_bytes = GDALGetDataTypeSizeBytes(b.type);
+    keepFileBlocksWithin(b.x0, b.y0, w, h);
     return band->RasterIO(GF_Read, b.x0, b.y0, w, h, b.data, w, h, b.type, node_bytes,
                           static_cast<GSpacing>(b.stride) * node_bytes, nullptr) == CE_None;
+  }
+
+  // Before RasterIO decodes the file blocks under a window into GDAL's cache: drops GDAL's
+  // copy of this band first if the window's blocks not decoded since the last drop would
+  // take it past file_cache_bytes.
+  void keepFileBlocksWithin(int x0, int y0, int w, int h) const {
+    const long long across = (cols + file_bw - 1) / file_bw;
+    std::vector<long long> window;
+    for (int by = y0 / file_bh; by <= (y0 + h - 1) / file_bh; ++by) {
+      for (int bx = x0 / file_bw; bx <= (x0 + w - 1) / file_bw; ++bx)
+        window.push_back(by * across + bx);
+    }
+    const auto fresh = static_cast<std::size_t>(std::count_if(
+        window.begin(), window.end(), [&](long long k) { return !decoded.count(k); }));
+    const std::size_t block_bytes = static_cast<std::size_t>(file_bw) * file_bh *
+                                    GDALGetDataTypeSizeBytes(band->GetRasterDataType());
+    if ((decoded.size() + fresh) * block_bytes > options.file_cache_bytes) {
+      band->FlushCache(false);
+      decoded.clear();
+    }
+    decoded.insert(window.begin(), window.end());
   }
 
   const Block& blockAt(int col, int row) const {
@@ -206,9 +230,6 @@ struct Terrain::Impl {
       fail("read error at pixel (" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
            "): " + CPLGetLastErrorMsg());
     }
-    // The block is ours now: drop GDAL's cached tiles of it, which would otherwise pile up
-    // to GDAL_CACHEMAX (5 % of RAM) as a long trip crosses a large DTM.
-    band->FlushCache(false);
     ++stats.block_reads;
     lru.emplace_front(key, std::move(b));
     index[key] = lru.begin();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <random>
 
 #include "ommgps/core/input_error.hpp"
@@ -145,22 +146,65 @@ TEST(Terrain, BlockCacheKeepsATripCheap) {
   EXPECT_GE(t.stats().block_reads, 4u);
 }
 
-TEST(Terrain, GdalKeepsNoCopyOfTheBlocksItRead) {
-  // Only the Terrain's own bounded cache holds heights: GDAL's block cache, which would
-  // grow to GDAL_CACHEMAX over a large DTM, is back where it was after a trip of lookups.
-  const auto path = (test::scratchDir("terrain-gdal-cache") / "plane.tif").string();
+// A stripped (GDAL's default layout) 512 x 512 Float64 plane: 4 KiB strips of one row.
+std::string stripedPlane(const std::string& folder) {
+  const auto path = (test::scratchDir(folder) / "plane.tif").string();
   test::RasterSpec spec = londonSpec();
-  spec.cols = spec.rows = 512;  // 2 MB of Float64
+  spec.cols = spec.rows = 512;
   test::writeRaster(path, spec, plane);
-  TerrainOptions o;
-  o.block_size = 64;
-  const Terrain t(path, "EPSG:27700", o);
-  const GIntBig before = GDALGetCacheUsed64();
-  for (int k = 0; k < 500; ++k) {
-    const double f = k / 500.0;
-    t.height({spec.x0 + 20.0 + f * 5000.0, spec.y0 - 20.0 - f * 5000.0});
+  return path;
+}
+
+// GDAL's cache use for n of the plane's strips: their bytes and GDAL's few per block.
+void expectStripsCached(GIntBig used, int n) {
+  const GIntBig strips = static_cast<GIntBig>(n) * 512 * sizeof(double);
+  EXPECT_GE(used, strips);
+  EXPECT_LE(used, strips + n * 256);
+}
+
+TEST(Terrain, GdalKeepsTheStripsUnderSeveralBlocksWithinItsBudget) {
+  // A west-east pass over one row of 64 x 64 blocks reads the same 64 strips eight times:
+  // GDAL keeps them, so they are decoded once; the next row's strips join them while the
+  // budget holds both, and replace them when it holds one.
+  const auto path = stripedPlane("terrain-gdal-strips");
+  const test::RasterSpec spec = londonSpec();
+  const std::size_t band = 64 * 512 * sizeof(double);
+  for (const std::size_t budget : {2 * band, band}) {
+    SCOPED_TRACE(budget);
+    const GIntBig before = GDALGetCacheUsed64();
+    TerrainOptions o;
+    o.block_size = 64;
+    o.file_cache_bytes = budget;
+    const Terrain t(path, "EPSG:27700", o);
+    for (int i = 0; i < 8; ++i) t.height({spec.x0 + 5.0 + i * 640.0, spec.y0 - 5.0});
+    EXPECT_EQ(t.stats().block_reads, 8u);
+    expectStripsCached(GDALGetCacheUsed64() - before, 64);
+    t.height({spec.x0 + 5.0, spec.y0 - 645.0});  // the next row of blocks
+    expectStripsCached(GDALGetCacheUsed64() - before, budget == band ? 64 : 128);
   }
-  EXPECT_GE(t.stats().block_reads, 8u);  // the diagonal crossed many blocks
+}
+
+TEST(Terrain, GdalsCopyStaysWithinTheBudgetAndGoesWithTheTerrain) {
+  // Past file_cache_bytes GDAL's copy is dropped, so over a large DTM it never grows towards
+  // GDAL_CACHEMAX; closing the Terrain gives GDAL's cache back.
+  const auto path = stripedPlane("terrain-gdal-cache");
+  const test::RasterSpec spec = londonSpec();
+  const GIntBig before = GDALGetCacheUsed64();
+  {
+    TerrainOptions o;
+    o.block_size = 64;
+    o.file_cache_bytes = 3 * 64 * 512 * sizeof(double);
+    const Terrain t(path, "EPSG:27700", o);
+    GIntBig most = 0;
+    for (int k = 0; k < 500; ++k) {
+      const double f = k / 500.0;
+      t.height({spec.x0 + 20.0 + f * 5000.0, spec.y0 - 20.0 - f * 5000.0});
+      most = std::max(most, GDALGetCacheUsed64() - before);
+    }
+    EXPECT_GE(t.stats().block_reads, 8u);  // the diagonal crossed all 8 rows of blocks
+    EXPECT_GE(most, static_cast<GIntBig>(2 * 64 * 512 * sizeof(double)));
+    EXPECT_LE(most, static_cast<GIntBig>(o.file_cache_bytes + 3 * 64 * 256));
+  }
   EXPECT_EQ(GDALGetCacheUsed64(), before);
 }
 
@@ -185,7 +229,7 @@ void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& 
   TerrainOptions o;
   o.block_size = 32;
   const GIntBig gdal_cache = GDALGetCacheUsed64();
-  const Terrain t(path, "", o);
+  std::optional<Terrain> t(std::in_place, path, "", o);
   GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(path.c_str(), GA_ReadOnly));
   ASSERT_NE(ds, nullptr);
   double gt[6];
@@ -193,17 +237,18 @@ void expectNodesExact(GDALDataType type, const std::function<double(int, int)>& 
   for (int j = 0; j + 1 < s.rows; ++j) {
     for (int i = 0; i + 1 < s.cols; ++i) {
       const double v = gdalValue(ds, i, j);
-      ASSERT_EQ(t.height(centre(gt, i, j)).value_or(NAN), v) << i << ", " << j;
+      ASSERT_EQ(t->height(centre(gt, i, j)).value_or(NAN), v) << i << ", " << j;
       const double mean = 0.25 * (v + gdalValue(ds, i + 1, j) + gdalValue(ds, i, j + 1) +
                                   gdalValue(ds, i + 1, j + 1));
       const Vec2 mid = 0.5 * (centre(gt, i, j) + centre(gt, i + 1, j + 1));
-      ASSERT_NEAR(t.height(mid).value_or(NAN), mean, 1e-9 * (1 + std::fabs(mean)));
+      ASSERT_NEAR(t->height(mid).value_or(NAN), mean, 1e-9 * (1 + std::fabs(mean)));
     }
   }
   GDALClose(ds);
-  EXPECT_EQ(GDALGetCacheUsed64(), gdal_cache);
-  EXPECT_EQ(t.stats().block_buffers, 9u);  // 3 x 3 blocks of 32 x 32 nodes, all cached
-  EXPECT_EQ(t.stats().cache_bytes, 9u * 32 * 32 * bytes_per_node);
+  EXPECT_EQ(t->stats().block_buffers, 9u);  // 3 x 3 blocks of 32 x 32 nodes, all cached
+  EXPECT_EQ(t->stats().cache_bytes, 9u * 32 * 32 * bytes_per_node);
+  t.reset();
+  EXPECT_EQ(GDALGetCacheUsed64(), gdal_cache);  // the file's blocks went with the Terrain
 }
 
 TEST(Terrain, BandsFloatHoldsExactlyAreCachedAsFloatWithTheirValues) {
