@@ -13,6 +13,7 @@
 #include <mutex>
 #include <new>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
@@ -98,12 +99,10 @@ struct Terrain::Impl {
   bool has_nodata = false;
   double nodata = 0.0;
   bool float32 = false;
-  GDALDataType stored = GDT_Float64;  // the type of the cached node values
-  bool file_blocks = false;           // cache blocks are the file's own, in its type
-  int file_bw = 0, file_bh = 0;       // the file's block (tile or strip) size
-  // The file blocks in GDAL's cache (y * across + x), most recently used first.
-  mutable std::list<long long> file_lru;
-  mutable std::unordered_map<long long, std::list<long long>::iterator> file_index;
+  GDALDataType stored = GDT_Float64;              // the type of the cached node values
+  bool file_blocks = false;                       // cache blocks are the file's own, in its type
+  int file_bw = 0, file_bh = 0;                   // the file's block (tile or strip) size
+  mutable std::unordered_set<long long> decoded;  // file blocks in GDAL's cache: y * across + x
   double scale = 1.0, offset = 0.0;
   std::string crs_name;
   std::optional<CrsTransform> to_raster;
@@ -195,30 +194,25 @@ struct Terrain::Impl {
                           static_cast<GSpacing>(b.stride) * node_bytes, nullptr) == CE_None;
   }
 
-  // Before RasterIO decodes the file blocks under a window into GDAL's cache: marks them
-  // most recently used and drops GDAL's copy of the least recently used ones past
-  // file_cache_bytes (the window's own are always kept).
+  // Before RasterIO decodes the file blocks under a window into GDAL's cache: drops GDAL's
+  // copy of this band first if the window's blocks not decoded since the last drop would
+  // take it past file_cache_bytes.
   void keepFileBlocksWithin(int x0, int y0, int w, int h) const {
     const long long across = (cols + file_bw - 1) / file_bw;
-    std::size_t window = 0;
+    std::vector<long long> window;
     for (int by = y0 / file_bh; by <= (y0 + h - 1) / file_bh; ++by) {
-      for (int bx = x0 / file_bw; bx <= (x0 + w - 1) / file_bw; ++bx, ++window) {
-        const long long key = by * across + bx;
-        if (const auto hit = file_index.find(key); hit != file_index.end()) {
-          file_lru.splice(file_lru.begin(), file_lru, hit->second);
-        } else {
-          file_index[key] = file_lru.insert(file_lru.begin(), key);
-        }
-      }
+      for (int bx = x0 / file_bw; bx <= (x0 + w - 1) / file_bw; ++bx)
+        window.push_back(by * across + bx);
     }
+    const auto fresh = static_cast<std::size_t>(std::count_if(
+        window.begin(), window.end(), [&](long long k) { return !decoded.count(k); }));
     const std::size_t block_bytes = static_cast<std::size_t>(file_bw) * file_bh *
                                     GDALGetDataTypeSizeBytes(band->GetRasterDataType());
-    const std::size_t keep = std::max(window, options.file_cache_bytes / block_bytes);
-    for (; file_lru.size() > keep; file_lru.pop_back()) {
-      const long long key = file_lru.back();
-      band->FlushBlock(static_cast<int>(key % across), static_cast<int>(key / across), FALSE);
-      file_index.erase(key);
+    if ((decoded.size() + fresh) * block_bytes > options.file_cache_bytes) {
+      band->FlushCache(false);
+      decoded.clear();
     }
+    decoded.insert(window.begin(), window.end());
   }
 
   const Block& blockAt(int col, int row) const {

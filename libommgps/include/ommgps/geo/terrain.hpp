@@ -26,7 +26,7 @@ struct TerrainOptions {
   // Bytes of the file's own decoded blocks (strips, tiles other than block_size) GDAL may
   // keep between reads: a file block under several of ours is then decoded once, not once
   // each (a stripped DTM crossed west-east re-read every strip per block). Past it GDAL's
-  // copies of the least recently used are dropped, so it never grows towards GDAL_CACHEMAX.
+  // copy of this band is dropped, so it never grows towards GDAL_CACHEMAX.
   std::size_t file_cache_bytes = std::size_t{16} << 20;
   std::vector<std::string> search_paths;  // extra PROJ grid folders for the CRS transform
 };
