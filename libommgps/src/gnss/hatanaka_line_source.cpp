@@ -40,11 +40,15 @@ struct DifferenceArc {
     steps = 0;
     d[0] = value;
   }
-  void advance(int64_t difference) {
+  // False where a value would leave 64 bits (no real observation comes near).
+  bool advance(int64_t difference) {
     const int m = steps < order ? steps + 1 : order;
     d[m] = difference;
-    for (int j = m - 1; j >= 0; --j) d[j] += d[j + 1];
+    for (int j = m - 1; j >= 0; --j) {
+      if (__builtin_add_overflow(d[j], d[j + 1], &d[j])) return false;
+    }
     ++steps;
+    return true;
   }
 };
 
@@ -242,7 +246,8 @@ void CompactRinexLineSource::decodeField(std::string_view token, DifferenceArc& 
       fail("expected an integer difference (Compact RINEX), found '" + std::string(token) + "'");
     if (arc.order < 0)
       fail("difference '" + std::string(token) + "' for a quantity that has no arc started");
-    arc.advance(number);
+    if (!arc.advance(number))
+      fail("difference '" + std::string(token) + "' takes the value beyond 64 bits");
   }
 }
 

@@ -26,13 +26,15 @@ bool isBlank(std::string_view text) {
 bool parseInt64(std::string_view field, int64_t& out) {
   field = trim(field);
   const size_t sign = !field.empty() && (field[0] == '-' || field[0] == '+') ? 1 : 0;
-  if (field.size() == sign || field.size() > 19) return false;
-  int64_t value = 0;
+  if (field.size() == sign || field.size() > 19 + sign) return false;
+  uint64_t value = 0;  // 19 digits fit; past INT64_MAX (or -INT64_MIN) is refused below
   for (size_t i = sign; i < field.size(); ++i) {
     if (field[i] < '0' || field[i] > '9') return false;
-    value = value * 10 + (field[i] - '0');
+    value = value * 10 + static_cast<uint64_t>(field[i] - '0');
   }
-  out = field[0] == '-' ? -value : value;
+  const bool negative = field[0] == '-';
+  if (value > static_cast<uint64_t>(INT64_MAX) + (negative ? 1 : 0)) return false;
+  out = negative ? -static_cast<int64_t>(value - 1) - 1 : static_cast<int64_t>(value);
   return true;
 }
 

@@ -85,7 +85,8 @@ TEST(MalformedObservation, MissingAndEmptyFiles) {
 
 TEST(MalformedObservation, UnixCompressIsNamedNotMisread) {
   const std::string z = (test::scratchDir("rinex-unix-compress") / "delf0010.21d.Z").string();
-  std::ofstream(z, std::ios::binary) << "\x1f\x9d\x90" << "compressed bytes";
+  std::ofstream(z, std::ios::binary) << "\x1f\x9d\x90"
+                                     << "compressed bytes";
   EXPECT_EQ(observationError(z),
             z + ": Unix compress (.Z) data: expected plain or gzip text (uncompress it first)");
 }
@@ -117,6 +118,19 @@ TEST(MalformedCompactRinex, DifferenceWithoutArcStart) {
   const std::string f = rinexTestFile("crx_no_arc_start.21d");
   EXPECT_EQ(observationError(f),
             f + ":17: difference '21000000000' for a quantity that has no arc started");
+}
+
+// Found by fuzz_rinex_observation: a 19-digit value past INT64_MAX overflowed the parser.
+TEST(MalformedCompactRinex, ValueBeyond64Bits) {
+  const std::string f = rinexTestFile("crx_value_beyond_64_bits.21d");
+  EXPECT_EQ(observationError(f), f + ":10: expected an arc start 'order&value' (Compact RINEX), "
+                                     "found '3&9300000000000000000'");
+}
+
+TEST(MalformedCompactRinex, DifferenceTakingTheValueBeyond64Bits) {
+  const std::string f = rinexTestFile("crx_difference_overflow.21d");
+  EXPECT_EQ(observationError(f),
+            f + ":13: difference '100000000000000000' takes the value beyond 64 bits");
 }
 
 TEST(MalformedCompactRinex, UnknownCompactVersion) {
