@@ -1,7 +1,7 @@
 // libommgps first: Qt's `signals` keyword macro would rewrite a gnss member of that name.
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/run_parameters.hpp"
-#include "ommgps/io/spp_run.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
 
 #include "processing/algorithm.hpp"
 #include "processing/algorithms.hpp"
@@ -44,7 +44,7 @@ QVariant number(double v) {
 }
 
 // Processing algorithm "Compute GPS positions": libommgps's height-aided single point
-// positioning of a RINEX file (io::SppRun, the loop of `ommgps spp`) into a point layer.
+// positioning of a RINEX file (pipeline::SppRun, the loop of `ommgps spp`) into a point layer.
 class ComputeGpsPositions : public Algorithm {
  public:
   ComputeGpsPositions()
@@ -117,7 +117,7 @@ QVariantMap ComputeGpsPositions::run(const QVariantMap& parameters, QgsProcessin
   FeedbackProgress progress(feedback);
   const io::ParameterRegistry registry;
   const io::RunParameters params = runParametersFrom(registry, parameters, *this, context);
-  io::SppRunOptions o;
+  pipeline::SppRunOptions o;
   o.observations =
       parameterAsFile(parameters, QStringLiteral("OBSERVATIONS"), context).toStdString();
   for (const QString& nav :
@@ -143,27 +143,28 @@ QVariantMap ComputeGpsPositions::run(const QVariantMap& parameters, QgsProcessin
                                          crs, context.transformContext());
   const QgsFields fields = sppFields();
   QgsFeatureList features;  // written once the run has finished: a cancel writes nothing
-  io::SppRun spp(o);
-  const io::SppRunSummary summary = spp.run([&](const GpsTime& t, const gnss::SppSolution& s) {
-    if (progress.canceled()) return false;
-    // The share of the file read: counting epochs first would read the file twice.
-    progress.step(std::lround(1000.0 * spp.observations().fractionRead()), 1000);
-    QgsFeature f(fields);
-    const Geodetic g = ecefToGeodetic(s.position);
-    QgsAttributes a;
-    a << QString::fromStdString(t.iso())
-      << (s.ok() ? QStringLiteral("ok") : QString::fromStdString(s.reason)) << s.nsat
-      << number(s.dop.pdop) << number(s.dop.hdop) << number(s.dop.vdop)
-      << (s.ok() ? number(g.h) : QVariant()) << int(s.height_aided);
-    f.setAttributes(a);
-    if (s.ok()) {
-      QgsPoint p(g.lon * kRadToDeg, g.lat * kRadToDeg, g.h);
-      p.transform(to_output);
-      f.setGeometry(QgsGeometry(p.clone()));
-    }
-    features << f;
-    return true;
-  });
+  pipeline::SppRun spp(o);
+  const pipeline::SppRunSummary summary =
+      spp.run([&](const GpsTime& t, const gnss::SppSolution& s) {
+        if (progress.canceled()) return false;
+        // The share of the file read: counting epochs first would read the file twice.
+        progress.step(std::lround(1000.0 * spp.observations().fractionRead()), 1000);
+        QgsFeature f(fields);
+        const Geodetic g = ecefToGeodetic(s.position);
+        QgsAttributes a;
+        a << QString::fromStdString(t.iso())
+          << (s.ok() ? QStringLiteral("ok") : QString::fromStdString(s.reason)) << s.nsat
+          << number(s.dop.pdop) << number(s.dop.hdop) << number(s.dop.vdop)
+          << (s.ok() ? number(g.h) : QVariant()) << int(s.height_aided);
+        f.setAttributes(a);
+        if (s.ok()) {
+          QgsPoint p(g.lon * kRadToDeg, g.lat * kRadToDeg, g.h);
+          p.transform(to_output);
+          f.setGeometry(QgsGeometry(p.clone()));
+        }
+        features << f;
+        return true;
+      });
   if (summary.cancelled)
     throw QgsProcessingException(QObject::tr("canceled by the user: nothing written"));
   OutputSink sink =

@@ -7,7 +7,7 @@
 #include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/run_parameters.hpp"
-#include "ommgps/io/trip_setup.hpp"
+#include "ommgps/pipeline/trip_setup.hpp"
 
 #include "processing/algorithm.hpp"
 #include "processing/algorithms.hpp"
@@ -142,13 +142,13 @@ struct Detections {
   std::string source;
 };
 
-// The beacons on R as Match trip builds it from the same route line (io::TripSetup; without
+// The beacons on R as Match trip builds it from the same route line (pipeline::TripSetup; without
 // the DTM, whose heights change neither the foot points nor the 2D chainage), located as
 // runTrip locates them.
 std::vector<evaluation::Beacon> onRoute(Detections d, io::RouteLine route,
                                         const std::vector<evaluation::TrackEpoch>& track,
                                         const geo::RouteParameters& rp) {
-  const io::TripSetup setup(std::move(route), io::TripSetupOptions{}, rp);
+  const pipeline::TripSetup setup(std::move(route), pipeline::TripSetupOptions{}, rp);
   io::BeaconLocator locator(std::move(d.beacons), d.source);
   for (const auto& e : track) locator.add(e);
   return locator.locate(setup.route(), rp);

@@ -1,8 +1,8 @@
 // libommgps first: Qt's `signals` keyword macro would rewrite a member named so in the
 // gnss headers that the trip runner's header brings in.
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/io/match_report.hpp"
-#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/pipeline/match_report.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 
 #include "processing/algorithm.hpp"
 #include "processing/algorithms.hpp"
@@ -68,7 +68,7 @@ struct PendingTable {
 };
 
 // Processing algorithm "Match trip to route (OMMGPS)": a whole trip through libommgps's
-// io::runTrip (the loop of `ommgps match`), from QGIS layers and files to QGIS sinks.
+// pipeline::runTrip (the loop of `ommgps match`), from QGIS layers and files to QGIS sinks.
 class MatchTrip : public Algorithm {
  public:
   MatchTrip()
@@ -88,8 +88,8 @@ class MatchTrip : public Algorithm {
  private:
   void addInputParameters();
   void addOutputParameters();
-  io::TripRunOptions runOptions(const QVariantMap& parameters, QgsProcessingContext& context,
-                                FeedbackProgress& progress) const;
+  pipeline::TripRunOptions runOptions(const QVariantMap& parameters, QgsProcessingContext& context,
+                                      FeedbackProgress& progress) const;
   QString writeTable(const QVariantMap& parameters, const QString& name,
                      QgsProcessingContext& context, const PendingTable& table,
                      QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs,
@@ -211,10 +211,10 @@ void MatchTrip::addOutputParameters() {
                                           QObject::tr("Mean error at the beacons (m)")));
 }
 
-io::TripRunOptions MatchTrip::runOptions(const QVariantMap& parameters,
-                                         QgsProcessingContext& context,
-                                         FeedbackProgress& progress) const {
-  io::TripRunOptions o;
+pipeline::TripRunOptions MatchTrip::runOptions(const QVariantMap& parameters,
+                                               QgsProcessingContext& context,
+                                               FeedbackProgress& progress) const {
+  pipeline::TripRunOptions o;
   o.streams.observations =
       parameterAsFile(parameters, QStringLiteral("OBSERVATIONS"), context).toStdString();
   std::unique_ptr<QgsProcessingFeatureSource> fixes(
@@ -265,14 +265,14 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
   FeedbackProgress progress(feedback);
   const io::ParameterRegistry registry;
   const io::RunParameters params = runParametersFrom(registry, parameters, *this, context);
-  io::TripRunOptions options = runOptions(parameters, context, progress);
+  pipeline::TripRunOptions options = runOptions(parameters, context, progress);
 
   const std::unique_ptr<QgsProcessingFeatureSource> route_source =
       requiredSource(parameters, QStringLiteral("INPUT"), context);
   const QgsCoordinateReferenceSystem crs = route_source->sourceCrs();
   io::RouteLine route = readRouteLine(
       *route_source, parameterAsBool(parameters, QStringLiteral("REVERSE"), context), progress);
-  io::TripSetupOptions setup_options;
+  pipeline::TripSetupOptions setup_options;
   if (const QgsRasterLayer* dtm =
           parameterAsRasterLayer(parameters, QStringLiteral("DTM"), context)) {
     setup_options.dtm = gdalSource(*dtm);
@@ -282,7 +282,7 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
     if (!nav.isEmpty()) setup_options.navigation.push_back(nav.toStdString());
   }
   progress.throwIfCanceled();
-  const io::TripSetup setup(std::move(route), setup_options, params.engine.route);
+  const pipeline::TripSetup setup(std::move(route), setup_options, params.engine.route);
   for (const std::string& note : setup.notes()) progress.info(QString::fromStdString(note));
 
   PendingTable positions{qgsFields(io::fieldsOf(io::positionColumns())), {}};
@@ -310,7 +310,8 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
               pointZ({e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal}));
     return true;
   };
-  const std::optional<io::TripRunReport> report = io::runTrip(setup, options, params, on_epoch);
+  const std::optional<pipeline::TripRunReport> report =
+      pipeline::runTrip(setup, options, params, on_epoch);
   if (!report) throw QgsProcessingException(QObject::tr("canceled by the user: nothing written"));
   if (!report->defects.empty()) {
     progress.warn(
@@ -343,10 +344,10 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
   }
   if (isRequested(parameters.value(QStringLiteral("REPORT")))) {
     const QString path = parameterAsFileOutput(parameters, QStringLiteral("REPORT"), context);
-    io::writeReportJson(path.toStdString(), *report, params);
+    pipeline::writeReportJson(path.toStdString(), *report, params);
     results.insert(QStringLiteral("REPORT"), path);
   }
-  const io::EpochCounts& c = report->epochs;
+  const pipeline::EpochCounts& c = report->epochs;
   const long counts[] = {c.total, c.gps, c.odometer, c.none};
   for (size_t i = 0; i < std::size(counts); ++i) {
     results.insert(kEpochOutputs[i][0], static_cast<qlonglong>(counts[i]));

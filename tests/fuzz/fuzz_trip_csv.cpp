@@ -10,8 +10,8 @@
 #include "ommgps/io/beacon_csv_reader.hpp"
 #include "ommgps/io/fix_csv_reader.hpp"
 #include "ommgps/io/odometer_csv_reader.hpp"
-#include "ommgps/io/trip_list.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
+#include "ommgps/pipeline/trip_list.hpp"
 
 namespace {
 
@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const InputError&) {
   }
   try {
-    io::readTripList(path);
+    pipeline::readTripList(path);
   } catch (const InputError&) {
   }
   return 0;

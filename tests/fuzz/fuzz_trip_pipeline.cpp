@@ -10,7 +10,7 @@
 #include "fuzz_input_file.hpp"
 #include "fuzz_route_context.hpp"
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/io/trip_epoch_source.hpp"
+#include "ommgps/pipeline/trip_epoch_source.hpp"
 
 namespace {
 
@@ -18,11 +18,11 @@ using namespace ommgps;
 
 constexpr std::string_view kSeparator = "\n####\n";
 
-io::TripStreams streams(const uint8_t* data, size_t size) {
+pipeline::TripStreams streams(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const size_t cut = std::min(bytes.find(kSeparator), bytes.size());
   const size_t rest = std::min(cut + kSeparator.size(), bytes.size());
-  io::TripStreams s;
+  pipeline::TripStreams s;
   s.fixes = fuzz::writeInputFile(data, cut, "-fixes.csv");
   s.odometer = fuzz::writeInputFile(data + rest, size - rest, "-odometer.csv");
   s.pulses_per_metre = 10.0;
@@ -34,7 +34,7 @@ io::TripStreams streams(const uint8_t* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    io::TripEpochSource source(streams(data, size));
+    pipeline::TripEpochSource source(streams(data, size));
     engine::OmmgpsEngine engine(fuzz::routeContext().trip(), engine::EngineParameters{});
     engine::EpochInput epoch;
     while (source.next(epoch)) engine.push(epoch);

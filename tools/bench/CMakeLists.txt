@@ -6,7 +6,7 @@
 add_executable(ommgps_spp_only ../ommgps/main.cpp ../ommgps/commands.cpp ../ommgps/cli_args.cpp
                ../ommgps/cmd_spp.cpp ../ommgps/heap_pages.cpp)
 set_target_properties(ommgps_spp_only PROPERTIES OUTPUT_NAME ommgps-spp)
-target_link_libraries(ommgps_spp_only PRIVATE ommgps::gnss ommgps::geo ommgps::io ommgps_warnings)
+target_link_libraries(ommgps_spp_only PRIVATE ommgps::gnss ommgps::geo ommgps::pipeline ommgps_warnings)
 target_compile_definitions(ommgps_spp_only PRIVATE OMMGPS_VERSION="${PROJECT_VERSION}")
 
 # Child processes measured by rusage, and rnx2rtkp run with the models set explicitly.

@@ -12,8 +12,8 @@
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
 #include "ommgps/io/csv_text.hpp"
-#include "ommgps/io/match_report.hpp"
-#include "ommgps/io/trip_list.hpp"
+#include "ommgps/pipeline/match_report.hpp"
+#include "ommgps/pipeline/trip_list.hpp"
 #include "trip_options.hpp"
 
 namespace ommgps::cli {
@@ -43,11 +43,11 @@ std::vector<OptionSpec> specs() {
 // The setups of the last few (route, DTM, navigation) combinations, most recent first.
 class SetupCache {
  public:
-  SetupCache(io::TripSetupOptions defaults, const geo::RouteParameters& route)
+  SetupCache(pipeline::TripSetupOptions defaults, const geo::RouteParameters& route)
       : defaults_(std::move(defaults)), route_(route) {}
 
-  const io::TripSetup& get(const io::TripListEntry& trip) {
-    io::TripSetupOptions o = defaults_;
+  const pipeline::TripSetup& get(const pipeline::TripListEntry& trip) {
+    pipeline::TripSetupOptions o = defaults_;
     if (!trip.route.empty()) o.route = trip.route;
     if (!trip.dtm.empty()) o.dtm = trip.dtm;
     if (!trip.navigation.empty()) o.navigation = trip.navigation;
@@ -60,20 +60,20 @@ class SetupCache {
         return *setups_.front().second;
       }
     }
-    setups_.emplace_front(key, std::make_unique<io::TripSetup>(o, route_));
+    setups_.emplace_front(key, std::make_unique<pipeline::TripSetup>(o, route_));
     if (setups_.size() > kCachedSetups) setups_.pop_back();
     return *setups_.front().second;
   }
 
  private:
-  io::TripSetupOptions defaults_;
+  pipeline::TripSetupOptions defaults_;
   geo::RouteParameters route_;
-  std::list<std::pair<std::string, std::unique_ptr<io::TripSetup>>> setups_;
+  std::list<std::pair<std::string, std::unique_ptr<pipeline::TripSetup>>> setups_;
 };
 
 struct TripOutcome {
   std::string id;
-  std::optional<io::TripRunReport> report;
+  std::optional<pipeline::TripRunReport> report;
   std::string error;
   double cpu_s = 0.0;
 };
@@ -121,18 +121,18 @@ void writeSummary(const std::string& path, const std::vector<TripOutcome>& trips
   output.commit();
 }
 
-TripOutcome runOne(const io::TripListEntry& trip, SetupCache& setups, const CliArgs& args,
+TripOutcome runOne(const pipeline::TripListEntry& trip, SetupCache& setups, const CliArgs& args,
                    const io::RunParameters& params) {
   TripOutcome outcome{trip.id, std::nullopt, "", 0.0};
   const double start = cpuSeconds();
   try {
-    io::TripRunOptions run = trip.run;
+    pipeline::TripRunOptions run = trip.run;
     if (run.streams.pulses_per_metre == 0.0) {
       run.streams.pulses_per_metre = args.number("pulses-per-metre", 0.0);
     }
     run.postprocess = !args.has("no-postprocess");
-    outcome.report = io::runTrip(setups.get(trip), run, params);
-    if (!trip.report.empty()) io::writeReportJson(trip.report, *outcome.report, params);
+    outcome.report = pipeline::runTrip(setups.get(trip), run, params);
+    if (!trip.report.empty()) pipeline::writeReportJson(trip.report, *outcome.report, params);
   } catch (const UsageError&) {
     throw;
   } catch (const std::exception& e) {  // one bad trip does not stop the fleet
@@ -158,9 +158,9 @@ int runBatch(int argc, char** argv) {
               << CliArgs::describe(options);
     return 0;
   }
-  const auto trips = io::readTripList(args.require("trips"));
+  const auto trips = pipeline::readTripList(args.require("trips"));
   const io::RunParameters params = runParameters(args);
-  io::TripSetupOptions defaults = setupOptions(args, false);
+  pipeline::TripSetupOptions defaults = setupOptions(args, false);
   defaults.navigation = args.all("nav");
   SetupCache setups(defaults, params.engine.route);
   std::vector<TripOutcome> outcomes;

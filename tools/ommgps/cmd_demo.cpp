@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ommgps/io/match_report.hpp"
+#include "ommgps/pipeline/match_report.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 #include "trip_options.hpp"
 
@@ -61,13 +61,13 @@ int runDemo(int argc, char** argv) {
   io::RunParameters params;
   const io::ParameterRegistry registry;
   for (const auto& a : args.all("param")) registry.assign(params, a);
-  io::TripSetupOptions setup_options;
+  pipeline::TripSetupOptions setup_options;
   setup_options.route = (trip / sim::TripFiles::kRoute).string();
   setup_options.dtm = (trip / sim::TripFiles::kDtm).string();
   setup_options.navigation = {(trip / sim::TripFiles::kNavigation).string()};
-  const io::TripSetup setup(setup_options, params.engine.route);
+  const pipeline::TripSetup setup(setup_options, params.engine.route);
 
-  io::TripRunOptions run;
+  pipeline::TripRunOptions run;
   run.streams.observations = (trip / sim::TripFiles::kObservations).string();
   run.streams.odometer = (trip / sim::TripFiles::kOdometer).string();
   run.streams.pulses_per_metre = scenario.odometer.pulses_per_metre;
@@ -76,7 +76,7 @@ int runDemo(int argc, char** argv) {
   run.output = (out / "sample-match.gpkg").string();
   std::cout << "Matching with OMMGPS:\n";
   const auto report = runWithProgress(setup, run, params, false);
-  io::writeReportJson((out / "sample-report.json").string(), report, params);
+  pipeline::writeReportJson((out / "sample-report.json").string(), report, params);
   std::cout << "\nwrote " << run.output << " (open it in QGIS) and "
             << (out / "sample-report.json").string() << "\n";
   return 0;

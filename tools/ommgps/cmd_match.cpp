@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ommgps/io/match_report.hpp"
+#include "ommgps/pipeline/match_report.hpp"
 #include "trip_options.hpp"
 
 namespace ommgps::cli {
@@ -49,11 +49,11 @@ int runMatch(int argc, char** argv) {
   if (rinex && !args.has("nav")) throw UsageError("--obs needs at least one --nav");
   if (!args.has("odometer")) throw UsageError("missing required option '--odometer'");
   const io::RunParameters params = runParameters(args);
-  io::TripSetupOptions setup_options = setupOptions(args);
+  pipeline::TripSetupOptions setup_options = setupOptions(args);
   setup_options.navigation = args.all("nav");
-  const io::TripSetup setup(setup_options, params.engine.route);
+  const pipeline::TripSetup setup(setup_options, params.engine.route);
 
-  io::TripRunOptions run;
+  pipeline::TripRunOptions run;
   run.streams.observations = args.get("obs").value_or("");
   run.streams.fixes = args.get("fixes").value_or("");
   run.streams.fix_time_field = args.get("fix-time-field").value_or("time");
@@ -63,8 +63,8 @@ int runMatch(int argc, char** argv) {
   run.truth = args.get("truth").value_or("");
   run.output = args.require("out");
   run.postprocess = !args.has("no-postprocess");
-  const io::TripRunReport report = runWithProgress(setup, run, params, args.has("quiet"));
-  if (const auto path = args.get("report")) io::writeReportJson(*path, report, params);
+  const pipeline::TripRunReport report = runWithProgress(setup, run, params, args.has("quiet"));
+  if (const auto path = args.get("report")) pipeline::writeReportJson(*path, report, params);
   if (!args.has("quiet")) std::cout << "wrote " << run.output << "\n";
   return 0;
 }

@@ -1,5 +1,5 @@
 // ommgps spp: height-aided single point positioning of a RINEX observation file, one row
-// per epoch (issue 3). The file loop and the DTM height aid are io::SppRun's.
+// per epoch (issue 3). The file loop and the DTM height aid are pipeline::SppRun's.
 
 #include <cmath>
 #include <cstdint>
@@ -13,8 +13,8 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/io/spp_run.hpp"
 #include "ommgps/io/vector_writer.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
 
 namespace ommgps::cli {
 namespace {
@@ -171,7 +171,7 @@ int runSpp(int argc, char** argv) {
     return 0;
   }
   const std::string out_path = args.require("out");
-  io::SppRunOptions options;
+  pipeline::SppRunOptions options;
   options.spp = sppOptions(args);
   options.navigation = args.all("nav");
   if (options.navigation.empty()) throw UsageError("missing required option '--nav'");
@@ -183,12 +183,13 @@ int runSpp(int argc, char** argv) {
   }
   options.sigma_h_m = args.number("sigma-h", options.sigma_h_m);
   options.observations = args.require("obs");
-  io::SppRun run(options);
+  pipeline::SppRun run(options);
   const auto out = epochWriter(out_path);
-  const io::SppRunSummary summary = run.run([&](const GpsTime& t, const gnss::SppSolution& s) {
-    out->add(t, s);
-    return true;
-  });
+  const pipeline::SppRunSummary summary =
+      run.run([&](const GpsTime& t, const gnss::SppSolution& s) {
+        out->add(t, s);
+        return true;
+      });
   out->finish();
   std::cerr << "ommgps spp: " << summary.solved << " of " << summary.epochs << " epochs solved -> "
             << out_path << "\n";

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "ommgps/io/match_report.hpp"
+#include "ommgps/pipeline/match_report.hpp"
 
 namespace ommgps::cli {
 
@@ -30,8 +30,8 @@ std::vector<OptionSpec> parameterOptionSpecs() {
   };
 }
 
-io::TripSetupOptions setupOptions(const CliArgs& args, bool route_required) {
-  io::TripSetupOptions o;
+pipeline::TripSetupOptions setupOptions(const CliArgs& args, bool route_required) {
+  pipeline::TripSetupOptions o;
   o.route = route_required ? args.require("route") : args.get("route").value_or("");
   o.route_options.layer = args.get("layer").value_or("");
   o.route_options.shape_id = args.get("shape-id").value_or("");
@@ -52,8 +52,9 @@ io::RunParameters runParameters(const CliArgs& args) {
   return p;
 }
 
-io::TripRunReport runWithProgress(const io::TripSetup& setup, const io::TripRunOptions& options,
-                                  const io::RunParameters& params, bool quiet) {
+pipeline::TripRunReport runWithProgress(const pipeline::TripSetup& setup,
+                                        const pipeline::TripRunOptions& options,
+                                        const io::RunParameters& params, bool quiet) {
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto progress = [&](long n, const engine::EpochSolution& e) {
     if (tty && n % 200 == 0) {
@@ -62,12 +63,12 @@ io::TripRunReport runWithProgress(const io::TripSetup& setup, const io::TripRunO
     }
     return true;
   };
-  const auto report = io::runTrip(setup, options, params, progress);
+  const auto report = pipeline::runTrip(setup, options, params, progress);
   if (tty) std::fprintf(stderr, "\r%60s\r", "");
   if (!quiet) {
     for (const auto& note : report->notes) std::cout << "note: " << note << "\n";
     if (!report->defects.empty()) std::cout << "skipped: " << report->defects.summary() << "\n";
-    std::cout << io::paperTables(*report);
+    std::cout << pipeline::paperTables(*report);
   }
   return *report;
 }

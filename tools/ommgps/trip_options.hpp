@@ -5,8 +5,8 @@
 
 #include "cli_args.hpp"
 #include "ommgps/io/run_parameters.hpp"
-#include "ommgps/io/trip_runner.hpp"
-#include "ommgps/io/trip_setup.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
+#include "ommgps/pipeline/trip_setup.hpp"
 
 namespace ommgps::cli {
 
@@ -14,11 +14,12 @@ std::vector<OptionSpec> routeOptionSpecs();  // --route --layer --shape-id --rev
 std::vector<OptionSpec> parameterOptionSpecs();  // --config --param
 
 // route_required: --route must be given (else it may be empty, e.g. given per trip).
-io::TripSetupOptions setupOptions(const CliArgs& args, bool route_required = true);
+pipeline::TripSetupOptions setupOptions(const CliArgs& args, bool route_required = true);
 io::RunParameters runParameters(const CliArgs& args);
 
 // Runs the trip, showing progress on a terminal, and prints the paper-style tables.
-io::TripRunReport runWithProgress(const io::TripSetup& setup, const io::TripRunOptions& options,
-                                  const io::RunParameters& params, bool quiet);
+pipeline::TripRunReport runWithProgress(const pipeline::TripSetup& setup,
+                                        const pipeline::TripRunOptions& options,
+                                        const io::RunParameters& params, bool quiet);
 
 }  // namespace ommgps::cli

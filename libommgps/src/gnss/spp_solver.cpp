@@ -3,12 +3,9 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <optional>
-#include <set>
 
-#include "ommgps/gnss/ephemeris_kepler.hpp"
-#include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
-#include "ommgps/gnss/signal_selection.hpp"
 #include "ommgps/gnss/spp_dop.hpp"
 #include "ommgps/gnss/spp_validation.hpp"
 
@@ -27,28 +24,12 @@ struct Candidate : SppCandidate {
   double elevation_at_apriori = 0.0;
 };
 
-double carrierHz(const SatelliteAtTransmission& s) {
-  switch (s.sat.system) {
-    case System::Beidou:
-      return 1561.098e6;
-    case System::Glonass:
-      return 1602.0e6 + 0.5625e6 * s.glonass_frequency;
-    default:
-      return kGpsL1Hz;
-  }
-}
-
-bool plausible(const SatId& sat, double pr, const SppOptions& o) {
-  const bool high = sat.system == System::Beidou || sat.system == System::Qzss;
-  return pr >= o.pr_min_m && pr <= (high ? o.pr_max_high_orbit_m : o.pr_max_m);
-}
-
 // The adjustment of one fixed satellite set, from a start position.
 class Adjustment {
  public:
   Adjustment(const SppOptions& o, const NavigationStore& nav, const GpsTime& t,
              const std::vector<Candidate>& set, bool with_atmosphere, const SppAiding* aid)
-      : o_(o), nav_(nav), t_(t), set_(set), atmosphere_(with_atmosphere), aid_(aid) {
+      : o_(o), model_(o, nav), t_(t), set_(set), atmosphere_(with_atmosphere), aid_(aid) {
     for (const auto& c : set_) columns_.emplace(clockSystem(c.sat.sat.system), 0);
     int i = 3;
     for (auto& [sys, col] : columns_) col = i++;
@@ -112,7 +93,8 @@ class Adjustment {
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      if (remodel) model(set_[i], rx, geo, u);
+      if (remodel) model_.evaluate(set_[i], t_, rx, geo, atmosphere_, u);
+      u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
       const int col = columns_.at(clockSystem(u.sat.system));
@@ -129,46 +111,6 @@ class Adjustment {
       v_[r] = aid_->height_m - geo.h;
       w_[r] = 1.0 / (aid_->sigma_h_m * aid_->sigma_h_m);
     }
-  }
-
-  // Atmosphere, model-corrected pseudorange and weight of one satellite at the iterate.
-  void model(const Candidate& c, const Vec3& rx, const Geodetic& geo, SppSatellite& u) const {
-    u.sat = c.sat.sat;
-    u.position = c.sat.position;
-    u.clock_s = c.sat.clock_s;
-    u.pseudorange_m = c.pseudorange_m;
-    u.correction_m = c.correction_m;
-    u.azel = azimuthElevation(geo, (c.sat.position - rx).normalized());
-    const bool models = atmosphere_ && rx.norm() > kMinAprioriRadius;
-    double var_iono = 0.0;
-    u.iono_m = 0.0;
-    if (models && o_.use_ionosphere) {
-      const auto& k = nav_.klobuchar();
-      if (k) {
-        const double scale = kGpsL1Hz / carrierHz(c.sat);
-        u.iono_m = klobucharDelay(*k, geo, u.azel, t_) * scale * scale;
-        var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
-      } else {
-        var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;
-      }
-    }
-    const double sin_el = std::sin(u.azel.elevation);
-    u.tropo_m = models && o_.use_troposphere
-                    ? saastamoinenDelay(geo.lat, geo.h, u.azel.elevation, o_.atmosphere)
-                    : 0.0;
-    const double var_tropo =
-        models && o_.use_troposphere ? std::pow(o_.tropo_sigma_m / (sin_el + 0.1), 2) : 0.0;
-    u.corrected_pseudorange_m =
-        c.pseudorange_m + kSpeedOfLight * c.sat.clock_s - u.iono_m - u.tropo_m;
-    if (o_.weighting == SppWeighting::Uniform) {
-      u.weight = 1.0;
-      return;
-    }
-    const double s = std::max(sin_el, 0.05);  // no infinite sigma below the horizon
-    const double var = o_.sigma_a_m * o_.sigma_a_m + std::pow(o_.sigma_b_m / s, 2) +
-                       c.sat.variance_m2 + var_iono + var_tropo +
-                       o_.sigma_codebias_m * o_.sigma_codebias_m;
-    u.weight = 1.0 / var;
   }
 
   void finish(SppSolution& s, int dof) {
@@ -189,7 +131,7 @@ class Adjustment {
   }
 
   const SppOptions& o_;
-  const NavigationStore& nav_;
+  MeasurementModel model_;
   GpsTime t_;
   const std::vector<Candidate>& set_;
   bool atmosphere_;
@@ -261,19 +203,7 @@ SppSolver::SppSolver(SppOptions options) : options_(std::move(options)) {}
 
 std::vector<SppCandidate> SppSolver::candidates(const ObservationEpoch& epoch,
                                                 const NavigationStore& nav) const {
-  const SppOptions& o = options_;
-  std::vector<SppCandidate> out;
-  std::set<SatId> seen;
-  for (const auto& obs : epoch.sats) {
-    if (std::find(o.systems.begin(), o.systems.end(), obs.sat.system) == o.systems.end()) continue;
-    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
-    const auto sig = selectPseudorange(obs);
-    if (!sig || !plausible(obs.sat, sig->pseudorange_m, o)) continue;
-    const auto sat =
-        satelliteAtTransmission(nav, obs.sat, epoch.time, sig->pseudorange_m, o.satellite);
-    if (sat) out.push_back({*sat, sig->pseudorange_m});
-  }
-  return out;
+  return MeasurementModel(options_, nav).candidates(epoch);
 }
 
 SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStore& nav,

@@ -3,4 +3,4 @@
 ommgps_test(test_bad_inputs
   SOURCES test_bad_rinex.cpp test_bad_trip_files.cpp test_bad_route_and_dtm.cpp
           test_bad_engine_input.cpp
-  LIBS ommgps::io)
+  LIBS ommgps::pipeline)

@@ -7,7 +7,7 @@
 #include "bad_input_files.hpp"
 #include "ommgps/geo/terrain.hpp"
 #include "ommgps/io/route_source.hpp"
-#include "ommgps/io/trip_setup.hpp"
+#include "ommgps/pipeline/trip_setup.hpp"
 
 namespace ommgps::test {
 namespace {
@@ -34,10 +34,10 @@ TEST(BadRouteAndDtm, RouteLayersThatAreNoRoute) {
 TEST(BadRouteAndDtm, DtmThatDoesNotCoverTheRouteIsAWarning) {
   // A 3 x 3 grid 150 km from the route: every vertex lacks a height, so the trip runs in 2D
   // and says so.
-  io::TripSetupOptions options;
+  pipeline::TripSetupOptions options;
   options.route = badInput("route_ok.geojson");
   options.dtm = badInput("dtm_elsewhere.asc");
-  const io::TripSetup setup(options, {});
+  const pipeline::TripSetup setup(options, {});
   EXPECT_EQ(setup.route().segmentsWithout3d(), 2u);
   const std::string warning = "warning: the DTM " + options.dtm +
                               " misses heights on 2 of 2 route segments; their 2D length is used";
@@ -48,10 +48,10 @@ TEST(BadRouteAndDtm, RasterThatIsNotARaster) {
   const auto f = badInput("dtm_not_a_raster.tif");
   EXPECT_EQ(inputErrorOf([&] { geo::Terrain terrain(f, "EPSG:27700"); }),
             f + ": cannot be read as a raster (no GDAL raster driver)");
-  io::TripSetupOptions options;
+  pipeline::TripSetupOptions options;
   options.route = badInput("route_ok.geojson");
   options.dtm = f;
-  EXPECT_EQ(inputErrorOf([&] { io::TripSetup setup(options, {}); }),
+  EXPECT_EQ(inputErrorOf([&] { pipeline::TripSetup setup(options, {}); }),
             f + ": cannot be read as a raster (no GDAL raster driver)");
 }
 

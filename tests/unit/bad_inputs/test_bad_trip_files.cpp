@@ -11,8 +11,8 @@
 #include "ommgps/io/fix_csv_reader.hpp"
 #include "ommgps/io/nmea_reader.hpp"
 #include "ommgps/io/odometer_csv_reader.hpp"
-#include "ommgps/io/trip_epoch_source.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
+#include "ommgps/pipeline/trip_epoch_source.hpp"
 
 namespace ommgps::test {
 namespace {
@@ -69,11 +69,11 @@ TEST(BadTripFiles, FixesAndTruthTimeRepeatedThenBackwards) {
 // The cleaned odometer distance at each epoch of a trip made of the odometer file alone.
 std::vector<double> cleanedOdometer(const std::string& name, double modulus_counts,
                                     odometer::CounterEventCounts& events) {
-  io::TripStreams streams;
+  pipeline::TripStreams streams;
   streams.odometer = badInput(name);
   streams.counter.modulus_counts = modulus_counts;
   streams.pulses_per_metre = modulus_counts > 0.0 ? 1.0 : 0.0;
-  io::TripEpochSource source(streams);
+  pipeline::TripEpochSource source(streams);
   std::vector<double> distances;
   engine::EpochInput epoch;
   while (source.next(epoch)) distances.push_back(epoch.odometer_m.value_or(-1.0));
@@ -97,9 +97,9 @@ TEST(BadTripFiles, OdometerGoingBackwardsOrWrapping) {
 
 TEST(BadTripFiles, PulseCounterWithoutPulseRate) {
   const auto f = badInput("odometer_counter_wraps.csv");
-  io::TripStreams streams;
+  pipeline::TripStreams streams;
   streams.odometer = f;
-  EXPECT_EQ(inputErrorOf([&] { io::TripEpochSource source(streams); }),
+  EXPECT_EQ(inputErrorOf([&] { pipeline::TripEpochSource source(streams); }),
             f + ": the odometer gives pulse counts (column 'count'): expected --pulses-per-metre "
                 "or the parameter odo_m_per_count");
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Raw cumulative readings cleaned by an OdometerCounter and resampled onto epochs by an
-// OdometerResampler, streamed the way io::TripEpochSource does it.
+// OdometerResampler, streamed the way pipeline::TripEpochSource does it.
 
 #include <cstddef>
 #include <optional>

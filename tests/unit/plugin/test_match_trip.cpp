@@ -1,13 +1,13 @@
-// "Match trip to route (OMMGPS)" against libommgps's own io::runTrip on the same simulated
+// "Match trip to route (OMMGPS)" against libommgps's own pipeline::runTrip on the same simulated
 // trip (the sample route, london-canyon): the same epochs, positions, sources, raw fixes,
 // post-processed positions, beacon errors and report; a registry parameter set through its
 // Processing name; fixes from a point layer (and its selection); cancel; bad inputs; and a
 // run on the dialog's worker thread (QgsProcessingAlgRunnerTask).
 
 // libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
-#include "ommgps/io/match_report.hpp"
-#include "ommgps/io/spp_run.hpp"
-#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/pipeline/match_report.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 
 #include <gtest/gtest.h>
@@ -35,10 +35,10 @@ using Files = ommgps::sim::TripFiles;
 
 const fs::path kRoute = ommgps::test::sourceDir() / "data" / "sample-route.geojson";
 
-struct Direct {  // what io::runTrip gives on the same files
+struct Direct {  // what pipeline::runTrip gives on the same files
   std::vector<ommgps::engine::EpochSolution> epochs;
   long postprocessed = 0;
-  ommgps::io::TripRunReport report;
+  ommgps::pipeline::TripRunReport report;
 };
 
 class MatchTripTest : public ::testing::Test {
@@ -78,27 +78,27 @@ class MatchTripTest : public ::testing::Test {
   }
 
   static Direct runDirect(const ommgps::io::RunParameters& params,
-                          ommgps::io::TripStreams streams) {
-    ommgps::io::TripSetupOptions so;
+                          ommgps::pipeline::TripStreams streams) {
+    ommgps::pipeline::TripSetupOptions so;
     so.route = kRoute.string();
     so.dtm = (*trip_ / Files::kDtm).string();
     so.navigation = {(*trip_ / Files::kNavigation).string()};
-    const ommgps::io::TripSetup setup(so, params.engine.route);
-    ommgps::io::TripRunOptions o;
+    const ommgps::pipeline::TripSetup setup(so, params.engine.route);
+    ommgps::pipeline::TripRunOptions o;
     o.streams = std::move(streams);
     o.streams.odometer = (*trip_ / Files::kOdometer).string();
     o.streams.pulses_per_metre = 4.0;
     o.beacons = (*trip_ / Files::kBeacons).string();
     Direct d;
     o.on_postprocessed = [&](const auto&, const auto&, auto) { ++d.postprocessed; };
-    d.report = *ommgps::io::runTrip(setup, o, params, [&](long, const auto& e) {
+    d.report = *ommgps::pipeline::runTrip(setup, o, params, [&](long, const auto& e) {
       d.epochs.push_back(e);
       return true;
     });
     return d;
   }
   static Direct runDirectRinex(const ommgps::io::RunParameters& params = {}) {
-    ommgps::io::TripStreams s;
+    ommgps::pipeline::TripStreams s;
     s.observations = (*trip_ / Files::kObservations).string();
     return runDirect(params, s);
   }
@@ -177,7 +177,8 @@ TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
   ASSERT_TRUE(report.open(QIODevice::ReadOnly));
   QJsonObject got = QJsonDocument::fromJson(report.readAll()).object();
   QJsonObject expected =
-      QJsonDocument::fromJson(QByteArray::fromStdString(ommgps::io::reportJson(direct.report, {})))
+      QJsonDocument::fromJson(
+          QByteArray::fromStdString(ommgps::pipeline::reportJson(direct.report, {})))
           .object();
   for (const char* key : {"seconds", "notes"}) {  // wall time; the route read by QGIS or OGR
     got.remove(key);
@@ -226,7 +227,7 @@ TEST_F(MatchTripTest, FixesFromAPointLayerAndItsSelection) {
   p["RAW_FIXES"] = out("raw_from_fixes.gpkg");  // not over the layer being read
   const auto run = runAlgorithm("matchtrip", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  ommgps::io::TripStreams s;
+  ommgps::pipeline::TripStreams s;
   s.fixes = QgsProviderRegistry::instance()
                 ->decodeUri("ogr", fixes_path)
                 .value("path")
@@ -293,7 +294,7 @@ TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
 // beacon evaluation, to `tolerance` metres; on_route: the truth points too (x, y, chainage)
 // and the along- and cross-track errors, which the track line moves at bends.
 void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
-                                const ommgps::io::TripRunReport& direct, double tolerance,
+                                const ommgps::pipeline::TripRunReport& direct, double tolerance,
                                 bool on_route) {
   const auto& expected = *direct.ommgps.beacons;
   const auto got = features(run.outputs["OUTPUT"]);
@@ -396,7 +397,7 @@ TEST_F(MatchTripTest, EvaluateBeaconsWithTheRouteIsRunTripsEvaluation) {
       << bad.errors.toStdString();
 }
 
-// "Compute GPS positions" against io::SppRun on the same RINEX files and DTM (the registry's
+// "Compute GPS positions" against pipeline::SppRun on the same RINEX files and DTM (the registry's
 // antenna height, 4 m): the same epochs, status, satellites and positions, in EPSG:4979.
 TEST_F(MatchTripTest, ComputeGpsPositionsIsSppRunEpochByEpoch) {
   const QVariantMap p{{"OBSERVATIONS", file(Files::kObservations)},
@@ -408,14 +409,14 @@ TEST_F(MatchTripTest, ComputeGpsPositionsIsSppRunEpochByEpoch) {
   const auto run = runAlgorithm("computegpspositions", p, &feedback);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
   EXPECT_GE(feedback.progress(), 99.0);  // the share of the RINEX file read
-  ommgps::io::SppRunOptions o;
+  ommgps::pipeline::SppRunOptions o;
   o.observations = (*trip_ / Files::kObservations).string();
   o.navigation = {(*trip_ / Files::kNavigation).string()};
   o.dtm = (*trip_ / Files::kDtm).string();
   o.dtm_crs = "EPSG:27700";
   o.antenna_height_m = 4.0;
   std::vector<std::pair<ommgps::GpsTime, ommgps::gnss::SppSolution>> expected;
-  ommgps::io::SppRun spp(o);
+  ommgps::pipeline::SppRun spp(o);
   const auto summary = spp.run([&](const auto& t, const auto& s) {
     expected.emplace_back(t, s);
     return true;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/gnss/observation.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
@@ -26,13 +27,6 @@ struct SppAiding {
 // Metres added to the model-corrected pseudorange of each satellite (virtual DGPS, 2.6).
 // When given, satellites without an entry are not used.
 using PseudorangeCorrections = std::map<SatId, double>;
-
-// A usable satellite of an epoch: its selected pseudorange and broadcast state at
-// transmission, which do not depend on the receiver position.
-struct SppCandidate {
-  SatelliteAtTransmission sat;
-  double pseudorange_m = 0.0;
-};
 
 class SppSolver {
  public:

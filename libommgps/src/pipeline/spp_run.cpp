@@ -1,4 +1,4 @@
-#include "ommgps/io/spp_run.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
 
 #include <cmath>
 #include <optional>
@@ -10,7 +10,7 @@
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 // h_aid = DTM height + geoid undulation + antenna height at a horizontal position (7.8).
@@ -124,4 +124,4 @@ const gnss::RinexObservationReader& SppRun::observations() const {
   return impl_->reader;
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

@@ -1,4 +1,4 @@
-#include "ommgps/io/match_report.hpp"
+#include "ommgps/pipeline/match_report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/atomic_output.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 using nlohmann::json;
@@ -78,7 +78,7 @@ std::string fmt(double v, const char* f = "%.1f") {
 
 }  // namespace
 
-std::string reportJson(const TripRunReport& r, const RunParameters& params) {
+std::string reportJson(const TripRunReport& r, const io::RunParameters& params) {
   json j;
   addTrack(j, r.ommgps);
   const auto& c = r.epochs;
@@ -114,8 +114,8 @@ std::string reportJson(const TripRunReport& r, const RunParameters& params) {
   return j.dump(2);
 }
 
-void writeReportJson(const std::string& path, const TripRunReport& r, const RunParameters& p) {
-  AtomicOutput out(path);
+void writeReportJson(const std::string& path, const TripRunReport& r, const io::RunParameters& p) {
+  io::AtomicOutput out(path);
   {
     std::ofstream f(out.tempPath());
     f << reportJson(r, p) << "\n";
@@ -169,4 +169,4 @@ std::string paperTables(const TripRunReport& r) {
   return o.str();
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

@@ -5,11 +5,11 @@
 #include <fstream>
 
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/io/trip_list.hpp"
+#include "ommgps/pipeline/trip_list.hpp"
 #include "test_support.hpp"
 
 using namespace ommgps;
-using namespace ommgps::io;
+using namespace ommgps::pipeline;
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 struct TripListEntry {
   std::string id;
@@ -29,4 +29,4 @@ struct TripListEntry {
 // output, an odometer, or exactly one of obs and fixes; or a pulse rate that is no number.
 std::vector<TripListEntry> readTripList(const std::string& path);
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

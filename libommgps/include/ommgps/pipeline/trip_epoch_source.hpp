@@ -16,7 +16,7 @@
 #include "ommgps/io/odometer_csv_reader.hpp"
 #include "ommgps/odometer/odometer_counter.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 struct TripStreams {
   std::string observations;  // RINEX observation file, or empty
@@ -24,8 +24,8 @@ struct TripStreams {
   std::string fix_time_field = "time";
   std::string odometer;            // odometer CSV, or empty
   double pulses_per_metre = 0.0;   // for a `count` odometer; 0: from odo_m_per_count
-  double odo_time_offset_s = 0.0;  // s, RunParameters::odo_time_offset_s
-  double odo_merge_s = 0.5;        // s, RunParameters::odo_merge_s
+  double odo_time_offset_s = 0.0;  // s, io::RunParameters::odo_time_offset_s
+  double odo_merge_s = 0.5;        // s, io::RunParameters::odo_merge_s
   odometer::OdometerCounterParams counter;
 };
 
@@ -48,4 +48,4 @@ class TripEpochSource {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

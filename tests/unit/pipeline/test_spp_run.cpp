@@ -1,8 +1,8 @@
-// io::SppRun, the streamed SPP of a whole RINEX file, on real static stations against their
+// pipeline::SppRun, the streamed SPP of a whole RINEX file, on real static stations against their
 // known coordinates (RINEX header APPROX POSITION, ../shared/data/README.md), with and
 // without a DTM height aid.
 
-#include "ommgps/io/spp_run.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 #include "ommgps/io/dtm_geotiff_writer.hpp"
 #include "test_support.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 const char* kGeonetObs = "static/geonet-0759-3040-2005/07590920.05o";
@@ -110,14 +110,14 @@ std::string flatDtm(const Vec3& station, double height_m, const std::string& dir
   const Geodetic g = ecefToGeodetic(station);
   const auto en =
       geo::CrsTransform("EPSG:4326", crs).forward(Vec2(g.lon * kRadToDeg, g.lat * kRadToDeg));
-  HeightGrid grid;
+  io::HeightGrid grid;
   grid.cell_m = 100.0;
   grid.columns = grid.rows = 21;
   grid.first_node = *en + Vec2(-1000.0, 1000.0);
   grid.heights.assign(21 * 21, static_cast<float>(height_m));
   grid.crs_wkt = geo::describeCrs(crs).wkt;
   const std::string path = dir + "/flat.tif";
-  writeDtmGeoTiff(path, grid);
+  io::writeDtmGeoTiff(path, grid);
   return path;
 }
 
@@ -160,4 +160,4 @@ TEST(SppRun, MissingInputsAreInputErrorsNamingThem) {
 }
 
 }  // namespace
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

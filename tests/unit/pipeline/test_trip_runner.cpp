@@ -12,8 +12,8 @@
 #include <unistd.h>
 
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/io/trip_runner.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 #include "test_support.hpp"
 
@@ -36,7 +36,7 @@ const Vec2 kBetweenLegs(528400.0, 180990.0);
 struct TripResult {
   std::vector<TrackEpoch> ommgps, postprocessed;
   std::vector<RawFix> raw;
-  io::TripRunReport report;
+  pipeline::TripRunReport report;
 };
 
 bool same(double a, double b) {
@@ -96,11 +96,11 @@ class TripRunnerTest : public ::testing::Test {
     auto p = sim::presetParameters("suburban");
     p.seed = 5;
     sim::simulateTrip(p, io::readRouteLine(route.string(), {}), std::nullopt, *dir_);
-    io::TripSetupOptions so;
+    pipeline::TripSetupOptions so;
     so.route = route.string();
     so.dtm = (*dir_ / Files::kDtm).string();
     so.navigation = {(*dir_ / Files::kNavigation).string()};
-    setup_ = new io::TripSetup(so, io::RunParameters{}.engine.route);
+    setup_ = new pipeline::TripSetup(so, io::RunParameters{}.engine.route);
     truth_ = new std::vector<TruthSample>(snappedTruth());
   }
   static void TearDownTestSuite() {
@@ -147,7 +147,7 @@ class TripRunnerTest : public ::testing::Test {
   }
 
   static TripResult run(const std::string& beacons_csv, const io::RunParameters& params = {}) {
-    io::TripRunOptions o;
+    pipeline::TripRunOptions o;
     o.streams.observations = (*dir_ / Files::kObservations).string();
     o.streams.odometer = (*dir_ / Files::kOdometer).string();
     o.streams.pulses_per_metre = 4.0;  // the simulator's odometer
@@ -157,7 +157,7 @@ class TripRunnerTest : public ::testing::Test {
     o.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p, auto) {
       r.postprocessed.push_back({t, p.point, p.s2, PositionSource::odometer});
     };
-    r.report = *io::runTrip(*setup_, o, params, [&](long, const engine::EpochSolution& e) {
+    r.report = *pipeline::runTrip(*setup_, o, params, [&](long, const engine::EpochSolution& e) {
       const auto source = e.accepted ? PositionSource::gps_anchored : PositionSource::odometer;
       if (e.position) r.ommgps.push_back({e.time, e.position->point, e.position->s2, source});
       if (e.raw) r.raw.push_back({e.time, e.raw->en});
@@ -167,11 +167,11 @@ class TripRunnerTest : public ::testing::Test {
   }
 
   static fs::path* dir_;
-  static io::TripSetup* setup_;
+  static pipeline::TripSetup* setup_;
   static std::vector<TruthSample>* truth_;
 };
 fs::path* TripRunnerTest::dir_ = nullptr;
-io::TripSetup* TripRunnerTest::setup_ = nullptr;
+pipeline::TripSetup* TripRunnerTest::setup_ = nullptr;
 std::vector<TruthSample>* TripRunnerTest::truth_ = nullptr;
 
 }  // namespace
@@ -198,7 +198,7 @@ TEST_F(TripRunnerTest, SketchedPercentilesWithinTheirAccuracy) {
   sketched.evaluation.quantile_exact_epochs = 0;
   const TripResult exact = run(csv), approx = run(csv, sketched);
   const double a = sketched.evaluation.quantile_relative_accuracy;
-  for (auto track : {&io::TripRunReport::ommgps, &io::TripRunReport::postprocessed}) {
+  for (auto track : {&pipeline::TripRunReport::ommgps, &pipeline::TripRunReport::postprocessed}) {
     const TrajectoryErrors &x = *(exact.report.*track).truth, &y = *(approx.report.*track).truth;
     expectSameStatistics(x.total, y.total, "total");
     EXPECT_NEAR(y.p95_total_m, x.p95_total_m, a * x.p95_total_m);

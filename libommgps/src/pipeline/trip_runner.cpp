@@ -1,4 +1,4 @@
-#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 evaluation::TrackEpoch trackEpoch(const GpsTime& t, const geo::RoutePosition& p, bool gps) {
@@ -61,14 +61,14 @@ class TruthFollower {
   // None for a truth file without samples. The samples after the track are read for their
   // input errors only.
   std::optional<evaluation::TrajectoryErrors> finish() {
-    for (TruthSample s; reader_.next(s);) any_ = true;
+    for (io::TruthSample s; reader_.next(s);) any_ = true;
     if (!any_) return std::nullopt;
     return evaluator_.result();
   }
 
  private:
   void pull() {
-    TruthSample s;
+    io::TruthSample s;
     if (!reader_.next(s)) {
       ended_ = true;
       return;
@@ -80,7 +80,7 @@ class TruthFollower {
     evaluator_.addTruth({s.time, s.position, snap.at.s2, snap.tangent});
   }
 
-  TruthCsvReader reader_;
+  io::TruthCsvReader reader_;
   const geo::Route& route_;
   const geo::RouteParameters& rp_;
   evaluation::TrajectoryEvaluator evaluator_;
@@ -115,9 +115,9 @@ struct TrackEvaluator {
 // length: nothing per epoch is kept.
 class TripEvaluation {
  public:
-  TripEvaluation(const TripRunOptions& o, const geo::Route& route, const RunParameters& params)
+  TripEvaluation(const TripRunOptions& o, const geo::Route& route, const io::RunParameters& params)
       : route_(route), rp_(params.engine.route) {
-    if (!o.beacons.empty()) locator_.emplace(readBeaconCsv(o.beacons), o.beacons);
+    if (!o.beacons.empty()) locator_.emplace(io::readBeaconCsv(o.beacons), o.beacons);
     setUp(ommgps_, o.truth, params.evaluation);
     if (o.postprocess) setUp(postprocessed_, o.truth, params.evaluation);
   }
@@ -146,14 +146,15 @@ class TripEvaluation {
 
   const geo::Route& route_;
   const geo::RouteParameters& rp_;
-  std::optional<BeaconLocator> locator_;
+  std::optional<io::BeaconLocator> locator_;
   TrackEvaluator ommgps_, postprocessed_;
 };
 
 }  // namespace
 
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& o,
-                                     const RunParameters& params, const EpochProgress& progress) {
+                                     const io::RunParameters& params,
+                                     const EpochProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   TripRunReport report;
   report.notes = setup.notes();
@@ -166,8 +167,9 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   }
   TripEpochSource source(streams);
   engine::OmmgpsEngine engine(setup.context(), params.engine);
-  std::unique_ptr<MatchOutput> output;
-  if (!o.output.empty()) output = std::make_unique<MatchOutput>(o.output, setup.routeLine().crs);
+  std::unique_ptr<io::MatchOutput> output;
+  if (!o.output.empty())
+    output = std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
 
   TripEvaluation evaluation(o, setup.route(), params);
   engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {
@@ -207,4 +209,4 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   return report;
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

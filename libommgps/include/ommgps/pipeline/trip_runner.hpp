@@ -13,10 +13,10 @@
 #include "ommgps/evaluation/beacon_evaluation.hpp"
 #include "ommgps/evaluation/trajectory_errors.hpp"
 #include "ommgps/io/run_parameters.hpp"
-#include "ommgps/io/trip_epoch_source.hpp"
-#include "ommgps/io/trip_setup.hpp"
+#include "ommgps/pipeline/trip_epoch_source.hpp"
+#include "ommgps/pipeline/trip_setup.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 struct TripRunOptions {
   TripStreams streams;
@@ -62,7 +62,7 @@ struct TripRunReport {
 using EpochProgress = std::function<bool(long epoch, const engine::EpochSolution&)>;
 
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& options,
-                                     const RunParameters& params,
+                                     const io::RunParameters& params,
                                      const EpochProgress& progress = nullptr);
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

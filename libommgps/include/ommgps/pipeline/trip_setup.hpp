@@ -15,11 +15,11 @@
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/io/route_source.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 struct TripSetupOptions {
   std::string route;  // any line layer OGR reads, or a GTFS feed
-  RouteSourceOptions route_options;
+  io::RouteSourceOptions route_options;
   std::string dtm;                      // optional raster; without it heights are unknown
   std::vector<std::string> navigation;  // RINEX navigation files (RINEX mode)
   geo::FramesOptions frames;
@@ -32,7 +32,7 @@ class TripSetup {
   TripSetup(const TripSetupOptions& options, const geo::RouteParameters& route_params);
   // The same for a route line read elsewhere (e.g. a QGIS layer selection); options.route
   // and options.route_options are not used.
-  TripSetup(RouteLine line, const TripSetupOptions& options,
+  TripSetup(io::RouteLine line, const TripSetupOptions& options,
             const geo::RouteParameters& route_params);
   ~TripSetup();
 
@@ -42,12 +42,12 @@ class TripSetup {
   const geo::Frames& frames() const { return *frames_; }
   const geo::Terrain* terrain() const { return terrain_.get(); }
   const gnss::NavigationStore* navigation() const { return navigation_.get(); }
-  const RouteLine& routeLine() const { return line_; }
+  const io::RouteLine& routeLine() const { return line_; }
   // What the user should know: CRS picked, geoid used, fallbacks, DTM coverage, nav defects.
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
-  RouteLine line_;
+  io::RouteLine line_;
   std::unique_ptr<geo::Frames> frames_;
   std::unique_ptr<geo::Terrain> terrain_;
   std::unique_ptr<geo::Route> centreline_, route_;
@@ -55,4 +55,4 @@ class TripSetup {
   std::vector<std::string> notes_;
 };
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

@@ -1,11 +1,11 @@
-#include "ommgps/io/trip_epoch_source.hpp"
+#include "ommgps/pipeline/trip_epoch_source.hpp"
 
 #include <cmath>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/odometer/odometer_resampler.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 constexpr double kSameEpochS = 1e-3;  // GNSS and odometer times this close are one epoch
@@ -24,8 +24,8 @@ struct TripEpochSource::Impl {
 
   TripStreams streams;
   std::unique_ptr<gnss::RinexObservationReader> obs;
-  std::unique_ptr<FixSource> fixes;
-  std::unique_ptr<OdometerCsvReader> odo;
+  std::unique_ptr<io::FixSource> fixes;
+  std::unique_ptr<io::OdometerCsvReader> odo;
   odometer::OdometerCounter counter;
   // Holds the last reading given out and odo_next, the two around a GNSS epoch before odo_next.
   odometer::OdometerResampler resampler;
@@ -43,7 +43,7 @@ struct TripEpochSource::Impl {
   GpsTime gnssTime() const { return obs ? obs_next.time : fix_next.time; }
 
   void readOdometer() {
-    OdometerReading r;
+    io::OdometerReading r;
     odo_next.reset();
     if (!odo || !odo->next(r)) return;
     counter.next(r.value);
@@ -74,11 +74,11 @@ TripEpochSource::TripEpochSource(const TripStreams& s) : impl_(std::make_unique<
   if (!s.observations.empty()) {
     impl_->obs = std::make_unique<gnss::RinexObservationReader>(s.observations);
   } else if (!s.fixes.empty()) {
-    impl_->fixes = openFixSource(s.fixes, s.fix_time_field);
+    impl_->fixes = io::openFixSource(s.fixes, s.fix_time_field);
   }
   if (!s.odometer.empty()) {
-    impl_->odo = std::make_unique<OdometerCsvReader>(s.odometer);
-    if (impl_->odo->unit() == OdometerCsvReader::Unit::Pulses && s.pulses_per_metre <= 0.0 &&
+    impl_->odo = std::make_unique<io::OdometerCsvReader>(s.odometer);
+    if (impl_->odo->unit() == io::OdometerCsvReader::Unit::Pulses && s.pulses_per_metre <= 0.0 &&
         s.counter.metres_per_count == 1.0) {
       throw InputError(s.odometer,
                        "the odometer gives pulse counts (column 'count'): expected "
@@ -132,4 +132,4 @@ const gnss::RinexObservationReader* TripEpochSource::observationReader() const {
   return impl_->obs.get();
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ommgps/io/trip_epoch_source.hpp"
+#include "ommgps/pipeline/trip_epoch_source.hpp"
 #include "test_support.hpp"
 
 using namespace ommgps;
@@ -41,10 +41,10 @@ std::vector<Epoch> epochsOf(const std::vector<double>& fixes, const std::vector<
   for (double t : readings) o << stamp(t) << "," << 10.0 * t << "\n";
   f.close();
   o.close();
-  io::TripStreams streams;
+  pipeline::TripStreams streams;
   streams.fixes = (dir / "fixes.csv").string();
   streams.odometer = (dir / "odometer.csv").string();
-  io::TripEpochSource source(streams);
+  pipeline::TripEpochSource source(streams);
   const GpsTime t0 = *GpsTime::parseIso("2024-03-12T09:00:00");
   std::vector<Epoch> out;
   for (engine::EpochInput e; source.next(e);) {

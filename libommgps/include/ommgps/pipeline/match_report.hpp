@@ -4,18 +4,18 @@
 
 #include <string>
 
-#include "ommgps/io/trip_runner.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 // Keys: ommgps, ommgps_95, gps_only (each n, mean, sd, range, min, max, in m), epochs
 // (total, gps, odometer, none, ...), truth (mean, p95, ...) when a truth file was given,
 // postprocessed (the same for the forward-backward track), calibration, odometer, defects,
 // notes.
-std::string reportJson(const TripRunReport& report, const RunParameters& params);
+std::string reportJson(const TripRunReport& report, const io::RunParameters& params);
 void writeReportJson(const std::string& path, const TripRunReport& report,
-                     const RunParameters& params);
+                     const io::RunParameters& params);
 
 std::string paperTables(const TripRunReport& report);
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

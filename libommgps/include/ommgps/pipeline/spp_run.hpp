@@ -16,7 +16,7 @@
 #include "ommgps/gnss/spp_options.hpp"
 #include "ommgps/gnss/spp_solution.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 struct SppRunOptions {
   std::string observations;             // RINEX observation file (plain, gzip or Hatanaka)
@@ -61,4 +61,4 @@ class SppRun {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

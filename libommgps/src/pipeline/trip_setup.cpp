@@ -1,15 +1,15 @@
-#include "ommgps/io/trip_setup.hpp"
+#include "ommgps/pipeline/trip_setup.hpp"
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/polyline.hpp"
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 
 TripSetup::TripSetup(const TripSetupOptions& o, const geo::RouteParameters& rp)
-    : TripSetup(readRouteLine(o.route, o.route_options), o, rp) {}
+    : TripSetup(io::readRouteLine(o.route, o.route_options), o, rp) {}
 
-TripSetup::TripSetup(RouteLine line, const TripSetupOptions& o, const geo::RouteParameters& rp)
+TripSetup::TripSetup(io::RouteLine line, const TripSetupOptions& o, const geo::RouteParameters& rp)
     : line_(std::move(line)), frames_(std::make_unique<geo::Frames>(line_.crs, o.frames)) {
   notes_ = line_.notes;
   notes_.push_back("route: " + line_.description + ", CRS " + line_.crs_name);
@@ -52,4 +52,4 @@ engine::TripContext TripSetup::context() const {
   return {*centreline_, *route_, *frames_, terrain_.get(), navigation_.get()};
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

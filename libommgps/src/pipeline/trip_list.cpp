@@ -1,4 +1,4 @@
-#include "ommgps/io/trip_list.hpp"
+#include "ommgps/pipeline/trip_list.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -6,7 +6,7 @@
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/io/csv_table.hpp"
 
-namespace ommgps::io {
+namespace ommgps::pipeline {
 namespace {
 
 constexpr char kExpected[] =
@@ -17,7 +17,7 @@ constexpr char kExpected[] =
 // blank or absent.
 class Row {
  public:
-  Row(const CsvTable& t, const std::filesystem::path& folder) : t_(t), folder_(folder) {}
+  Row(const io::CsvTable& t, const std::filesystem::path& folder) : t_(t), folder_(folder) {}
   std::string text(const char* column) const {
     const auto c = t_.find(column);
     return c ? t_.field(*c) : std::string();
@@ -42,11 +42,11 @@ class Row {
     if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
     return (folder_ / p).string();
   }
-  const CsvTable& t_;
+  const io::CsvTable& t_;
   std::filesystem::path folder_;
 };
 
-TripListEntry entryOf(const CsvTable& t, const Row& row) {
+TripListEntry entryOf(const io::CsvTable& t, const Row& row) {
   TripListEntry e;
   e.line = t.line();
   e.id = row.text("id");
@@ -74,7 +74,7 @@ TripListEntry entryOf(const CsvTable& t, const Row& row) {
 }  // namespace
 
 std::vector<TripListEntry> readTripList(const std::string& path) {
-  CsvTable t(path);
+  io::CsvTable t(path);
   if (!t.find("out") || !t.find("odometer") || !(t.find("obs") || t.find("fixes"))) {
     throw InputError(path, 1, std::string("expected the columns ") + kExpected);
   }
@@ -85,4 +85,4 @@ std::vector<TripListEntry> readTripList(const std::string& path) {
   return trips;
 }
 
-}  // namespace ommgps::io
+}  // namespace ommgps::pipeline

@@ -1,0 +1,63 @@
+#pragma once
+// The per-satellite measurement model that every GNSS estimator shares (ALGORITHMS.md 7 and
+// 12): which satellites of an epoch are usable, their broadcast state at transmission, and,
+// at a receiver position, the elevation, ionosphere, troposphere, model-corrected
+// pseudorange and its variance. The SPP solver and the route-constrained estimator both use
+// it, so a model change reaches both.
+
+#include <optional>
+#include <vector>
+
+#include "ommgps/core/geodesy.hpp"
+#include "ommgps/gnss/navigation_store.hpp"
+#include "ommgps/gnss/observation.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
+#include "ommgps/gnss/spp_options.hpp"
+#include "ommgps/gnss/spp_solution.hpp"
+
+namespace ommgps::gnss {
+
+// A usable satellite of an epoch: its selected pseudorange and broadcast state at
+// transmission, which do not depend on the receiver position.
+struct SppCandidate {
+  SatelliteAtTransmission sat;
+  double pseudorange_m = 0.0;
+};
+
+// The satellite's motion at transmission, for range-rate (Doppler) rows: velocity in the
+// ECEF frame of that instant and the clock drift, by a central difference of the broadcast
+// record over +-1 ms. nullopt where the record is gone.
+struct SatelliteMotion {
+  Vec3 velocity = Vec3::Zero();  // m/s
+  double clock_drift = 0.0;      // s/s
+};
+std::optional<SatelliteMotion> satelliteMotion(const NavigationStore& nav,
+                                               const SatelliteAtTransmission& sat);
+
+// Carrier frequency of the band-1 signal the pseudorange selection picks, Hz.
+double carrierHz(const SatelliteAtTransmission& sat);
+
+class MeasurementModel {
+ public:
+  MeasurementModel(const SppOptions& options, const NavigationStore& nav)
+      : o_(options), nav_(nav) {}
+
+  // The epoch's satellites of the selected systems with a plausible pseudorange (the
+  // signal_selection.hpp choice) and a usable broadcast record; duplicates keep the first.
+  std::vector<SppCandidate> candidates(const ObservationEpoch& epoch) const;
+
+  // Fills u with the models of satellite c seen from rx (geodetic geo) at receive time t:
+  // azimuth and elevation, ionosphere and troposphere delays (zero when `atmosphere` is
+  // false or rx is not yet a position), the model-corrected pseudorange
+  // P + c dt_sv - I - T and its weight 1/variance (the SppOptions weighting).
+  void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
+                bool atmosphere, SppSatellite& u) const;
+
+  const SppOptions& options() const { return o_; }
+
+ private:
+  const SppOptions& o_;
+  const NavigationStore& nav_;
+};
+
+}  // namespace ommgps::gnss

@@ -1,0 +1,124 @@
+#include "ommgps/gnss/measurement_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "ommgps/gnss/ephemeris_glonass.hpp"
+#include "ommgps/gnss/ephemeris_kepler.hpp"
+#include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/saastamoinen.hpp"
+#include "ommgps/gnss/signal_selection.hpp"
+
+namespace ommgps::gnss {
+namespace {
+
+constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "no position"
+constexpr double kMotionStep_s = 1e-3;     // s, half the central difference of the motion
+
+bool plausible(const SatId& sat, double pr, const SppOptions& o) {
+  const bool high = sat.system == System::Beidou || sat.system == System::Qzss;
+  return pr >= o.pr_min_m && pr <= (high ? o.pr_max_high_orbit_m : o.pr_max_m);
+}
+
+struct StateAt {
+  Vec3 position;
+  double clock_s;
+};
+
+std::optional<StateAt> broadcastState(const NavigationStore& nav, const SatId& sat,
+                                      const GpsTime& t) {
+  if (sat.system == System::Glonass) {
+    const auto* g = nav.glonass(sat, t);
+    if (!g) return std::nullopt;
+    const EphemerisState s = glonassState(*g, t);
+    return StateAt{s.position, s.clock_s};
+  }
+  const auto* k = nav.kepler(sat, t);
+  if (!k) return std::nullopt;
+  const auto s = keplerState(*k, t);
+  if (!s) return std::nullopt;
+  return StateAt{s->position, s->clock_s};
+}
+
+}  // namespace
+
+double carrierHz(const SatelliteAtTransmission& s) {
+  switch (s.sat.system) {
+    case System::Beidou:
+      return 1561.098e6;
+    case System::Glonass:
+      return 1602.0e6 + 0.5625e6 * s.glonass_frequency;
+    default:
+      return kGpsL1Hz;
+  }
+}
+
+std::optional<SatelliteMotion> satelliteMotion(const NavigationStore& nav,
+                                               const SatelliteAtTransmission& sat) {
+  const auto before = broadcastState(nav, sat.sat, sat.transmission_time - kMotionStep_s);
+  const auto after = broadcastState(nav, sat.sat, sat.transmission_time + kMotionStep_s);
+  if (!before || !after) return std::nullopt;
+  SatelliteMotion m;
+  m.velocity = (after->position - before->position) / (2 * kMotionStep_s);
+  m.clock_drift = (after->clock_s - before->clock_s) / (2 * kMotionStep_s);
+  return m;
+}
+
+std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& epoch) const {
+  std::vector<SppCandidate> out;
+  std::set<SatId> seen;
+  for (const auto& obs : epoch.sats) {
+    if (std::find(o_.systems.begin(), o_.systems.end(), obs.sat.system) == o_.systems.end()) {
+      continue;
+    }
+    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
+    const auto sig = selectPseudorange(obs);
+    if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
+    const auto sat =
+        satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);
+    if (sat) out.push_back({*sat, sig->pseudorange_m});
+  }
+  return out;
+}
+
+void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
+                                const Geodetic& geo, bool atmosphere, SppSatellite& u) const {
+  u.sat = c.sat.sat;
+  u.position = c.sat.position;
+  u.clock_s = c.sat.clock_s;
+  u.pseudorange_m = c.pseudorange_m;
+  u.azel = azimuthElevation(geo, (c.sat.position - rx).normalized());
+  const bool models = atmosphere && rx.norm() > kMinAprioriRadius;
+  double var_iono = 0.0;
+  u.iono_m = 0.0;
+  if (models && o_.use_ionosphere) {
+    const auto& k = nav_.klobuchar();
+    if (k) {
+      const double scale = kGpsL1Hz / carrierHz(c.sat);
+      u.iono_m = klobucharDelay(*k, geo, u.azel, t) * scale * scale;
+      var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
+    } else {
+      var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;
+    }
+  }
+  const double sin_el = std::sin(u.azel.elevation);
+  u.tropo_m = models && o_.use_troposphere
+                  ? saastamoinenDelay(geo.lat, geo.h, u.azel.elevation, o_.atmosphere)
+                  : 0.0;
+  const double var_tropo =
+      models && o_.use_troposphere ? std::pow(o_.tropo_sigma_m / (sin_el + 0.1), 2) : 0.0;
+  u.corrected_pseudorange_m =
+      c.pseudorange_m + kSpeedOfLight * c.sat.clock_s - u.iono_m - u.tropo_m;
+  if (o_.weighting == SppWeighting::Uniform) {
+    u.weight = 1.0;
+    return;
+  }
+  const double s = std::max(sin_el, 0.05);  // no infinite sigma below the horizon
+  const double var = o_.sigma_a_m * o_.sigma_a_m + std::pow(o_.sigma_b_m / s, 2) +
+                     c.sat.variance_m2 + var_iono + var_tropo +
+                     o_.sigma_codebias_m * o_.sigma_codebias_m;
+  u.weight = 1.0 / var;
+}
+
+}  // namespace ommgps::gnss
