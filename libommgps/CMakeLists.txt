@@ -31,7 +31,7 @@ function(ommgps_module name)
          ${include_root}/ommgps/${module} SYMBOLIC)
   endforeach()
 
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   if(sources)
     add_library(ommgps_${name} STATIC ${sources})
     target_include_directories(ommgps_${name} PUBLIC ${include_root})

@@ -291,10 +291,9 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
   const bool want_postprocessed =
       options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")));
   if (want_postprocessed) {
-    options.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p,
-                                   std::optional<double> z) {
-      postprocessed.add(io::postprocessedRow(t, p, z),
-                        pointZ({p.point.x(), p.point.y(), z.value_or(0.0)}));
+    options.on_postprocessed = [&](const engine::SmoothedEpoch& s, std::optional<double> z) {
+      const auto& p = s.position.point;
+      postprocessed.add(io::postprocessedRow(s, z), pointZ({p.x(), p.y(), z.value_or(0.0)}));
     };
   }
   const long total = odometerRows(QString::fromStdString(options.streams.odometer));

@@ -2,7 +2,7 @@
 // The trip the engine targets run on: an L-shaped 1.2 km route in British National Grid
 // (the engine tests' route), its centre-line and the offset line 5 m to the left.
 
-#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/engine/paper/ommgps_engine.hpp"
 #include "ommgps/geo/polyline.hpp"
 
 namespace ommgps::fuzz {

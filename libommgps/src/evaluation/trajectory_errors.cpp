@@ -68,6 +68,10 @@ std::optional<EpochError> TrajectoryEvaluator::addTrack(const TrackEpoch& e) {
   total_q_.add(err.total_m);
   abs_along_q_.add(std::abs(err.along_m));
   abs_cross_q_.add(std::abs(err.cross_m));
+  if (std::isfinite(e.bound95_m)) {
+    ++bounded_;
+    within_bound_ += err.total_m <= e.bound95_m;
+  }
   return err;
 }
 
@@ -81,6 +85,9 @@ TrajectoryErrors TrajectoryEvaluator::result() const {
   r.p95_total_m = total_q_.quantile(0.95);
   r.p95_abs_along_m = abs_along_q_.quantile(0.95);
   r.p95_abs_cross_m = abs_cross_q_.quantile(0.95);
+  r.bounded = bounded_;
+  r.within_bound95 =
+      bounded_ ? static_cast<double>(within_bound_) / bounded_ : ErrorStatistics::kNaN;
   return r;
 }
 

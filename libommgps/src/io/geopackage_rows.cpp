@@ -57,6 +57,7 @@ struct GeoPackageRows::TableRows {
   std::vector<FieldDef> fields;
   std::int32_t srs_id = 0;
   bool z = false;
+  bool has_geometry = true;  // false: an attributes table (no gpkg_geometry_columns row)
   std::unique_ptr<Statement> insert;
   std::optional<std::string> count_trigger;  // GDAL's insert trigger, dropped meanwhile
   std::optional<Envelope> extent;            // of this session's geometries
@@ -86,18 +87,21 @@ GeoPackageRows::GeoPackageRows(const std::string& path, const std::vector<Table>
   }
 }
 
-// Its geometry column, srs_id and Z flag, its attribute columns as the table has them (after
-// the fid and the geometry) and its INSERT. GDAL's per-row count trigger out of the way.
+// Its geometry column (none for an attributes table), srs_id and Z flag, its attribute
+// columns as the table has them (after the fid and the geometry) and its INSERT. GDAL's
+// per-row count trigger out of the way.
 void GeoPackageRows::prepare(TableRows& t) {
   Statement geometry(db_,
                      "SELECT column_name, srs_id, z FROM gpkg_geometry_columns "
                      "WHERE lower(table_name) = lower(?)");
   geometry.bind(1, t.name);
-  if (!geometry.step()) t.fail(db_, "not in gpkg_geometry_columns");
-  const std::string geometry_column =
-      reinterpret_cast<const char*>(sqlite3_column_text(geometry.handle(), 0));
-  t.srs_id = static_cast<std::int32_t>(sqlite3_column_int64(geometry.handle(), 1));
-  t.z = sqlite3_column_int(geometry.handle(), 2) != 0;
+  std::string geometry_column;
+  t.has_geometry = geometry.step();
+  if (t.has_geometry) {
+    geometry_column = reinterpret_cast<const char*>(sqlite3_column_text(geometry.handle(), 0));
+    t.srs_id = static_cast<std::int32_t>(sqlite3_column_int64(geometry.handle(), 1));
+    t.z = sqlite3_column_int(geometry.handle(), 2) != 0;
+  }
 
   Statement info(db_, "PRAGMA table_info(" + quotedIdentifier(t.name) + ")");
   std::vector<std::string> columns;
@@ -114,12 +118,15 @@ void GeoPackageRows::prepare(TableRows& t) {
     throw std::runtime_error(db_.path() + ": table '" + t.name + "': its columns are not the " +
                              std::to_string(t.fields.size()) + " fields of the layer");
   }
-  std::string sql =
-      "INSERT INTO " + quotedIdentifier(t.name) + " (" + quotedIdentifier(geometry_column);
-  for (const auto& c : columns) sql += ", " + quotedIdentifier(c);
-  sql += ") VALUES (?";
-  for (std::size_t i = 0; i < columns.size(); ++i) sql += ", ?";
-  t.insert = std::make_unique<Statement>(db_, sql + ")");
+  std::vector<std::string> inserted;
+  if (t.has_geometry) inserted.push_back(geometry_column);
+  inserted.insert(inserted.end(), columns.begin(), columns.end());
+  std::string sql = "INSERT INTO " + quotedIdentifier(t.name) + " (", values = ") VALUES (";
+  for (std::size_t i = 0; i < inserted.size(); ++i) {
+    sql += (i ? ", " : "") + quotedIdentifier(inserted[i]);
+    values += i ? ", ?" : "?";
+  }
+  t.insert = std::make_unique<Statement>(db_, sql + values + ")");
 
   const std::string trigger_name = "trigger_insert_feature_count_" + t.name;
   Statement trigger(db_, "SELECT sql FROM sqlite_master WHERE type = 'trigger' AND name = ?");
@@ -153,11 +160,12 @@ void GeoPackageRows::insert(TableRows& t, const std::vector<FieldValue>& values,
   sqlite3_stmt* s = t.insert->handle();
   if (geometry) {
     sqlite3_bind_blob(s, 1, blob_.data(), static_cast<int>(blob_.size()), SQLITE_STATIC);
-  } else {
+  } else if (t.has_geometry) {
     sqlite3_bind_null(s, 1);
   }
+  const int first = t.has_geometry ? 2 : 1;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const int at = static_cast<int>(i) + 2;
+    const int at = static_cast<int>(i) + first;
     const FieldValue& v = values[i];
     if (const auto* d = std::get_if<double>(&v)) {
       sqlite3_bind_double(s, at, *d);  // NaN: SQLite stores NULL

@@ -41,6 +41,9 @@ FieldValue isoText(const GpsTime& t) {
   }
   return FieldValue(iso);
 }
+FieldValue count(int n) {  // -1: unknown
+  return n >= 0 ? integer(n) : FieldValue();
+}
 FieldValue check(const matching::CriterionCheck& c) {
   return c.evaluated ? real(c.value) : FieldValue();
 }
@@ -62,11 +65,13 @@ const std::vector<EpochColumn> kPositionColumns = {
      [](const EpochSolution& e) { return e.position ? real(e.position->s3) : FieldValue(); }},
     {"source", FieldType::kString,
      [](const EpochSolution& e) { return text(engine::sourceName(e.source)); }},
-    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); }},
+    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); },
+     true},
     {"reject_reason", FieldType::kString,
      [](const EpochSolution& e) {
        return e.accepted ? FieldValue() : text(matching::reasonName(e.reject));
-     }},
+     },
+     true},
     {"no_raw_reason", FieldType::kString,
      [](const EpochSolution& e) {
        return e.no_raw_reason.empty() ? FieldValue() : text(e.no_raw_reason);
@@ -82,21 +87,22 @@ const std::vector<EpochColumn> kPositionColumns = {
        return e.raw ? real(e.raw->centreline_distance_m) : FieldValue();
      }},
     {"distance_error_m", FieldType::kReal,
-     [](const EpochSolution& e) { return check(e.criteria.distance_error); }},
+     [](const EpochSolution& e) { return check(e.criteria.distance_error); }, true},
     {"bearing_error_deg", FieldType::kReal,
      [](const EpochSolution& e) {
        const auto& c = e.criteria.bearing_error;
        return c.evaluated ? real(c.value * 180.0 / 3.14159265358979323846) : FieldValue();
-     }},
+     },
+     true},
     {"cdop_residual_m", FieldType::kReal,
-     [](const EpochSolution& e) { return check(e.criteria.cdop_residual); }},
+     [](const EpochSolution& e) { return check(e.criteria.cdop_residual); }, true},
     {"centreline_distance_m", FieldType::kReal,
-     [](const EpochSolution& e) { return check(e.criteria.centreline_distance); }},
+     [](const EpochSolution& e) { return check(e.criteria.centreline_distance); }, true},
     {"nsat_change", FieldType::kReal,
-     [](const EpochSolution& e) { return check(e.criteria.satellite_count); }},
+     [](const EpochSolution& e) { return check(e.criteria.satellite_count); }, true},
     {"odometer_step_error_m", FieldType::kReal,
-     [](const EpochSolution& e) { return check(e.criteria.odometer_step); }},
-    {"cdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.cdop); }},
+     [](const EpochSolution& e) { return check(e.criteria.odometer_step); }, true},
+    {"cdop", FieldType::kReal, [](const EpochSolution& e) { return real(e.cdop); }, true},
     {"nsat", FieldType::kInteger,
      [](const EpochSolution& e) {
        return e.raw && e.raw->nsat >= 0 ? integer(e.raw->nsat) : FieldValue();
@@ -106,17 +112,32 @@ const std::vector<EpochColumn> kPositionColumns = {
     {"height_aided", FieldType::kInteger,
      [](const EpochSolution& e) { return e.raw ? integer(e.raw->height_aided) : FieldValue(); }},
     {"cor_corrected", FieldType::kInteger,
-     [](const EpochSolution& e) { return e.cor ? integer(e.cor_corrected) : FieldValue(); }},
+     [](const EpochSolution& e) { return e.cor ? integer(e.cor_corrected) : FieldValue(); }, true},
     {"longtrack_shift_m", FieldType::kReal,
-     [](const EpochSolution& e) { return e.accepted ? real(e.longtrack_shift_m) : FieldValue(); }},
+     [](const EpochSolution& e) { return e.accepted ? real(e.longtrack_shift_m) : FieldValue(); },
+     true},
     {"odometer_step_m", FieldType::kReal, [](const EpochSolution& e) { return real(e.dd_m); }},
-    {"gps_step_m", FieldType::kReal, [](const EpochSolution& e) { return real(e.dD_m); }},
-    {"factor", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.factor); }},
-    {"C", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c_global); }},
-    {"Ct", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.ct); }},
-    {"C0", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c0); }},
+    {"gps_step_m", FieldType::kReal, [](const EpochSolution& e) { return real(e.dD_m); }, true},
+    {"factor", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.factor); },
+     true},
+    {"C", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c_global); },
+     true},
+    {"Ct", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.ct); }, true},
+    {"C0", FieldType::kReal, [](const EpochSolution& e) { return real(e.calibration.c0); }, true},
     {"branch", FieldType::kString,
-     [](const EpochSolution& e) { return text(odometer::branchName(e.calibration.branch)); }},
+     [](const EpochSolution& e) { return text(odometer::branchName(e.calibration.branch)); }, true},
+    {"sigma_along_m", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.estimate.sigma_along_m); }},
+    {"bound95_m", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.estimate.bound95_m); }},
+    {"speed_mps", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.estimate.speed_mps); }},
+    {"odo_scale", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.estimate.odo_scale); }},
+    {"clock_bias_m", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.estimate.clock_bias_m); }},
+    {"nsat_used", FieldType::kInteger,
+     [](const EpochSolution& e) { return count(e.estimate.nsat_used); }},
 };
 
 const std::vector<EpochColumn> kRawColumns = {
@@ -134,16 +155,37 @@ const std::vector<EpochColumn> kRawColumns = {
      [](const EpochSolution& e) { return real(e.raw->centreline_distance_m); }},
     {"within_gate", FieldType::kInteger,
      [](const EpochSolution& e) { return integer(e.raw->within_gate); }},
-    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); }},
+    {"accepted", FieldType::kInteger, [](const EpochSolution& e) { return integer(e.accepted); },
+     true},
     {"reject_reason", FieldType::kString,
      [](const EpochSolution& e) {
        return e.accepted ? FieldValue() : text(matching::reasonName(e.reject));
-     }},
+     },
+     true},
+    {"estimated_error_m", FieldType::kReal,
+     [](const EpochSolution& e) { return real(e.raw->estimated_error_m); }},
 };
 
-const std::vector<FieldDef> kPostprocessedFields = {
-    {"time", FieldType::kTime}, {"x", FieldType::kReal},        {"y", FieldType::kReal},
-    {"z", FieldType::kReal},    {"chainage", FieldType::kReal}, {"chainage_3d", FieldType::kReal}};
+// The estimator's own accuracy, in the positions and postprocessed tables alike.
+const std::vector<FieldDef> kEstimateFields = {
+    {"sigma_along_m", FieldType::kReal}, {"bound95_m", FieldType::kReal},
+    {"speed_mps", FieldType::kReal},     {"odo_scale", FieldType::kReal},
+    {"clock_bias_m", FieldType::kReal},  {"nsat_used", FieldType::kInteger}};
+
+const std::vector<FieldDef> kPostprocessedFields = [] {
+  std::vector<FieldDef> f = {{"time", FieldType::kTime},     {"x", FieldType::kReal},
+                             {"y", FieldType::kReal},        {"z", FieldType::kReal},
+                             {"chainage", FieldType::kReal}, {"chainage_3d", FieldType::kReal},
+                             {"source", FieldType::kString}};
+  f.insert(f.end(), kEstimateFields.begin(), kEstimateFields.end());
+  return f;
+}();
+
+const std::vector<FieldDef> kSatelliteFields = {
+    {"time", FieldType::kTime},          {"sat", FieldType::kString},
+    {"elevation_deg", FieldType::kReal}, {"azimuth_deg", FieldType::kReal},
+    {"residual_m", FieldType::kReal},    {"weight", FieldType::kReal},
+    {"used", FieldType::kInteger}};
 
 const std::vector<FieldDef> kBeaconFields = {
     {"id", FieldType::kString},        {"time", FieldType::kTime},
@@ -206,7 +248,7 @@ class CsvTableOutput {
   std::string buf_;
 };
 
-enum Table { kPositions, kRaw, kPostprocessed, kBeacons, kTables };
+enum Table { kPositions, kRaw, kPostprocessed, kBeacons, kSatellites, kTables };
 
 }  // namespace
 
@@ -226,7 +268,10 @@ std::vector<FieldDef> fieldsOf(const std::vector<EpochColumn>& columns) {
 void fillRow(const std::vector<EpochColumn>& columns, const EpochSolution& e,
              std::vector<FieldValue>& row) {
   row.resize(columns.size());
-  for (size_t i = 0; i < columns.size(); ++i) row[i] = columns[i].value(e);
+  const bool tight = e.estimator == engine::EstimatorKind::tight;
+  for (size_t i = 0; i < columns.size(); ++i) {
+    row[i] = tight && columns[i].paper_only ? FieldValue() : columns[i].value(e);
+  }
 }
 
 std::vector<FieldValue> rowOf(const std::vector<EpochColumn>& columns, const EpochSolution& e) {
@@ -241,9 +286,31 @@ const std::vector<FieldDef>& beaconFields() {
   return kBeaconFields;
 }
 
-std::vector<FieldValue> postprocessedRow(const GpsTime& t, const geo::RoutePosition& p,
-                                         std::optional<double> z) {
-  return {isoText(t), real(p.point.x()), real(p.point.y()), real(z), real(p.s2), real(p.s3)};
+const std::vector<FieldDef>& satelliteFields() {
+  return kSatelliteFields;
+}
+
+std::vector<FieldValue> postprocessedRow(const engine::SmoothedEpoch& e, std::optional<double> z) {
+  const auto& p = e.position;
+  const auto& a = e.estimate;
+  return {isoText(e.time),
+          real(p.point.x()),
+          real(p.point.y()),
+          real(z),
+          real(p.s2),
+          real(p.s3),
+          text(engine::sourceName(e.source)),
+          real(a.sigma_along_m),
+          real(a.bound95_m),
+          real(a.speed_mps),
+          real(a.odo_scale),
+          real(a.clock_bias_m),
+          count(a.nsat_used)};
+}
+
+std::vector<FieldValue> satelliteRow(const GpsTime& t, const engine::SatelliteResidual& s) {
+  return {isoText(t),         text(s.sat.str()), real(s.elevation_deg), real(s.azimuth_deg),
+          real(s.residual_m), real(s.weight),    integer(s.used)};
 }
 
 std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
@@ -267,7 +334,7 @@ std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
 
 struct MatchOutput::Impl {
   std::unique_ptr<VectorWriter> gpkg;
-  int layers[kTables] = {-1, -1, -1, -1};
+  int layers[kTables] = {-1, -1, -1, -1, -1};
   std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
   std::vector<FieldValue> epoch_row;  // kept across epochs, so its storage is reused
@@ -299,6 +366,8 @@ MatchOutput::MatchOutput(const std::string& path, const std::string& crs)
     impl_->layers[kPostprocessed] =
         impl_->gpkg->addLayer("postprocessed", GeometryType::kPoint25D, kPostprocessedFields);
     impl_->layers[kBeacons] = impl_->gpkg->addLayer("beacons", GeometryType::kPoint, kBeaconFields);
+    impl_->layers[kSatellites] =
+        impl_->gpkg->addLayer("satellites", GeometryType::kNone, kSatelliteFields);
   } else if (ext == ".csv") {
     impl_->csv_path = path;
     impl_->csv[kPositions] = std::make_unique<CsvTableOutput>(path, fieldsOf(kPositionColumns));
@@ -316,18 +385,22 @@ void MatchOutput::add(const EpochSolution& e) {
   }
   fillRow(kPositionColumns, e, impl_->epoch_row);
   impl_->row(kPositions, at, impl_->epoch_row, {}, "");
-  if (e.raw) {
-    const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
-    static const std::vector<FieldDef> kRawFields = fieldsOf(kRawColumns);
-    fillRow(kRawColumns, e, impl_->epoch_row);
-    impl_->row(kRaw, raw, impl_->epoch_row, kRawFields, "raw_fixes");
+  for (const auto& s : e.satellites) {
+    impl_->row(kSatellites, std::nullopt, satelliteRow(e.time, s), kSatelliteFields, "satellites");
   }
 }
 
-void MatchOutput::addPostprocessed(const GpsTime& t, const geo::RoutePosition& p,
-                                   std::optional<double> z) {
+void MatchOutput::addRawFix(const EpochSolution& e) {
+  const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
+  static const std::vector<FieldDef> kRawFields = fieldsOf(kRawColumns);
+  fillRow(kRawColumns, e, impl_->epoch_row);
+  impl_->row(kRaw, raw, impl_->epoch_row, kRawFields, "raw_fixes");
+}
+
+void MatchOutput::addPostprocessed(const engine::SmoothedEpoch& e, std::optional<double> z) {
+  const auto& p = e.position;
   const Vec3 xyz(p.point.x(), p.point.y(), z.value_or(0.0));
-  impl_->row(kPostprocessed, xyz, postprocessedRow(t, p, z), kPostprocessedFields, "postprocessed");
+  impl_->row(kPostprocessed, xyz, postprocessedRow(e, z), kPostprocessedFields, "postprocessed");
 }
 
 void MatchOutput::addBeacons(const evaluation::BeaconReport& report,

@@ -387,6 +387,72 @@ void addEvaluation(TableBuilder& t) {
          FIELD(evaluation.beacon_time_offset_s));
 }
 
+// The estimator choice and the tight estimator's own numbers (engine/tight/tight_parameters.hpp).
+void addEstimator(TableBuilder& t) {
+  using engine::EstimatorKind;
+  using engine::RobustLoss;
+  t.group("estimator");
+  t.choice<EstimatorKind>("estimator", "which estimator positions the trip",
+                          {{"paper", EstimatorKind::paper}, {"tight", EstimatorKind::tight}},
+                          FIELD(engine.estimator));
+  t.group("tight");
+  t.real("pr_sigma_m", "m", "pseudorange sigma, elevation-independent part",
+         FIELD(engine.tight.pr_sigma_m), 1e-3);
+  t.real("pr_sigma_el_m", "m", "pseudorange sigma divided by sin(elevation)",
+         FIELD(engine.tight.pr_sigma_el_m), 0.0);
+  t.real("cn0_ref_dbhz", "dB-Hz", "below this C/N0 the variance grows by 10^(dCN0/10); 0: off",
+         FIELD(engine.tight.cn0_ref_dbhz), 0.0, 60.0);
+  t.real("pr_correlation_s", "s", "error correlation time: variance x this/dt at shorter dt",
+         FIELD(engine.tight.pr_correlation_s), 0.0);
+  t.real("doppler_sigma_mps", "m/s", "range-rate sigma from Doppler",
+         FIELD(engine.tight.doppler_sigma_mps), 1e-4);
+  t.real("fix_sigma_m", "m", "along-route sigma of a GPS-derived fix",
+         FIELD(engine.tight.fix_sigma_m), 1e-3);
+  t.choice<RobustLoss>("robust_loss", "per-satellite robust weighting",
+                       {{"cauchy", RobustLoss::cauchy}, {"huber", RobustLoss::huber}},
+                       FIELD(engine.tight.robust_loss));
+  t.real("robust_c", "", "scale of the robust loss, in sigmas", FIELD(engine.tight.robust_c), 0.1,
+         100.0);
+  t.integer("irls_iterations", "", "reweighted Gauss-Newton steps per epoch",
+            FIELD(engine.tight.irls_iterations), 1, 50);
+  t.real("gate_sigmas", "", "measurements beyond this many sigmas are dropped for the epoch",
+         FIELD(engine.tight.gate_sigmas), 0.5);
+  t.real("odo_sigma_m", "m", "odometer step sigma, constant part", FIELD(engine.tight.odo_sigma_m),
+         1e-4);
+  t.real("odo_sigma_frac", "", "odometer step sigma per metre of step",
+         FIELD(engine.tight.odo_sigma_frac), 0.0, 1.0);
+  t.real("scale_init_sigma", "", "first sigma of the odometer scale factor",
+         FIELD(engine.tight.scale_init_sigma), 1e-6, 1.0);
+  t.real("scale_rw", "1/sqrt(s)", "random walk of the odometer scale factor",
+         FIELD(engine.tight.scale_rw), 0.0);
+  t.real("speed_rw_mps", "m/s/sqrt(s)", "speed random walk beyond the odometer step",
+         FIELD(engine.tight.speed_rw_mps), 1e-4);
+  t.real("accel_sigma_mps2", "m/s^2", "acceleration noise without an odometer",
+         FIELD(engine.tight.accel_sigma_mps2), 1e-4);
+  t.real("clock_rw_m", "m/sqrt(s)", "receiver clock bias random walk",
+         FIELD(engine.tight.clock_rw_m), 1e-3);
+  t.real("clock_drift_rw_mps", "m/s/sqrt(s)", "receiver clock drift random walk",
+         FIELD(engine.tight.clock_drift_rw_mps), 1e-4);
+  t.real("route_sigma_m", "m", "error of the route line itself (cross-track and along)",
+         FIELD(engine.tight.route_sigma_m), 0.0);
+  t.real("init_grid_m", "m", "cell of the chainage search", FIELD(engine.tight.init_grid_m), 0.05,
+         100.0);
+  t.real("init_peak_window_m", "m", "half-width of the search mode's mass",
+         FIELD(engine.tight.init_peak_window_m), 0.1);
+  t.real("init_peak_mass", "", "the mode's share of the posterior that starts the filter",
+         FIELD(engine.tight.init_peak_mass), 0.0, 1.0);
+  t.integer("init_max_epochs", "", "GNSS epochs after which the search's mode is taken",
+            FIELD(engine.tight.init_max_epochs), 1, 100000);
+  t.real("init_speed_max_mps", "m/s", "search without an odometer: speed limit",
+         FIELD(engine.tight.init_speed_max_mps), 0.0);
+  t.integer("reacquire_epochs", "", "inconsistent GNSS epochs in a row before a new search",
+            FIELD(engine.tight.reacquire_after_epochs), 1, 100000);
+  t.real("reacquire_window_m", "m", "half-width of the reacquisition search",
+         FIELD(engine.tight.reacquire_window_m), 1.0);
+  t.real("smoother_lag_s", "s", "each smoothed epoch sees at least this much later data",
+         FIELD(engine.tight.smoother_lag_s), 0.0);
+}
+
 #undef FIELD
 
 }  // namespace
@@ -399,6 +465,7 @@ ParameterRegistry::ParameterRegistry() {
   addMatching(t);
   addOdometer(t);
   addEvaluation(t);
+  addEstimator(t);
 }
 
 const ParameterRegistry::Binding& ParameterRegistry::find(const std::string& name) const {

@@ -43,6 +43,8 @@ OGRwkbGeometryType ogrType(GeometryType g) {
       return wkbPoint25D;
     case GeometryType::kLineString25D:
       return wkbLineString25D;
+    case GeometryType::kNone:
+      return wkbNone;
   }
   return wkbUnknown;
 }
@@ -184,8 +186,9 @@ struct VectorWriter::Impl {
     const bool packed =
         geopackage && (geometry == GeometryType::kPoint || geometry == GeometryType::kPoint25D);
     const char* no_index[] = {"SPATIAL_INDEX=NO", nullptr};
-    OGRLayer* l = dataset->CreateLayer(name.c_str(), &srs, ogrType(geometry),
-                                       const_cast<char**>(packed ? no_index : nullptr));
+    OGRLayer* l =
+        dataset->CreateLayer(name.c_str(), geometry == GeometryType::kNone ? nullptr : &srs,
+                             ogrType(geometry), const_cast<char**>(packed ? no_index : nullptr));
     if (!l) throw InputError(path, "cannot create layer '" + name + "': " + CPLGetLastErrorMsg());
     if (packed) packed_indexes.push_back({l->GetName(), l->GetFIDColumn(), l->GetGeometryColumn()});
     for (const auto& f : fields) {

@@ -66,7 +66,13 @@ void addTrack(json& j, const TrackEvaluation& e) {
                     {"from_gps", b.from_gps},       {"from_odometer", b.from_odometer},
                     {"from_mixed", b.from_mixed},   {"list", beaconsJson(b)}};
   }
-  if (e.truth) j["truth"] = truthJson(*e.truth);
+  if (e.truth) {
+    j["truth"] = truthJson(*e.truth);
+    if (e.truth->bounded) {
+      j["uncertainty"] = {{"n", e.truth->bounded},
+                          {"within_bound95", number(e.truth->within_bound95)}};
+    }
+  }
 }
 
 std::string fmt(double v, const char* f = "%.1f") {
@@ -80,6 +86,7 @@ std::string fmt(double v, const char* f = "%.1f") {
 
 std::string reportJson(const TripRunReport& r, const io::RunParameters& params) {
   json j;
+  j["estimator"] = std::string(engine::estimatorName(r.estimator));
   addTrack(j, r.ommgps);
   const auto& c = r.epochs;
   j["epochs"] = {{"total", c.total},
@@ -96,6 +103,11 @@ std::string reportJson(const TripRunReport& r, const io::RunParameters& params) 
     json pp;
     addTrack(pp, r.postprocessed);
     j["postprocessed"] = pp;
+  }
+  if (r.raw_error_estimate) {
+    j["raw_error_estimate"] = {
+        {"n", r.raw_error_estimate->n},
+        {"median_abs_diff_m", number(r.raw_error_estimate->median_abs_diff_m)}};
   }
   const auto& cal = r.final_calibration;
   j["calibration"] = {
@@ -158,14 +170,27 @@ std::string paperTables(const TripRunReport& r) {
       << " of " << b.beacons.size() << "\n";
   };
   table2("Table 2  OMMGPS at the beacons", r.ommgps);
-  table2("         post-processed (forward-backward)", r.postprocessed);
+  table2(r.estimator == engine::EstimatorKind::tight ? "         post-processed (smoothed)"
+                                                     : "         post-processed (forward-backward)",
+         r.postprocessed);
   const auto truth = [&](const char* title, const TrackEvaluation& e) {
     if (!e.truth) return;
     o << title << ": mean " << fmt(e.truth->total.mean, "%.2f") << " m, 95th percentile "
-      << fmt(e.truth->p95_total_m, "%.2f") << " m over " << e.truth->matched << " epochs\n";
+      << fmt(e.truth->p95_total_m, "%.2f") << " m over " << e.truth->matched << " epochs";
+    if (e.truth->bounded) {
+      o << ", " << fmt(100.0 * e.truth->within_bound95) << " % within bound95_m";
+    }
+    o << "\n";
   };
-  truth("Per-epoch error against the truth, OMMGPS", r.ommgps);
+  truth(r.estimator == engine::EstimatorKind::tight ? "Per-epoch error against the truth, tight"
+                                                    : "Per-epoch error against the truth, OMMGPS",
+        r.ommgps);
   truth("Per-epoch error against the truth, post-processed", r.postprocessed);
+  if (r.raw_error_estimate && r.raw_error_estimate->n) {
+    o << "Raw fixes' estimated error against their true error: median |difference| "
+      << fmt(r.raw_error_estimate->median_abs_diff_m, "%.2f") << " m over "
+      << r.raw_error_estimate->n << " fixes\n";
+  }
   return o.str();
 }
 

@@ -5,7 +5,8 @@
 #include <memory>
 
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/engine/odometer_bridging.hpp"
+#include "ommgps/engine/estimator.hpp"
+#include "ommgps/evaluation/quantile_sketch.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
 #include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
@@ -14,9 +15,11 @@
 namespace ommgps::pipeline {
 namespace {
 
-evaluation::TrackEpoch trackEpoch(const GpsTime& t, const geo::RoutePosition& p, bool gps) {
+evaluation::TrackEpoch trackEpoch(const GpsTime& t, const geo::RoutePosition& p, bool gps,
+                                  double bound95_m) {
   return {t, p.point, p.s2,
-          gps ? evaluation::PositionSource::gps_anchored : evaluation::PositionSource::odometer};
+          gps ? evaluation::PositionSource::gps_anchored : evaluation::PositionSource::odometer,
+          bound95_m};
 }
 
 void count(const engine::EpochSolution& e, TripRunReport& r) {
@@ -36,7 +39,7 @@ void count(const engine::EpochSolution& e, TripRunReport& r) {
   if (e.raw) {
     ++c.raw;
     if (e.raw->height_aided) ++c.spp_aided;
-    if (e.raw->within_gate) {
+    if (e.raw->within_gate && e.estimator == engine::EstimatorKind::paper) {
       ++c.raw_in_gate;
       ++r.reject_reasons[std::string(e.accepted ? "accepted" : matching::reasonName(e.reject))];
     }
@@ -53,9 +56,9 @@ class TruthFollower {
                 const evaluation::EvaluationParams& p)
       : reader_(path), route_(route), rp_(rp), evaluator_(p) {}
 
-  void add(const evaluation::TrackEpoch& e) {
+  std::optional<evaluation::EpochError> add(const evaluation::TrackEpoch& e) {
     while (!ended_ && evaluator_.needsTruthAfter(e.t)) pull();
-    evaluator_.addTrack(e);
+    return evaluator_.addTrack(e);
   }
 
   // None for a truth file without samples. The samples after the track are read for their
@@ -86,6 +89,76 @@ class TruthFollower {
   evaluation::TrajectoryEvaluator evaluator_;
   std::optional<double> s_pred_;
   bool ended_ = false, any_ = false;
+};
+
+// The raw fixes wait for the smoothed position at their time: their estimated error is their
+// horizontal distance from it. They are held only while the smoother holds those epochs.
+class RawFixQueue {
+ public:
+  using Sink = std::function<void(engine::EpochSolution&)>;
+  RawFixQueue(bool smoothed, Sink sink) : smoothed_(smoothed), sink_(std::move(sink)) {}
+
+  void add(const engine::EpochSolution& e) {
+    engine::EpochSolution raw;  // what the raw_fixes table reads, without the rest
+    raw.time = e.time;
+    raw.estimator = e.estimator;
+    raw.accepted = e.accepted;
+    raw.reject = e.reject;
+    engine::RawFix fix = *e.raw;
+    fix.satellites = {};
+    raw.raw = std::move(fix);
+    held_.push_back(std::move(raw));
+    if (!smoothed_) flush(e.time, std::nullopt);
+  }
+  // A smoothed position: the fixes up to its time are delivered, a fix at its time with its
+  // distance from it.
+  void smoothed(const GpsTime& t, const Vec2& en) { flush(t, en); }
+  void finish() {
+    while (!held_.empty()) deliver(std::nullopt);
+  }
+
+ private:
+  void flush(const GpsTime& t, const std::optional<Vec2>& en) {
+    while (!held_.empty() && held_.front().time <= t) {
+      deliver(held_.front().time == t ? en : std::nullopt);
+    }
+  }
+  void deliver(const std::optional<Vec2>& smoothed_en) {
+    engine::EpochSolution& e = held_.front();
+    if (smoothed_en) e.raw->estimated_error_m = (e.raw->en - *smoothed_en).norm();
+    sink_(e);
+    held_.pop_front();
+  }
+
+  bool smoothed_;
+  Sink sink_;
+  std::deque<engine::EpochSolution> held_;
+};
+
+// How well the raw fixes' estimated errors match their true errors against the truth.
+class RawErrorCheck {
+ public:
+  RawErrorCheck(const std::string& truth, const geo::Route& route, const geo::RouteParameters& rp,
+                const evaluation::EvaluationParams& p)
+      : route_(route),
+        truth_(truth, route, rp, p),
+        diff_(p.quantile_relative_accuracy, p.quantile_exact_epochs) {}
+
+  void add(const engine::EpochSolution& e) {
+    const auto& raw = *e.raw;
+    const auto error = truth_.add({e.time, raw.en, route_.snap(raw.en).at.s2});
+    if (error && raw.estimated_error_m)
+      diff_.add(std::fabs(*raw.estimated_error_m - error->total_m));
+  }
+  RawErrorEstimate finish() {
+    truth_.finish();
+    return {diff_.size(), diff_.size() ? diff_.quantile(0.5) : NAN};
+  }
+
+ private:
+  const geo::Route& route_;
+  TruthFollower truth_;
+  evaluation::QuantileSketch diff_;
 };
 
 // The evaluations of one output track, fed as its epochs stream by.
@@ -120,6 +193,9 @@ class TripEvaluation {
     if (!o.beacons.empty()) locator_.emplace(io::readBeaconCsv(o.beacons), o.beacons);
     setUp(ommgps_, o.truth, params.evaluation);
     if (o.postprocess) setUp(postprocessed_, o.truth, params.evaluation);
+    if (o.postprocess && !o.truth.empty()) {
+      raw_check_.emplace(o.truth, route_, rp_, params.evaluation);
+    }
   }
 
   void addOmmgps(const evaluation::TrackEpoch& e) {
@@ -131,11 +207,16 @@ class TripEvaluation {
     ommgps_.addRaw(f);
     postprocessed_.addRaw(f);
   }
+  // A raw fix whose estimated error is known (or never will be).
+  void addRawEstimate(const engine::EpochSolution& e) {
+    if (raw_check_) raw_check_->add(e);
+  }
 
   void finish(TripRunReport& r) {
     if (locator_) r.beacons = locator_->locate(route_, rp_);
     r.ommgps = ommgps_.finish(r.beacons);
     r.postprocessed = postprocessed_.finish(r.beacons);  // empty without post-processing
+    if (raw_check_) r.raw_error_estimate = raw_check_->finish();
   }
 
  private:
@@ -148,6 +229,7 @@ class TripEvaluation {
   const geo::RouteParameters& rp_;
   std::optional<io::BeaconLocator> locator_;
   TrackEvaluator ommgps_, postprocessed_;
+  std::optional<RawErrorCheck> raw_check_;
 };
 
 }  // namespace
@@ -157,6 +239,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
                                      const EpochProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   TripRunReport report;
+  report.estimator = params.engine.estimator;
   report.notes = setup.notes();
   TripStreams streams = o.streams;
   streams.counter = params.odometer;
@@ -166,37 +249,51 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
   }
   TripEpochSource source(streams);
-  engine::OmmgpsEngine engine(setup.context(), params.engine);
   std::unique_ptr<io::MatchOutput> output;
-  if (!o.output.empty())
+  if (!o.output.empty()) {
     output = std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
+  }
 
   TripEvaluation evaluation(o, setup.route(), params);
-  engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {
-    evaluation.addPostprocessed(trackEpoch(b.time, b.position, b.anchor));
-    if (!output && !o.on_postprocessed) return;
-    const auto z = setup.terrain() ? setup.terrain()->height(b.position.point) : std::nullopt;
-    if (output) output->addPostprocessed(b.time, b.position, z);
-    if (o.on_postprocessed) o.on_postprocessed(b.time, b.position, z);
+  RawFixQueue raws(o.postprocess, [&](engine::EpochSolution& e) {
+    evaluation.addRawEstimate(e);
+    if (output) output->addRawFix(e);
   });
+  engine::SmoothedSink smoothed;
+  if (o.postprocess) {
+    smoothed = [&](const engine::SmoothedEpoch& s) {
+      evaluation.addPostprocessed(trackEpoch(
+          s.time, s.position, s.source == engine::PositionSource::gps, s.estimate.bound95_m));
+      raws.smoothed(s.time, s.position.point);
+      if (!output && !o.on_postprocessed) return;
+      const auto z = setup.terrain() ? setup.terrain()->height(s.position.point) : std::nullopt;
+      if (output) output->addPostprocessed(s, z);
+      if (o.on_postprocessed) o.on_postprocessed(s, z);
+    };
+  }
+  const auto estimator = engine::makeEstimator(setup.context(), params.engine, smoothed);
   engine::EpochInput in;
   long n = 0;
   while (source.next(in)) {
-    const engine::EpochSolution e = engine.push(in);
+    const engine::EpochSolution e = estimator->push(in);
     count(e, report);
     // Table 1's "GPS only": the satellites of the aided fix give a position without the
     // height row where their unaided geometry (the unit-weight DOP) is full rank. This
     // equals solving each epoch again unaided on every trip tried (canyon, suburban,
     // smartLoc) at a twentieth of the cost.
     if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report.epochs.spp_unaided;
-    if (e.position) evaluation.addOmmgps(trackEpoch(e.time, *e.position, e.accepted));
+    if (e.position) {
+      evaluation.addOmmgps(trackEpoch(e.time, *e.position, e.source == engine::PositionSource::gps,
+                                      e.estimate.bound95_m));
+    }
     if (e.raw) evaluation.addRaw({e.time, e.raw->en});
-    if (o.postprocess) bridge.add(e);
     if (output) output->add(e);
+    if (e.raw) raws.add(e);
     report.final_calibration = e.calibration;
     if (progress && !progress(++n, e)) return std::nullopt;
   }
-  if (o.postprocess) bridge.finish();
+  estimator->finish();
+  raws.finish();
   report.odometer_events = source.odometerEvents();
   report.defects = source.defects();
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bad_input_files.hpp"
-#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/engine/paper/ommgps_engine.hpp"
 #include "ommgps/geo/polyline.hpp"
 
 namespace ommgps::test {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "ommgps/core/input_error.hpp"
-#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/engine/paper/ommgps_engine.hpp"
 #include "ommgps/geo/polyline.hpp"
 
 using namespace ommgps;

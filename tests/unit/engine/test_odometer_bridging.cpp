@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "ommgps/engine/odometer_bridging.hpp"
+#include "ommgps/engine/paper/odometer_bridging.hpp"
 
 using namespace ommgps;
 

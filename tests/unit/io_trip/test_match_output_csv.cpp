@@ -84,29 +84,63 @@ TEST(MatchOutputCsv, RowsAreTheContractText) {
   const auto dir = test::scratchDir("match_output_csv");
   MatchOutput out((dir / "m.csv").string(), "EPSG:27700");
   out.add(epochWithoutRaw());
-  out.add(acceptedEpoch());
+  const auto accepted_epoch = acceptedEpoch();
+  out.add(accepted_epoch);
+  out.addRawFix(accepted_epoch);
   out.commit();
 
   const std::string header =
       "time,x,y,z,chainage,chainage_3d,source,accepted,reject_reason,no_raw_reason,raw_x,raw_y,"
       "raw_h,raw_distance_m,distance_error_m,bearing_error_deg,cdop_residual_m,"
       "centreline_distance_m,nsat_change,odometer_step_error_m,cdop,nsat,pdop,height_aided,"
-      "cor_corrected,longtrack_shift_m,odometer_step_m,gps_step_m,factor,C,Ct,C0,branch\n";
+      "cor_corrected,longtrack_shift_m,odometer_step_m,gps_step_m,factor,C,Ct,C0,branch,"
+      "sigma_along_m,bound95_m,speed_mps,odo_scale,clock_bias_m,nsat_used\n";
+  const std::string no_estimate(6, ',');  // the paper's loop has no covariance: NULL
   const std::string without_raw =
       "2024-03-12T09:00:00.000,,,,,,none,0,no_raw,\"gate, \"\"far\"\"\"" +
       std::string(18, ',') +  // raw_x .. gps_step_m: NULL
-      ",1,1,,,odo_only\n";
+      ",1,1,,,odo_only" + no_estimate + "\n";
   const std::string accepted =
       "2024-03-12T09:00:01.000,527000.8339,180005,30.76881197,0.833868423,1e+21,gps,1,,,"
       "527000.8339,180004.2914,86.15269256,4.291413526,1.117751202,28.64788976,-1.5e-12,"
       "4.291413526,0,,0.632455532,8,3.462876497,1,1,0,0.833868423,1.23456789e+11,1.0000001,"
-      "0.99,1.5,-2.5e-05,gps_runin_j_ge_k\n";
+      "0.99,1.5,-2.5e-05,gps_runin_j_ge_k" +
+      no_estimate + "\n";
   EXPECT_EQ(readText(dir / "m.csv"), header + without_raw + accepted);
   EXPECT_EQ(readText(dir / "m-raw_fixes.csv"),
             "time,x,y,h,nsat,pdop,hdop,height_aided,centreline_distance_m,within_gate,accepted,"
-            "reject_reason\n"
+            "reject_reason,estimated_error_m\n"
             "2024-03-12T09:00:01.000,527000.8339,180004.2914,86.15269256,8,3.462876497,1.6,1,"
-            "4.291413526,1,1,\n");
+            "4.291413526,1,1,,\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "m-satellites.csv"));  // no satellite rows
+}
+
+// Under the tight estimator the paper's columns are NULL, its own are filled, and each
+// satellite of the epoch is a row of the satellites table.
+TEST(MatchOutputCsv, TightEpochsFillTheirOwnColumnsAndTheSatellitesTable) {
+  const auto dir = test::scratchDir("match_output_csv_tight");
+  MatchOutput out((dir / "m.csv").string(), "EPSG:27700");
+  engine::EpochSolution e = acceptedEpoch();
+  e.estimator = engine::EstimatorKind::tight;
+  e.estimate = {0.75, 4.5, 12.25, 1.0125, -1234.5, 7};
+  e.satellites = {{{gnss::System::Gps, 5}, 30.5, 181.25, -2.5, 0.875, true},
+                  {{gnss::System::Galileo, 12}, 8.0, 90.0, 61.0, 0.0, false}};
+  e.raw->estimated_error_m = 3.25;
+  out.add(e);
+  out.addRawFix(e);
+  out.commit();
+  EXPECT_EQ(readText(dir / "m.csv").substr(readText(dir / "m.csv").find('\n') + 1),
+            "2024-03-12T09:00:01.000,527000.8339,180005,30.76881197,0.833868423,1e+21,gps,,,,"
+            "527000.8339,180004.2914,86.15269256,4.291413526,,,,,,,,8,3.462876497,1,,,"
+            "0.833868423,,,,,,,0.75,4.5,12.25,1.0125,-1234.5,7\n");
+  EXPECT_EQ(
+      readText(dir / "m-raw_fixes.csv").substr(readText(dir / "m-raw_fixes.csv").find('\n') + 1),
+      "2024-03-12T09:00:01.000,527000.8339,180004.2914,86.15269256,8,3.462876497,1.6,1,"
+      "4.291413526,1,,,3.25\n");
+  EXPECT_EQ(readText(dir / "m-satellites.csv"),
+            "time,sat,elevation_deg,azimuth_deg,residual_m,weight,used\n"
+            "2024-03-12T09:00:01.000,G05,30.5,181.25,-2.5,0.875,1\n"
+            "2024-03-12T09:00:01.000,E12,8,90,61,0,0\n");
 }
 
 // Rows past the writer's block size arrive whole and in order.

@@ -154,8 +154,9 @@ class TripRunnerTest : public ::testing::Test {
     o.beacons = beacons_csv;
     o.truth = (*dir_ / Files::kTruth).string();
     TripResult r;
-    o.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p, auto) {
-      r.postprocessed.push_back({t, p.point, p.s2, PositionSource::odometer});
+    o.on_postprocessed = [&](const engine::SmoothedEpoch& s, auto) {
+      r.postprocessed.push_back(
+          {s.time, s.position.point, s.position.s2, PositionSource::odometer});
     };
     r.report = *pipeline::runTrip(*setup_, o, params, [&](long, const engine::EpochSolution& e) {
       const auto source = e.accepted ? PositionSource::gps_anchored : PositionSource::odometer;

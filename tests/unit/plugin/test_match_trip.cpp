@@ -90,7 +90,7 @@ class MatchTripTest : public ::testing::Test {
     o.streams.pulses_per_metre = 4.0;
     o.beacons = (*trip_ / Files::kBeacons).string();
     Direct d;
-    o.on_postprocessed = [&](const auto&, const auto&, auto) { ++d.postprocessed; };
+    o.on_postprocessed = [&](const auto&, auto) { ++d.postprocessed; };
     d.report = *ommgps::pipeline::runTrip(setup, o, params, [&](long, const auto& e) {
       d.epochs.push_back(e);
       return true;

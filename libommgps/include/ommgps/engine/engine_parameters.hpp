@@ -2,6 +2,7 @@
 // Every tunable number of the OMMGPS epoch loop, gathered from the modules that own them
 // (each documented once where it is declared) plus the engine's own choices below.
 
+#include "ommgps/engine/tight/tight_parameters.hpp"
 #include "ommgps/geo/route.hpp"
 #include "ommgps/gnss/spp_options.hpp"
 #include "ommgps/matching/cdop.hpp"
@@ -44,17 +45,25 @@ enum class CalibDistanceSource {
   raw_3d,           // |Raw_t - Raw_t-1| with DTM heights [R]
 };
 
+// Which estimator positions the trip (engine/estimator.hpp).
+enum class EstimatorKind {
+  paper,  // the OMMGPS loop of Taylor et al. (2006) [P]
+  tight,  // every satellite and epoch, route-constrained, smoothed (ALGORITHMS.md 12) [D]
+};
+
 struct EngineParameters {
-  gnss::SppOptions spp;                                    // single point positioning, §7
-  HeightAidingParams height;                               // §7.8
-  geo::RouteParameters route;                              // offset line and snap window, §1.3
-  matching::MatchingCriteriaParams criteria;               // §2.5
-  matching::CdopParams cdop;                               // §3
-  matching::LongTrackParams longtrack;                     // §2.7
-  matching::VirtualDgpsParams vdgps;                       // §2.6
-  odometer::OdometerCalibrationParams calibration;         // §4
-  OutputPolicy output = OutputPolicy::odometer_always;     // [P] 6m
-  OdoAnchor odo_anchor = OdoAnchor::prev_ref_if_accepted;  // [P]/[R]
+  EstimatorKind estimator = EstimatorKind::paper;
+  TightParameters tight;       // the tight estimator's own numbers; it shares spp, height, route
+  gnss::SppOptions spp;        // single point positioning, §7
+  HeightAidingParams height;   // §7.8
+  geo::RouteParameters route;  // offset line and snap window, §1.3
+  matching::MatchingCriteriaParams criteria;                                  // §2.5
+  matching::CdopParams cdop;                                                  // §3
+  matching::LongTrackParams longtrack;                                        // §2.7
+  matching::VirtualDgpsParams vdgps;                                          // §2.6
+  odometer::OdometerCalibrationParams calibration;                            // §4
+  OutputPolicy output = OutputPolicy::odometer_always;                        // [P] 6m
+  OdoAnchor odo_anchor = OdoAnchor::prev_ref_if_accepted;                     // [P]/[R]
   CalibDistanceSource calib_distance = CalibDistanceSource::ref_chainage_3d;  // [R]
   // s, a calibration sample runs from the last accepted epoch when at most one epoch plus
   // this much earlier; 0: consecutive epochs only, as the paper. Long samples (between

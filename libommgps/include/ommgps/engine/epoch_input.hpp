@@ -18,4 +18,8 @@ struct EpochInput {
   std::optional<double> odometer_m;
 };
 
+// Values no reader delivers but an API caller might, refused before they reach PROJ: an
+// InputError naming the epoch for a non-finite odometer distance or fix.
+void checkEpochInput(const EpochInput& in);
+
 }  // namespace ommgps::engine

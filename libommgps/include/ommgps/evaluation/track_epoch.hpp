@@ -2,6 +2,8 @@
 // The plain records the evaluations read: OMMGPS's output per epoch and the raw GPS fixes.
 // The engine and the readers fill them; evaluation needs neither.
 
+#include <cmath>
+
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
 
@@ -19,6 +21,7 @@ struct TrackEpoch {
   Vec2 en = Vec2::Zero();   // Out (E, N), m
   double chainage_m = 0.0;  // Out's chainage along the route line R, m
   PositionSource source = PositionSource::odometer;
+  double bound95_m = NAN;  // m, the estimator's 95 % horizontal bound; NaN: none
 };
 
 struct RawFix {

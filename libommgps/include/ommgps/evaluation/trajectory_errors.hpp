@@ -35,6 +35,9 @@ struct TrajectoryErrors {
   double p95_total_m = ErrorStatistics::kNaN;
   double p95_abs_along_m = ErrorStatistics::kNaN;
   double p95_abs_cross_m = ErrorStatistics::kNaN;
+  // Of the matched epochs that carry a 95 % bound, how many, and the share truly within it.
+  std::size_t bounded = 0;
+  double within_bound95 = ErrorStatistics::kNaN;
 };
 
 // The errors as the two series stream by, in memory flat in their length. Truth is
@@ -61,6 +64,7 @@ class TrajectoryEvaluator {
   std::size_t unmatched_ = 0;
   RunningStatistics total_, along_, cross_;
   QuantileSketch total_q_, abs_along_q_, abs_cross_q_;
+  std::size_t bounded_ = 0, within_bound_ = 0;
 };
 
 // The same over whole series, both time-ordered.

@@ -54,6 +54,7 @@ class MeasurementModel {
                 bool atmosphere, SppSatellite& u) const;
 
   const SppOptions& options() const { return o_; }
+  const NavigationStore& navigation() const { return nav_; }
 
  private:
   const SppOptions& o_;

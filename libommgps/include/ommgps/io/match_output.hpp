@@ -1,15 +1,17 @@
 #pragma once
 // The outputs of a matched trip, written whole or not at all: a GeoPackage with the layers
 // `positions` (one feature per epoch), `raw_fixes` (one per Raw), `postprocessed` (the
-// forward-backward positions) and `beacons` (accuracy at each beacon), or a CSV of the
-// positions with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv
-// and <stem>-beacons.csv. The column names are a contract (README).
+// smoothed positions), `beacons` (accuracy at each beacon) and `satellites` (a table without
+// geometry: each satellite's residual and weight at each epoch), or a CSV of the positions
+// with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv,
+// <stem>-beacons.csv and <stem>-satellites.csv. The column names are a contract (README).
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "ommgps/engine/epoch_solution.hpp"
+#include "ommgps/engine/estimator.hpp"
 #include "ommgps/evaluation/beacon_evaluation.hpp"
 #include "ommgps/io/vector_writer.hpp"
 
@@ -20,6 +22,7 @@ struct EpochColumn {
   const char* name;
   FieldType type;
   FieldValue (*value)(const engine::EpochSolution&);
+  bool paper_only = false;  // the paper's loop only: NULL under the tight estimator
 };
 const std::vector<EpochColumn>& positionColumns();
 const std::vector<EpochColumn>& rawFixColumns();
@@ -32,8 +35,9 @@ void fillRow(const std::vector<EpochColumn>& columns, const engine::EpochSolutio
 // The columns of the postprocessed and beacons tables and one row of each, for callers
 // that write the tables elsewhere (the QGIS plugin's sinks).
 const std::vector<FieldDef>& postprocessedFields();
-std::vector<FieldValue> postprocessedRow(const GpsTime& t, const geo::RoutePosition& p,
-                                         std::optional<double> z);
+std::vector<FieldValue> postprocessedRow(const engine::SmoothedEpoch& e, std::optional<double> z);
+const std::vector<FieldDef>& satelliteFields();
+std::vector<FieldValue> satelliteRow(const GpsTime& t, const engine::SatelliteResidual& s);
 const std::vector<FieldDef>& beaconFields();
 std::vector<FieldValue> beaconRow(const evaluation::BeaconError& error,
                                   const evaluation::Beacon& beacon);
@@ -44,8 +48,11 @@ class MatchOutput {
   MatchOutput(const std::string& path, const std::string& crs);
   ~MatchOutput();  // without commit() nothing replaces an existing output
 
+  // The epoch's position and its satellites.
   void add(const engine::EpochSolution& epoch);
-  void addPostprocessed(const GpsTime& t, const geo::RoutePosition& p, std::optional<double> z);
+  // Its raw fix (epoch.raw set), once its estimated error is known.
+  void addRawFix(const engine::EpochSolution& epoch);
+  void addPostprocessed(const engine::SmoothedEpoch& e, std::optional<double> z);
   void addBeacons(const evaluation::BeaconReport& report,
                   const std::vector<evaluation::Beacon>& beacons);
   void commit();

@@ -21,7 +21,8 @@ struct FieldDef {
   FieldType type = FieldType::kReal;
 };
 
-enum class GeometryType { kPoint, kLineString, kPoint25D, kLineString25D };
+// kNone: a table without geometry (a GeoPackage attributes table), rows by addRecord().
+enum class GeometryType { kPoint, kLineString, kPoint25D, kLineString25D, kNone };
 
 // std::monostate writes NULL (e.g. a height the DTM does not have).
 using FieldValue = std::variant<std::monostate, double, std::int64_t, std::string>;

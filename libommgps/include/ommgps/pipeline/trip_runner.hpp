@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ommgps/core/defect_tally.hpp"
+#include "ommgps/engine/estimator.hpp"
 #include "ommgps/evaluation/beacon_evaluation.hpp"
 #include "ommgps/evaluation/trajectory_errors.hpp"
 #include "ommgps/io/run_parameters.hpp"
@@ -23,11 +24,10 @@ struct TripRunOptions {
   std::string beacons;      // beacons CSV, optional
   std::string truth;        // truth CSV, optional
   std::string output;       // .gpkg or .csv, optional (nothing written without it)
-  bool postprocess = true;  // also run the forward-backward bridge
-  // Called with each post-processed position as the bridge delivers it (z: the DTM height
+  bool postprocess = true;  // also run the estimator's smoother (paper: the bridge)
+  // Called with each post-processed position as the smoother delivers it (z: the DTM height
   // there, if any), for callers that write their own outputs (the QGIS plugin).
-  std::function<void(const GpsTime&, const geo::RoutePosition&, std::optional<double> z)>
-      on_postprocessed;
+  std::function<void(const engine::SmoothedEpoch&, std::optional<double> z)> on_postprocessed;
 };
 
 struct EpochCounts {
@@ -45,13 +45,22 @@ struct TrackEvaluation {
   std::optional<evaluation::TrajectoryErrors> truth;
 };
 
+// The raw fixes' estimated errors (distance from the smoothed track) against their true
+// errors (distance from the truth).
+struct RawErrorEstimate {
+  std::size_t n = 0;               // raw fixes with both
+  double median_abs_diff_m = NAN;  // m, median |estimated - true|
+};
+
 struct TripRunReport {
+  engine::EstimatorKind estimator = engine::EstimatorKind::paper;
   EpochCounts epochs;
   TrackEvaluation ommgps, postprocessed;
   std::vector<evaluation::Beacon> beacons;  // the truth points on the route line
   odometer::CalibrationStep final_calibration;
   odometer::CounterEventCounts odometer_events;
-  std::map<std::string, long> reject_reasons;  // epochs with a Raw in the gate, by reason
+  std::map<std::string, long> reject_reasons;          // epochs with a Raw in the gate, by reason
+  std::optional<RawErrorEstimate> raw_error_estimate;  // with a truth and post-processing
   DefectTally defects;
   std::vector<std::string> notes;
   double seconds = 0.0;  // wall time of the run

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/engine/paper/ommgps_engine.hpp"
 #include "ommgps/geo/frames.hpp"
 #include "ommgps/geo/route.hpp"
 #include "ommgps/geo/terrain.hpp"

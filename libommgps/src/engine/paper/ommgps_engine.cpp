@@ -1,4 +1,4 @@
-#include "ommgps/engine/ommgps_engine.hpp"
+#include "ommgps/engine/paper/ommgps_engine.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -368,23 +368,8 @@ void OmmgpsEngine::State::remember(const EpochSolution& out, const EpochInput& i
   }
 }
 
-namespace {
-// Values no reader delivers but an API caller might: refused before they reach PROJ.
-void checkInput(const EpochInput& in) {
-  const std::string where = "epoch " + in.time.iso();
-  if (in.odometer_m && !std::isfinite(*in.odometer_m)) {
-    throw InputError(where, "the odometer distance is not a finite number");
-  }
-  if (in.fix &&
-      (!std::isfinite(in.fix->lat) || !std::isfinite(in.fix->lon) ||
-       std::fabs(in.fix->lat) > kPi / 2 || (in.fix->height && !std::isfinite(*in.fix->height)))) {
-    throw InputError(where, "the fix has no finite latitude, longitude and height");
-  }
-}
-}  // namespace
-
 EpochSolution OmmgpsEngine::State::push(const EpochInput& in) {
-  checkInput(in);
+  checkEpochInput(in);
   if (prev && in.time <= prev->time) {
     throw InputError("epoch " + in.time.iso(),
                      "epochs must come in increasing time; the previous was " + prev->time.iso());

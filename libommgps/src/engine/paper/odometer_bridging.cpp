@@ -1,4 +1,4 @@
-#include "ommgps/engine/odometer_bridging.hpp"
+#include "ommgps/engine/paper/odometer_bridging.hpp"
 
 namespace ommgps::engine {
 

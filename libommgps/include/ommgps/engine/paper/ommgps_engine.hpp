@@ -9,21 +9,9 @@
 #include "ommgps/engine/engine_parameters.hpp"
 #include "ommgps/engine/epoch_input.hpp"
 #include "ommgps/engine/epoch_solution.hpp"
-#include "ommgps/geo/frames.hpp"
-#include "ommgps/geo/route.hpp"
-#include "ommgps/geo/terrain.hpp"
-#include "ommgps/gnss/navigation_store.hpp"
+#include "ommgps/engine/trip_context.hpp"
 
 namespace ommgps::engine {
-
-// What stays fixed for a trip. The engine keeps references: they must outlive it.
-struct TripContext {
-  const geo::Route& centreline;  // the road centre-line L (criterion 4, the gate)
-  const geo::Route& route;       // the offset line R: snapping, odometer walk, output
-  const geo::Frames& frames;
-  const geo::Terrain* terrain = nullptr;              // DTM; nullptr: route vertex heights
-  const gnss::NavigationStore* navigation = nullptr;  // RINEX mode only
-};
 
 class OmmgpsEngine {
  public:

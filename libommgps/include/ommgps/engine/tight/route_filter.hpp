@@ -1,0 +1,72 @@
+#pragma once
+// The state and its Gaussian of the route-constrained estimator (ALGORITHMS.md 12), and the
+// two steps of a filter on it: the motion model's prediction, and a robust update by
+// iteratively reweighted Gauss-Newton on the posterior cost
+//
+//   J(x) = (x - x_pred)' P_pred^-1 (x - x_pred) + sum_j w_j (r_j(x) / sigma_j)^2,
+//
+// where r_j = z_j - h_j(x) and each weight w_j = loss'(u_j) / u_j of the normalised residual
+// u_j = r_j / sigma_j is refreshed at every iterate (Cauchy or Huber). A measurement a
+// reflection has moved by many sigmas is voted down by the others instead of pulling the
+// state; P_post = (P_pred^-1 + H' W H)^-1 with the final weights.
+//
+// State: chainage s (m, 3D, along the route), speed ds/dt (m/s), odometer scale factor;
+// with GNSS also the receiver clock drift (m/s) and one clock bias per system (m).
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "ommgps/engine/tight/tight_parameters.hpp"
+
+namespace ommgps::engine {
+
+enum StateIndex { kChainage = 0, kSpeed = 1, kScale = 2, kClockDrift = 3, kFirstClock = 4 };
+
+struct Gaussian {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd P;
+};
+
+// The measurements of one update at one iterate of the state.
+struct Linearisation {
+  Eigen::VectorXd residual;  // z - h(x)
+  Eigen::MatrixXd H;         // dh/dx
+  Eigen::VectorXd sigma;     // > 0
+};
+using MeasurementModelFn = std::function<void(const Eigen::VectorXd& x, Linearisation& out)>;
+
+struct UpdateResult {
+  Eigen::VectorXd residual;  // post-fit, at the final state
+  Eigen::VectorXd weight;    // final robust weights; 0 where gated
+  std::vector<bool> used;    // within the gate
+};
+
+class RouteFilter {
+ public:
+  // clocks: system clock biases in the state (0: no GNSS ranges, no drift either).
+  RouteFilter(int clocks, const TightParameters& params);
+
+  int dimension() const { return static_cast<int>(state_.x.size()); }
+  bool hasClocks() const { return clocks_ > 0; }
+  const Gaussian& state() const { return state_; }
+  void reset(const Gaussian& g) { state_ = g; }
+
+  // Advances by dt (s, > 0) with an odometer step dd (m), or at constant speed without one.
+  // Returns the transition matrix F it applied.
+  Eigen::MatrixXd predict(double dt, std::optional<double> dd);
+
+  // Robust update from the model; start: the first iterate (nullopt: the prediction).
+  UpdateResult update(const MeasurementModelFn& model,
+                      const std::optional<Eigen::VectorXd>& start = std::nullopt);
+
+ private:
+  double weight(double u) const;
+
+  int clocks_;
+  const TightParameters& p_;
+  Gaussian state_;
+};
+
+}  // namespace ommgps::engine

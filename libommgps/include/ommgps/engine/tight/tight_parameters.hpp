@@ -1,0 +1,63 @@
+#pragma once
+// Every tunable number of the route-constrained tight estimator (ALGORITHMS.md 12 [D]). The
+// defaults were chosen over the smartLoc Berlin drive and the simulated london-canyon trip,
+// seeds 1-8, together (README "The tight estimator"); none is fitted to one trace.
+
+namespace ommgps::engine {
+
+enum class RobustLoss {
+  cauchy,  // w = 1 / (1 + (u/c)^2): a reflected signal's weight falls to ~0
+  huber,   // w = min(1, c/|u|): linear beyond c, never voted out entirely
+};
+
+struct TightParameters {
+  // Pseudorange sigma: sqrt(a^2 + (b / sin el)^2) before the C/N0 and correlation factors,
+  // with the SPP's orbit, ionosphere and troposphere variances added.
+  double pr_sigma_m = 2.0;     // m, a: elevation-independent code noise and multipath
+  double pr_sigma_el_m = 2.0;  // m, b: the part that grows at low elevation
+  // dB-Hz. Below it the variance grows by 10^((ref - C/N0)/10): weak signals in a street are
+  // mostly reflections. 0 turns C/N0 weighting off.
+  double cn0_ref_dbhz = 45.0;
+  // s. Code multipath and NLOS errors stay for seconds: at epoch spacing dt shorter than
+  // this, the variance is multiplied by this / dt, so a 5 Hz receiver does not count one
+  // reflection five times a second.
+  double pr_correlation_s = 1.0;
+  double doppler_sigma_mps = 0.3;  // m/s, range-rate sigma from D (before C/N0 weighting)
+  double fix_sigma_m = 5.0;        // m, along-route sigma of a GPS-derived fix (--fixes)
+  RobustLoss robust_loss = RobustLoss::cauchy;
+  double robust_c = 2.0;  // normalised residual scale of the loss
+  int irls_iterations = 6;
+  // Normalised post-fit residual beyond which a measurement is dropped for the epoch
+  // (used = false); Cauchy weights there are already below 0.02.
+  double gate_sigmas = 15.0;
+
+  // Motion: s_k+1 = s_k + scale * dd + w, sigma(w) = a + b |dd| (with an odometer), else
+  // constant speed driven by acceleration noise.
+  double odo_sigma_m = 0.05;       // m, a
+  double odo_sigma_frac = 0.01;    // b
+  double scale_init_sigma = 0.03;  // odometer scale factor's first sigma around 1
+  double scale_rw = 1e-4;          // 1/sqrt(s), random walk of the scale factor
+  double speed_rw_mps = 0.3;       // m/s per sqrt(s), speed beyond the odometer's step speed
+  double accel_sigma_mps2 = 1.5;   // m/s^2, without an odometer
+  // Receiver clock: bias a random walk around the drift, drift a random walk.
+  double clock_rw_m = 30.0;         // m per sqrt(s): nearly free, so a clock jump is no outlier
+  double clock_drift_rw_mps = 1.0;  // m/s per sqrt(s)
+
+  double route_sigma_m = 2.0;  // m, error of the route line (cross-track and along) [D]
+
+  // Initialisation: a discrete Bayes filter over the route's chainage.
+  double init_grid_m = 1.0;          // m, cell size
+  double init_peak_window_m = 10.0;  // m, half-width of the mode's mass
+  double init_peak_mass = 0.95;      // the mode's share of the posterior that starts the filter
+  int init_max_epochs = 50;          // GNSS epochs after which the mode is taken anyway
+  double init_speed_max_mps = 30.0;  // m/s, how far the vehicle may go between epochs
+                                     // without an odometer, while searching
+  // Reacquisition: after this many GNSS epochs in a row with fewer than 2 pseudoranges
+  // within the gate (of 4 or more), the search runs again over reacquire_window_m around s.
+  int reacquire_after_epochs = 10;
+  double reacquire_window_m = 300.0;  // m, half-width
+
+  double smoother_lag_s = 30.0;  // s, at least this much later data smooths each epoch
+};
+
+}  // namespace ommgps::engine

@@ -1,0 +1,84 @@
+#include "ommgps/engine/tight/route_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace ommgps::engine {
+
+RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
+  const int n = clocks > 0 ? kFirstClock + clocks : kClockDrift;
+  state_.x = Eigen::VectorXd::Zero(n);
+  state_.P = Eigen::MatrixXd::Identity(n, n);
+}
+
+Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd) {
+  const int n = dimension();
+  Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+  if (dd) {
+    // s += scale * dd; the speed is the step's, refined by Doppler.
+    F(kChainage, kScale) = *dd;
+    F(kSpeed, kSpeed) = 0.0;
+    F(kSpeed, kScale) = *dd / dt;
+    Q(kChainage, kChainage) = std::pow(p_.odo_sigma_m + p_.odo_sigma_frac * std::fabs(*dd), 2);
+    Q(kSpeed, kSpeed) = p_.speed_rw_mps * p_.speed_rw_mps * dt;
+  } else {
+    F(kChainage, kSpeed) = dt;
+    const double q = p_.accel_sigma_mps2 * p_.accel_sigma_mps2;
+    Q(kChainage, kChainage) = q * dt * dt * dt / 3.0;
+    Q(kChainage, kSpeed) = Q(kSpeed, kChainage) = q * dt * dt / 2.0;
+    Q(kSpeed, kSpeed) = q * dt;
+  }
+  Q(kScale, kScale) = p_.scale_rw * p_.scale_rw * dt;
+  if (clocks_ > 0) {
+    Q(kClockDrift, kClockDrift) = p_.clock_drift_rw_mps * p_.clock_drift_rw_mps * dt;
+    for (int c = kFirstClock; c < n; ++c) {
+      F(c, kClockDrift) = dt;
+      Q(c, c) = p_.clock_rw_m * p_.clock_rw_m * dt;
+    }
+  }
+  state_.x = F * state_.x;  // the model is linear in the state
+  state_.P = F * state_.P * F.transpose() + Q;
+  return F;
+}
+
+double RouteFilter::weight(double u) const {
+  const double a = std::fabs(u) / p_.robust_c;
+  if (p_.robust_loss == RobustLoss::huber) return a <= 1.0 ? 1.0 : 1.0 / a;
+  return 1.0 / (1.0 + a * a);
+}
+
+UpdateResult RouteFilter::update(const MeasurementModelFn& model,
+                                 const std::optional<Eigen::VectorXd>& start) {
+  const Eigen::VectorXd& x_pred = state_.x;
+  const Eigen::LDLT<Eigen::MatrixXd> prior(state_.P);
+  const Eigen::MatrixXd info_pred =
+      prior.solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  Eigen::VectorXd x = start ? *start : x_pred;
+  Linearisation m;
+  UpdateResult r;
+  Eigen::MatrixXd info;
+  for (int it = 0; it <= p_.irls_iterations; ++it) {
+    model(x, m);
+    const Eigen::Index rows = m.residual.size();
+    r.weight.resize(rows);
+    r.used.assign(rows, false);
+    for (Eigen::Index j = 0; j < rows; ++j) {
+      const double u = m.residual[j] / m.sigma[j];
+      r.used[j] = std::fabs(u) <= p_.gate_sigmas;
+      r.weight[j] = r.used[j] ? weight(u) : 0.0;
+    }
+    const Eigen::VectorXd w = r.weight.array() / m.sigma.array().square();
+    info = info_pred + m.H.transpose() * w.asDiagonal() * m.H;
+    if (it == p_.irls_iterations) break;  // the last pass only refreshes weights and info
+    const Eigen::VectorXd g =
+        m.H.transpose() * (w.asDiagonal() * m.residual) - info_pred * (x - x_pred);
+    x += info.ldlt().solve(g);
+  }
+  r.residual = m.residual;
+  state_.x = x;
+  state_.P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  return r;
+}
+
+}  // namespace ommgps::engine

@@ -1,0 +1,420 @@
+#include "ommgps/engine/tight/tight_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "ommgps/core/input_error.hpp"
+#include "ommgps/engine/tight/block_smoother.hpp"
+#include "ommgps/engine/tight/chainage_search.hpp"
+#include "ommgps/engine/tight/horizontal_bound.hpp"
+#include "ommgps/engine/tight/range_measurements.hpp"
+#include "ommgps/engine/tight/route_curve.hpp"
+#include "ommgps/engine/tight/route_filter.hpp"
+#include "ommgps/gnss/spp_solver.hpp"
+#include "ommgps/matching/criteria.hpp"
+
+namespace ommgps::engine {
+namespace {
+
+// What the smoother carries of each filtered epoch besides its Gaussian.
+struct Payload {
+  GpsTime time;
+  PositionSource source = PositionSource::odometer;
+  int nsat_used = -1;
+};
+
+// A start far from everything known: the first update's measurements set these.
+constexpr double kUnknownClockSigma_m = 1e5;
+constexpr double kUnknownDriftSigma_mps = 1e3;
+constexpr double kUnknownSpeedSigma_mps = 10.0;
+constexpr double kStepSpeedSigma_mps = 1.0;  // the first speed from an odometer step
+
+std::vector<gnss::System> clockSystems(const gnss::SppOptions& o) {
+  std::vector<gnss::System> out;
+  for (const auto s : o.systems) {
+    const auto c = gnss::clockSystem(s);
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+struct TightEstimator::State {
+  State(const TripContext& c, const EngineParameters& p, SmoothedSink s)
+      : context(c),
+        params(p),
+        tp(params.tight),
+        curve(c.route, c.frames, c.terrain, p.height.antenna_height_m),
+        solver(p.spp),
+        clocks(c.navigation ? clockSystems(p.spp) : std::vector<gnss::System>{}),
+        filter(static_cast<int>(clocks.size()), tp),
+        sink(std::move(s)),
+        smoother(tp.smoother_lag_s,
+                 [this](const Payload& e, const Gaussian& g) { smoothed(e, g); }) {
+    if (c.navigation) {
+      model.emplace(params.spp, *c.navigation);
+      ranges.emplace(clocks, tp, *model);
+    }
+  }
+
+  TripContext context;
+  EngineParameters params;
+  const TightParameters& tp;
+  RouteCurve curve;
+  gnss::SppSolver solver;
+  std::vector<gnss::System> clocks;
+  std::optional<gnss::MeasurementModel> model;
+  std::optional<RangeMeasurements> ranges;
+  RouteFilter filter;
+  bool running = false;
+  std::optional<ChainageSearch> search;  // before the start, or while reacquiring
+  struct Waiting {
+    GpsTime time;
+    std::optional<double> odometer_m;
+  };
+  std::vector<Waiting> waiting;  // epochs before the start, walked back from it
+  SmoothedSink sink;
+  BlockSmoother<Payload> smoother;
+  std::optional<GpsTime> prev_time, prev_gnss_time;
+  std::optional<double> prev_odometer;
+  int inconsistent = 0;  // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
+
+  EpochSolution push(const EpochInput& in);
+
+ private:
+  // One epoch's measurements, whichever kind.
+  struct Measured {
+    bool ranges = false;                // RINEX: ranges has this epoch's measurements
+    std::optional<geo::Snap> fix_snap;  // --fixes: the fix on the route, within the gate
+  };
+
+  bool rawFromObservations(const EpochInput& in, const std::vector<gnss::SppCandidate>& sats,
+                           EpochSolution& out);
+  void rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const;
+  void finishRaw(RawFix raw, EpochSolution& out) const;
+  Measured measure(const EpochInput& in, double dt_gnss, EpochSolution& out);
+  void searchStep(const Measured& m, std::optional<double> dd, double dt, double correlation);
+  void start(const ChainageSearch::Peak& peak, std::optional<double> dd, double dt);
+  int update(const Measured& m, double correlation, EpochSolution& out);
+  void watchConsistency(const UpdateResult& r);
+  void reacquire(std::optional<double> dd, double dt, const Measured& m, double correlation);
+  void describe(EpochSolution& out, int nsat_used) const;
+  EstimateState estimateOf(const Gaussian& g, int nsat_used) const;
+  geo::RoutePosition positionAt(double s3) const {
+    return context.route.atChainage3d(std::clamp(s3, 0.0, curve.length()));
+  }
+  void smoothed(const Payload& e, const Gaussian& g) const;
+  void walkBackWaiting();
+};
+
+void TightEstimator::State::finishRaw(RawFix raw, EpochSolution& out) const {
+  raw.centreline_distance_m = context.centreline.snap(raw.en).distance;
+  raw.within_gate = matching::withinGate(params.criteria, raw.centreline_distance_m);
+  out.raw = std::move(raw);
+}
+
+// The raw fix whose accuracy the trip estimates: single point positioning of the epoch, at
+// the current estimate as a priori, without the height row.
+bool TightEstimator::State::rawFromObservations(const EpochInput& in,
+                                                const std::vector<gnss::SppCandidate>& sats,
+                                                EpochSolution& out) {
+  gnss::SppAiding aid;
+  if (running) aid.apriori_ecef = curve.at(filter.state().x[kChainage]).ecef;
+  const auto spp = solver.solve(in.time, sats, *context.navigation, &aid);
+  if (!spp.ok()) {
+    out.no_raw_reason = std::string(gnss::toString(spp.status)) + ": " + spp.reason;
+    return false;
+  }
+  RawFix raw;
+  raw.ecef = spp.position;
+  raw.nsat = spp.nsat;
+  raw.pdop = spp.dop.pdop;
+  raw.hdop = spp.dop.hdop;
+  for (const auto& s : spp.satellites) raw.satellites.push_back(s.sat);
+  try {
+    const geo::GridPoint grid = context.frames.fromEcef(raw.ecef);
+    raw.en = grid.en;
+    raw.h_ellipsoidal = grid.h_ellipsoidal;
+  } catch (const std::domain_error& e) {
+    out.no_raw_reason = std::string("not on the route's grid: ") + e.what();
+    return false;
+  }
+  finishRaw(raw, out);
+  return true;
+}
+
+void TightEstimator::State::rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const {
+  RawFix raw;
+  raw.en = context.frames.toGrid({fix.lat, fix.lon, 0.0});
+  raw.h_ellipsoidal = fix.height.value_or(NAN);
+  raw.ecef = context.frames.toEcef(raw.en, fix.height.value_or(0.0));
+  raw.nsat = fix.nsat;
+  raw.pdop = fix.pdop;
+  raw.hdop = fix.hdop;
+  finishRaw(raw, out);
+}
+
+TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput& in, double dt_gnss,
+                                                               EpochSolution& out) {
+  Measured m;
+  const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
+  if (in.observations) {
+    if (!model) throw InputError("engine", "observations were given but no navigation data");
+    const auto sats = model->candidates(*in.observations);
+    const bool raw = rawFromObservations(in, sats, out);
+    // Models where the vehicle is thought to be: the prediction, else the raw fix, else the
+    // middle of the route (the search's first epochs).
+    Vec3 reference = curve.at(0.5 * curve.length()).ecef;
+    if (running) {
+      reference = curve.at(filter.state().x[kChainage]).ecef;
+    } else if (raw) {
+      reference = out.raw->ecef;
+    }
+    ranges->build(*in.observations, sats, reference, correlation);
+    m.ranges = !ranges->ranges().empty();
+  } else if (in.fix) {
+    rawFromFix(*in.fix, out);
+    geo::ChainageWindow window;
+    if (running) {
+      const auto& g = filter.state();
+      const double half = 5.0 * std::sqrt(g.P(kChainage, kChainage)) + 50.0;
+      const double s2 = positionAt(g.x[kChainage]).s2;
+      window = {s2 - half, s2 + half};
+    }
+    const geo::Snap snap = context.route.snap(out.raw->en, window);
+    if (matching::withinGate(params.criteria, snap.distance)) m.fix_snap = snap;
+  } else {
+    out.no_raw_reason = "no GPS data at this epoch";
+  }
+  return m;
+}
+
+// Before the start: the search over the route moves with the vehicle and takes the epoch's
+// cost; once one mode dominates, the filter starts there.
+void TightEstimator::State::searchStep(const Measured& m, std::optional<double> dd, double dt,
+                                       double correlation) {
+  if (m.fix_snap && !search) {  // a fix is on the route already: no search needed
+    start({1.0, m.fix_snap->at.s3, tp.fix_sigma_m}, dd, dt);
+    return;
+  }
+  if (!search) {
+    search.emplace(0.0, curve.length(), tp.init_grid_m);
+  } else if (dd) {
+    search->move(*dd, tp.odo_sigma_m + tp.scale_init_sigma * std::fabs(*dd));
+  } else {
+    search->move(0.0, tp.init_speed_max_mps * dt);
+  }
+  if (!m.ranges) return;
+  search->observe([&](double s) { return ranges->searchCost(curve, s) / correlation; });
+  const ChainageSearch::Peak peak = search->peak(search->mode(), tp.init_peak_window_m);
+  if (peak.mass >= tp.init_peak_mass || search->observations() >= tp.init_max_epochs) {
+    start(peak, dd, dt);
+  }
+}
+
+void TightEstimator::State::start(const ChainageSearch::Peak& peak, std::optional<double> dd,
+                                  double dt) {
+  Gaussian g;
+  const int n = filter.dimension();
+  g.x = Eigen::VectorXd::Zero(n);
+  g.P = Eigen::MatrixXd::Zero(n, n);
+  g.x[kChainage] = peak.mean;
+  g.P(kChainage, kChainage) = std::max(peak.sigma * peak.sigma, tp.init_grid_m * tp.init_grid_m);
+  const bool step = dd && dt > 0.0;
+  g.x[kSpeed] = step ? *dd / dt : 0.0;
+  g.P(kSpeed, kSpeed) = std::pow(step ? kStepSpeedSigma_mps : kUnknownSpeedSigma_mps, 2);
+  g.x[kScale] = 1.0;
+  g.P(kScale, kScale) = tp.scale_init_sigma * tp.scale_init_sigma;
+  if (filter.hasClocks()) {
+    g.P(kClockDrift, kClockDrift) = kUnknownDriftSigma_mps * kUnknownDriftSigma_mps;
+    for (int c = kFirstClock; c < n; ++c) g.P(c, c) = kUnknownClockSigma_m * kUnknownClockSigma_m;
+  }
+  filter.reset(g);
+  running = true;
+  search.reset();
+  inconsistent = 0;
+}
+
+// The robust update; returns the satellites (or fix) used.
+int TightEstimator::State::update(const Measured& m, double correlation, EpochSolution& out) {
+  if (m.fix_snap) {
+    const double s_meas = m.fix_snap->at.s3, sigma = tp.fix_sigma_m * std::sqrt(correlation);
+    const auto r = filter.update([&](const Eigen::VectorXd& x, Linearisation& l) {
+      l.residual = Eigen::VectorXd::Constant(1, s_meas - x[kChainage]);
+      l.H = Eigen::MatrixXd::Zero(1, x.size());
+      l.H(0, kChainage) = 1.0;
+      l.sigma = Eigen::VectorXd::Constant(1, sigma);
+    });
+    return r.used[0] ? 1 : 0;
+  }
+  if (!m.ranges) return 0;
+  const auto start_x = ranges->withProfiledClocks(curve, filter.state().x);
+  const UpdateResult r = filter.update(
+      [&](const Eigen::VectorXd& x, Linearisation& l) { ranges->linearise(curve, x, l); }, start_x);
+  int used = 0;
+  const auto& rs = ranges->ranges();
+  out.satellites.reserve(rs.size());
+  for (std::size_t j = 0; j < rs.size(); ++j) {
+    SatelliteResidual s;
+    s.sat = rs[j].sat;
+    s.elevation_deg = rs[j].azel.elevation / kDegToRad;
+    s.azimuth_deg = rs[j].azel.azimuth / kDegToRad;
+    s.residual_m = r.residual[static_cast<Eigen::Index>(j)];
+    s.weight = r.weight[static_cast<Eigen::Index>(j)];
+    s.used = r.used[j];
+    used += s.used;
+    out.satellites.push_back(s);
+  }
+  watchConsistency(r);
+  return used;
+}
+
+// Lost: for reacquire_after_epochs GNSS epochs in a row, fewer than two of four or more
+// pseudoranges agree with the state within the loss's scale.
+void TightEstimator::State::watchConsistency(const UpdateResult& r) {
+  const int n = static_cast<int>(ranges->ranges().size());
+  const int agreeing = static_cast<int>((r.weight.head(n).array() >= 0.5).count());
+  inconsistent = n >= 4 && agreeing < 2 ? inconsistent + 1 : 0;
+  if (inconsistent >= tp.reacquire_after_epochs && !search) {
+    const double s = filter.state().x[kChainage];
+    search.emplace(std::max(0.0, s - tp.reacquire_window_m),
+                   std::min(curve.length(), s + tp.reacquire_window_m), tp.init_grid_m);
+  }
+}
+
+// While reacquiring, the search runs beside the filter; where it settles far from the
+// filter's chainage, the filter restarts there (a new smoother chain).
+void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const Measured& m,
+                                      double correlation) {
+  if (!search || !m.ranges) return;
+  if (search->observations() > 0) {
+    search->move(dd ? *dd * filter.state().x[kScale] : filter.state().x[kSpeed] * dt,
+                 tp.odo_sigma_m + tp.scale_init_sigma * std::fabs(dd.value_or(0.0)));
+  }
+  search->observe([&](double s) { return ranges->searchCost(curve, s) / correlation; });
+  const ChainageSearch::Peak peak = search->peak(search->mode(), tp.init_peak_window_m);
+  if (peak.mass < tp.init_peak_mass && search->observations() < tp.init_max_epochs) return;
+  const Gaussian& g = filter.state();
+  const double far = 3.0 * std::sqrt(g.P(kChainage, kChainage)) + tp.init_peak_window_m;
+  if (std::fabs(peak.mean - g.x[kChainage]) > far) {
+    Gaussian moved = g;
+    moved.x[kChainage] = peak.mean;
+    moved.P.row(kChainage).setZero();
+    moved.P.col(kChainage).setZero();
+    moved.P(kChainage, kChainage) = std::max(peak.sigma * peak.sigma, 1.0);
+    filter.reset(moved);
+    smoother.flush();
+  }
+  search.reset();
+  inconsistent = 0;
+}
+
+EstimateState TightEstimator::State::estimateOf(const Gaussian& g, int nsat_used) const {
+  EstimateState e;
+  e.sigma_along_m = std::sqrt(g.P(kChainage, kChainage));
+  e.bound95_m = horizontalBound95(e.sigma_along_m, tp.route_sigma_m);
+  e.speed_mps = g.x[kSpeed];
+  e.odo_scale = g.x[kScale];
+  if (filter.hasClocks()) e.clock_bias_m = g.x[kFirstClock];
+  e.nsat_used = nsat_used;
+  return e;
+}
+
+void TightEstimator::State::describe(EpochSolution& out, int nsat_used) const {
+  const Gaussian& g = filter.state();
+  const double s = g.x[kChainage];
+  out.position = positionAt(s);
+  out.end_of_route = s < 0.0 || s > curve.length();
+  const double h = curve.groundHeight(*out.position);
+  if (std::isfinite(h)) out.height_m = h;
+  out.estimate = estimateOf(g, nsat_used);
+}
+
+void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) const {
+  if (!sink) return;
+  sink({e.time, positionAt(g.x[kChainage]), e.source, estimateOf(g, e.nsat_used)});
+}
+
+// The epochs before the start, placed by walking back from it: by the odometer where both
+// have a reading, else at the start's speed; the walk's sigma grows with its length.
+void TightEstimator::State::walkBackWaiting() {
+  if (sink) {
+    const Gaussian& g = filter.state();
+    const double s0 = g.x[kChainage], v = g.x[kSpeed];
+    for (const auto& w : waiting) {
+      const double back = w.odometer_m && prev_odometer ? *prev_odometer - *w.odometer_m
+                                                        : v * (*prev_time - w.time);
+      Gaussian at = g;
+      at.x[kChainage] = s0 - back;
+      at.P(kChainage, kChainage) += std::pow(tp.scale_init_sigma * back, 2);
+      sink({w.time, positionAt(at.x[kChainage]), PositionSource::odometer, estimateOf(at, 0)});
+    }
+  }
+  waiting.clear();
+}
+
+EpochSolution TightEstimator::State::push(const EpochInput& in) {
+  checkEpochInput(in);
+  if (prev_time && in.time <= *prev_time) {
+    throw InputError("epoch " + in.time.iso(),
+                     "epochs must come in increasing time; the previous was " + prev_time->iso());
+  }
+  EpochSolution out;
+  out.time = in.time;
+  out.estimator = EstimatorKind::tight;
+  const double dt = prev_time ? in.time - *prev_time : 0.0;
+  std::optional<double> dd;
+  if (prev_odometer && in.odometer_m) dd = *in.odometer_m - *prev_odometer;
+  out.dd_m = dd;
+
+  Eigen::MatrixXd F;
+  Gaussian predicted;
+  if (running) {
+    F = filter.predict(dt, dd);
+    predicted = filter.state();
+  }
+  const bool gnss_epoch = in.observations || in.fix;
+  const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
+  const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
+  const Measured m = measure(in, dt_gnss, out);
+  const bool was_running = running;
+  if (!running) searchStep(m, dd, dt, correlation);
+
+  prev_time = in.time;
+  if (gnss_epoch) prev_gnss_time = in.time;
+  prev_odometer = in.odometer_m;
+  if (!running) {
+    waiting.push_back({in.time, in.odometer_m});
+    return out;
+  }
+  if (!was_running) walkBackWaiting();
+  if (was_running) reacquire(dd, dt, m, correlation);
+  const int used = update(m, correlation, out);
+  out.source = used > 0 ? PositionSource::gps : PositionSource::odometer;
+  describe(out, used);
+  const Payload payload{in.time, out.source, used};
+  if (!sink) return out;
+  if (!was_running || F.size() == 0) {
+    smoother.start(in.time, filter.state(), payload);
+  } else {
+    smoother.add(in.time, filter.state(), predicted, F, payload);
+  }
+  return out;
+}
+
+TightEstimator::TightEstimator(const TripContext& context, const EngineParameters& params,
+                               SmoothedSink smoothed)
+    : state_(std::make_unique<State>(context, params, std::move(smoothed))) {}
+TightEstimator::~TightEstimator() = default;
+
+EpochSolution TightEstimator::push(const EpochInput& input) {
+  return state_->push(input);
+}
+
+void TightEstimator::finish() {
+  state_->smoother.flush();
+}
+
+}  // namespace ommgps::engine
