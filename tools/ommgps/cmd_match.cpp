@@ -36,18 +36,19 @@ int runMatch(int argc, char** argv) {
   const CliArgs args(options, argc, argv);
   if (args.helpRequested()) {
     std::cout << "Usage: ommgps match --route ROUTE --dtm DTM (--obs OBS --nav NAV... | --fixes "
-                 "FIXES) --odometer ODO.csv [--beacons BEACONS.csv] [--truth TRUTH.csv] "
+                 "FIXES) [--odometer ODO.csv] [--beacons BEACONS.csv] [--truth TRUTH.csv] "
                  "[--config FILE] [--param name=value...] --out OUT.gpkg|OUT.csv "
                  "[--report REPORT.json]\n\n"
                  "Positions the vehicle on the route every epoch from GPS and its odometer, and "
-                 "tells which GPS fixes were accurate (Taylor et al. 2006).\n\n"
+                 "tells which GPS fixes were accurate (Taylor et al. 2006). The paper's loop "
+                 "needs the odometer; the tight estimator (--param estimator=tight) runs "
+                 "without one.\n\n"
               << CliArgs::describe(options);
     return 0;
   }
   const bool rinex = args.has("obs");
   if (rinex == args.has("fixes")) throw UsageError("give either --obs with --nav, or --fixes");
   if (rinex && !args.has("nav")) throw UsageError("--obs needs at least one --nav");
-  if (!args.has("odometer")) throw UsageError("missing required option '--odometer'");
   const io::RunParameters params = runParameters(args);
   pipeline::TripSetupOptions setup_options = setupOptions(args);
   setup_options.navigation = args.all("nav");
@@ -57,7 +58,7 @@ int runMatch(int argc, char** argv) {
   run.streams.observations = args.get("obs").value_or("");
   run.streams.fixes = args.get("fixes").value_or("");
   run.streams.fix_time_field = args.get("fix-time-field").value_or("time");
-  run.streams.odometer = args.require("odometer");
+  run.streams.odometer = args.get("odometer").value_or("");
   run.streams.pulses_per_metre = args.number("pulses-per-metre", 0.0);
   run.beacons = args.get("beacons").value_or("");
   run.truth = args.get("truth").value_or("");

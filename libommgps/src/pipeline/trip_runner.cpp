@@ -245,6 +245,10 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   streams.counter = params.odometer;
   streams.odo_time_offset_s = params.odo_time_offset_s;
   streams.odo_merge_s = params.odo_merge_s;
+  if (streams.odometer.empty() && params.engine.estimator == engine::EstimatorKind::paper) {
+    throw InputError("odometer", "the paper's loop walks the route by the odometer: give an "
+                                 "odometer file, or use estimator=tight, which runs without one");
+  }
   if (!streams.observations.empty() && !setup.navigation()) {
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
   }

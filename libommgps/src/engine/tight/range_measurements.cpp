@@ -159,34 +159,69 @@ Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
   return x;
 }
 
+namespace {
+
+// Cauchy cost of residuals around a common offset (a clock) profiled out: the weighted
+// median, refined by two reweighted means. values: (residual, 1/variance).
+double profiledCost(std::vector<std::pair<double, double>>& values, double c) {
+  if (values.size() < 2) return 0.0;  // the offset takes all they say
+  double offset = weightedMedian(values);
+  for (int it = 0; it < 2; ++it) {
+    double sw = 0.0, swr = 0.0;
+    for (const auto& [r, w] : values) {
+      const double wc = w / (1.0 + (r - offset) * (r - offset) * w / (c * c));
+      sw += wc;
+      swr += wc * r;
+    }
+    offset = swr / sw;
+  }
+  double cost = 0.0;
+  for (const auto& [r, w] : values) cost += std::log1p((r - offset) * (r - offset) * w / (c * c));
+  return cost;
+}
+
+// The speed along the route that the range rates give at tangent t, with the clock drift
+// profiled out (weighted least squares), held at zero or more: a vehicle does not travel its
+// route backwards, which tells a street passed twice apart by the direction of travel.
+double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const RouteCurve::Point& p) {
+  double sw = 0, sa = 0, sb = 0, saa = 0, sab = 0;  // rate = a v + d, a = -e't
+  for (const auto& r : ranges) {
+    if (!r.has_rate) continue;
+    const Vec3 los = (r.position - p.ecef).normalized();
+    const double w = 1.0 / (r.sigma_rate_mps * r.sigma_rate_mps);
+    const double a = -los.dot(p.tangent), b = r.range_rate_mps - los.dot(r.velocity);
+    sw += w;
+    sa += w * a;
+    sb += w * b;
+    saa += w * a * a;
+    sab += w * a * b;
+  }
+  const double det = sw * saa - sa * sa;
+  if (!(det > 0.0)) return 0.0;
+  return std::max(0.0, (sw * sab - sa * sb) / det);
+}
+
+}  // namespace
+
 double RangeMeasurements::searchCost(const RouteCurve& curve, double s) const {
   const RouteCurve::Point p = curve.at(s);
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
+  thread_local std::vector<std::pair<double, double>> rates;
   by_clock.assign(clocks_, {});
+  rates.clear();
+  const double v = forwardSpeed(ranges_, p);
   for (const auto& r : ranges_) {
     Vec3 los;
     const double range = gnss::sagnacRange(r.position, p.ecef, &los);
     const double var = r.sigma_m * r.sigma_m + routeSigma2(los, p);
     by_clock[r.clock].push_back({r.pseudorange_m - range, 1.0 / var});
-  }
-  double cost = 0.0;
-  for (auto& res : by_clock) {
-    if (res.size() < 2) continue;  // its clock takes all it says
-    double clock = weightedMedian(res);
-    for (int it = 0; it < 2; ++it) {  // Cauchy-weighted refinement of the clock
-      double sw = 0.0, swr = 0.0;
-      for (const auto& [r, w] : res) {
-        const double u2 = (r - clock) * (r - clock) * w / (p_.robust_c * p_.robust_c);
-        const double wc = w / (1.0 + u2);
-        sw += wc;
-        swr += wc * r;
-      }
-      clock = swr / sw;
-    }
-    for (const auto& [r, w] : res) {
-      cost += std::log1p((r - clock) * (r - clock) * w / (p_.robust_c * p_.robust_c));
+    if (r.has_rate) {
+      rates.push_back({r.range_rate_mps - los.dot(r.velocity - p.tangent * v),
+                       1.0 / (r.sigma_rate_mps * r.sigma_rate_mps)});
     }
   }
+  double cost = profiledCost(rates, p_.robust_c);
+  for (auto& res : by_clock) cost += profiledCost(res, p_.robust_c);
   return cost;
 }
 
