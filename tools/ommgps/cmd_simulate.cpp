@@ -16,6 +16,7 @@ std::vector<OptionSpec> specs() {
       {"out", "DIR", "folder for the trip files (created if needed)"},
       {"preset", "NAME", "open-sky | suburban | london-canyon (default london-canyon)"},
       {"seed", "N", "random seed, a non-negative integer (default 1); same seed, same bytes"},
+      {"systems", "LIST", "systems written: G, E, C with G (default G,E,C; G for GPS only)"},
       {"start", "ISO8601", "first epoch; without a zone GPS time (default 2024-03-12T09:00:00)"},
       {"dtm", "FILE", "DTM to sample onto the trip's grid (default: a gentle synthetic one)"},
       {"param", "NAME=VALUE", "set one model parameter (names listed below)", true},
@@ -46,6 +47,7 @@ uint64_t parseSeed(const std::string& text) {
 sim::ScenarioParameters scenarioFrom(const CliArgs& args) {
   auto p = sim::presetParameters(args.get("preset").value_or("london-canyon"));
   if (const auto seed = args.get("seed")) p.seed = parseSeed(*seed);
+  if (const auto systems = args.get("systems")) sim::setSystems(p, *systems);
   if (const auto start = args.get("start")) {
     const auto t = GpsTime::parseIso(*start);
     if (!t)
@@ -62,8 +64,10 @@ int runSimulate(int argc, char** argv) {
   if (args.helpRequested()) {
     std::cout
         << "Usage: ommgps simulate --route ROUTE --out DIR [--preset open-sky|suburban|"
-           "london-canyon] [--seed N] [--start ISO8601] [--dtm FILE] [--param name=value...]\n\n"
-           "Writes into DIR: route.gpkg, dtm.tif (route CRS), observations.rnx and\n"
+           "london-canyon] [--seed N] [--systems G,E,C] [--start ISO8601] [--dtm FILE] [--param "
+           "name=value...]\n\n"
+           "Writes into DIR: route.gpkg, dtm.tif (route CRS), observations.rnx (code, phase with\n"
+           "loss-of-lock flags, Doppler and C/N0 of GPS L1 C/A, Galileo E1 and BeiDou B1I) and\n"
            "navigation.rnx (RINEX 3.04), odometer.csv (time,count), beacons.csv\n"
            "(id,time,x,y), truth.csv (time,x,y,z,chainage_m,speed_mps,odometer_scale) and\n"
            "scenario.json (every parameter, the seed, a summary).\n\n"
@@ -75,12 +79,19 @@ int runSimulate(int argc, char** argv) {
   const io::RouteLine route = io::readRouteLine(args.require("route"), {});
   const std::string out = args.require("out");
   const auto s = sim::simulateTrip(p, route, args.get("dtm"), out);
+  std::string by_system;
+  for (const auto& [system, mean] : s.mean_tracked_above_15_by_system) {
+    char item[24];
+    std::snprintf(item, sizeof item, "%s%c %.1f", by_system.empty() ? "" : ", ",
+                  static_cast<char>(system), mean);
+    by_system += item;
+  }
   std::printf(
       "%s: %d epochs (%.0f s), route %.0f m, %d stops, %d red lights; >= 4 satellites above "
-      "15 deg in %.1f %% of epochs (mean %.1f, %.1f %% NLOS); odometer scale %.4f .. %.4f\n",
+      "15 deg in %.1f %% of epochs (mean %.1f: %s; %.1f %% NLOS); odometer scale %.4f .. %.4f\n",
       out.c_str(), s.epochs, s.duration_s, s.route_length_m, s.bus_stops, s.red_lights,
-      100.0 * s.share_epochs_4_above_15, s.mean_tracked_above_15, 100.0 * s.share_nlos_above_15,
-      s.odometer_scale_min, s.odometer_scale_max);
+      100.0 * s.share_epochs_4_above_15, s.mean_tracked_above_15, by_system.c_str(),
+      100.0 * s.share_nlos_above_15, s.odometer_scale_min, s.odometer_scale_max);
   return 0;
 }
 

@@ -29,8 +29,16 @@ std::string orbitLine(std::initializer_list<double> values) {
   return line + "\n";
 }
 
+constexpr double kBdtBehindGpst = 14.0;       // s, BDT = GPST - 14 s
+constexpr int kBdtWeekZeroInGpsWeeks = 1356;  // BDT week 0 began 2006-01-01, GPS week 1356
+
+// A GPST instant in the system's own time scale, as RINEX writes BeiDou records.
+GpsTime systemTime(const gnss::KeplerEphemeris& r, const GpsTime& t) {
+  return r.sat.system == gnss::System::Beidou ? t - kBdtBehindGpst : t;
+}
+
 std::string clockLine(const gnss::KeplerEphemeris& r) {
-  const CalendarTime c = r.toc.calendar();
+  const CalendarTime c = systemTime(r, r.toc).calendar();
   char buf[40];
   std::snprintf(buf, sizeof buf, "%s %04d %02d %02d %02d %02d %02d", r.sat.str().c_str(), c.year,
                 c.month, c.day, c.hour, c.minute, static_cast<int>(c.second + 0.5));
@@ -38,16 +46,21 @@ std::string clockLine(const gnss::KeplerEphemeris& r) {
 }
 
 std::string recordText(const gnss::KeplerEphemeris& r) {
-  const bool galileo = r.sat.system == gnss::System::Galileo;
+  const GpsTime toe = systemTime(r, r.toe);
   std::string text = clockLine(r);
   text += orbitLine({double(r.iode), r.crs, r.delta_n, r.m0});
   text += orbitLine({r.cuc, r.e, r.cus, r.sqrt_a});
-  text += orbitLine({r.toe.tow(), r.cic, r.omega0, r.cis});
+  text += orbitLine({toe.tow(), r.cic, r.omega0, r.cis});
   text += orbitLine({r.i0, r.crc, r.omega, r.omega_dot});
-  if (galileo) {
+  if (r.sat.system == gnss::System::Galileo) {
     text += orbitLine({r.idot, double(r.data_sources), double(r.week), 0.0});
     text += orbitLine({r.accuracy, double(r.health), r.tgd[0], r.tgd[1]});
     text += orbitLine({r.transmission_tow});
+  } else if (r.sat.system == gnss::System::Beidou) {
+    // BDT week, SatH1, TGD1 (B1I), TGD2, AODC; the transmission time in BDT seconds.
+    text += orbitLine({r.idot, 0.0, double(toe.week() - kBdtWeekZeroInGpsWeeks), 0.0});
+    text += orbitLine({r.accuracy, double(r.health), r.tgd[0], r.tgd[1]});
+    text += orbitLine({r.transmission_tow - kBdtBehindGpst, double(r.iodc)});
   } else {
     text += orbitLine({r.idot, 1.0, double(r.week), 0.0});  // C/A on L2, L2P flag 0
     text += orbitLine({r.accuracy, double(r.health), r.tgd[0], double(r.iodc)});
@@ -115,7 +128,9 @@ void writeRinexNav(const std::string& path, const gnss::NavigationData& nav,
   std::vector<gnss::KeplerEphemeris> records;
   std::copy_if(nav.kepler.begin(), nav.kepler.end(), std::back_inserter(records),
                [](const gnss::KeplerEphemeris& r) {
-                 return r.sat.system == gnss::System::Gps || r.sat.system == gnss::System::Galileo;
+                 return r.sat.system == gnss::System::Gps ||
+                        r.sat.system == gnss::System::Galileo ||
+                        r.sat.system == gnss::System::Beidou;
                });
   std::stable_sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
     return a.sat != b.sat ? a.sat < b.sat : a.toe < b.toe;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ommgps/core/geodesy.hpp"
+#include "ommgps/gnss/ephemeris_kepler.hpp"
 
 namespace ommgps::sim {
 namespace {
@@ -13,7 +14,15 @@ struct Design {
   double semi_major_m, inclination_deg, eccentricity_max, node_rate;  // node_rate rad/s
   double interval_s;
   int iod_modulus;
+  double toe_offset_s;  // GPST of the system's whole reference times (BDT = GPST - 14 s)
 };
+
+constexpr double kBdtBehindGpst = 14.0;  // s
+
+// BeiDou-3 MEO PRNs in launch order: C19-C30, C32-C37, C41-C46.
+int beidouPrn(int k) {
+  return k < 12 ? 19 + k : k < 18 ? 20 + k : 23 + k;
+}
 
 // One satellite's orbit and clock at the reference time t_ref (the trip start).
 struct Orbit {
@@ -23,10 +32,6 @@ struct Orbit {
   double af0, af1, tgd[2];
   int iod_base;
 };
-
-double gm(gnss::System s) {
-  return s == gnss::System::Galileo ? 3.986004418e14 : 3.986005e14;
-}
 
 Orbit drawOrbit(const Design& d, const ConstellationOptions& o, gnss::SatId sat, int plane,
                 int slot, int slots, double node_origin, Rng& rng) {
@@ -62,8 +67,11 @@ gnss::KeplerEphemeris record(const Orbit& b, const Design& d, const Constellatio
                              const GpsTime& t_ref, const GpsTime& toe, int index) {
   const double dt = toe - t_ref;
   const double weeks = static_cast<double>(toe.week() - t_ref.week());
+  // The system's own seconds of week at toe differ from GPST's by this (BDT: 14 s).
+  const double tow_shift = toe.tow() - (toe - d.toe_offset_s).tow();
+  const gnss::KeplerConstants k = gnss::keplerConstants(d.system);
   const double a = b.sqrt_a * b.sqrt_a;
-  const double n = std::sqrt(gm(d.system) / (a * a * a)) + b.delta_n;
+  const double n = std::sqrt(k.gm / (a * a * a)) + b.delta_n;
   gnss::KeplerEphemeris r;
   r.sat = b.sat;
   r.toe = r.toc = toe;
@@ -76,7 +84,8 @@ gnss::KeplerEphemeris record(const Orbit& b, const Design& d, const Constellatio
   r.m0 = wrapAngle(b.mean_anomaly + n * dt);
   r.e = b.e;
   r.sqrt_a = b.sqrt_a;
-  r.omega0 = wrapAngle(b.node + b.node_rate * dt - wgs84::kOmegaEarth * weeks * 604800.0);
+  r.omega0 =
+      wrapAngle(b.node + b.node_rate * dt - k.omega_e * weeks * 604800.0 - k.omega_e * tow_shift);
   r.i0 = b.i + b.idot * dt;
   r.omega = b.omega;
   r.omega_dot = b.node_rate;
@@ -84,7 +93,7 @@ gnss::KeplerEphemeris record(const Orbit& b, const Design& d, const Constellatio
   r.accuracy = o.accuracy_m;
   r.health = 0;
   r.tgd[0] = b.tgd[0];
-  r.tgd[1] = b.sat.system == gnss::System::Galileo ? b.tgd[1] : 0.0;
+  r.tgd[1] = b.sat.system == gnss::System::Gps ? 0.0 : b.tgd[1];  // BGD E5b/E1, TGD2
   r.transmission_tow = toe.tow() - d.interval_s + 18.0;
   r.data_sources = b.sat.system == gnss::System::Galileo ? 517 : 0;  // I/NAV E1-B, E5b clocks
   return r;
@@ -97,8 +106,9 @@ void addSystem(const Design& d, int count, const ConstellationOptions& o, const 
   for (int k = 0; k < count; ++k) {
     const int plane = k % d.planes;
     const int slots = count / d.planes + (plane < count % d.planes ? 1 : 0);
+    const int prn = d.system == gnss::System::Beidou ? beidouPrn(k) : k + 1;
     orbits.push_back(
-        drawOrbit(d, o, {d.system, k + 1}, plane, k / d.planes, slots, node_origin, rng));
+        drawOrbit(d, o, {d.system, prn}, plane, k / d.planes, slots, node_origin, rng));
   }
   const auto step = static_cast<int64_t>(d.interval_s);
   const int64_t first = (start.wholeSeconds() / step - 1) * step;
@@ -106,7 +116,7 @@ void addSystem(const Design& d, int count, const ConstellationOptions& o, const 
   for (const Orbit& b : orbits) {
     int index = 0;
     for (int64_t toe = first; toe <= last; toe += step) {
-      out.push_back(record(b, d, o, start, GpsTime(toe, 0.0), index++));
+      out.push_back(record(b, d, o, start, GpsTime(toe, 0.0) + d.toe_offset_s, index++));
     }
   }
 }
@@ -117,14 +127,21 @@ std::vector<gnss::KeplerEphemeris> generateEphemerides(const ConstellationOption
                                                        const GpsTime& start, double duration_s,
                                                        Rng& rng) {
   std::vector<gnss::KeplerEphemeris> out;
-  const Design gps{gnss::System::Gps, 6, 26559.7e3, 55.0, 0.02, -8.1e-9, o.gps_interval_s, 256};
+  const Design gps{gnss::System::Gps, 6,   26559.7e3, 55.0, 0.02, -8.1e-9,
+                   o.gps_interval_s,  256, 0.0};
   Rng gps_rng = rng.fork("gps");
   addSystem(gps, static_cast<int>(o.gps_satellites), o, start, duration_s, gps_rng, out);
   if (o.galileo > 0.5) {
-    const Design gal{gnss::System::Galileo, 3,   29599.8e3, 56.0, 0.002, -5.5e-9,
-                     o.galileo_interval_s,  1024};
+    const Design gal{gnss::System::Galileo, 3,    29599.8e3, 56.0, 0.002, -5.5e-9,
+                     o.galileo_interval_s,  1024, 0.0};
     Rng gal_rng = rng.fork("galileo");
     addSystem(gal, static_cast<int>(o.galileo_satellites), o, start, duration_s, gal_rng, out);
+  }
+  if (o.beidou > 0.5) {
+    const Design bds{gnss::System::Beidou, 3,  27906.1e3,     55.0, 0.003, -6.0e-9,
+                     o.beidou_interval_s,  32, kBdtBehindGpst};
+    Rng bds_rng = rng.fork("beidou");
+    addSystem(bds, static_cast<int>(o.beidou_satellites), o, start, duration_s, bds_rng, out);
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "ommgps/simulation/scenario.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "ommgps/core/input_error.hpp"
@@ -9,13 +10,15 @@ namespace {
 
 void openSky(ScenarioParameters& p) {
   p.canyon.wall_height_mean_m = p.canyon.wall_height_sd_m = p.canyon.wall_height_min_m = 0.0;
+  p.canyon.street_height_sd_m = 0.0;
   p.receiver.multipath_los_m = 0.5;
 }
 
 void suburban(ScenarioParameters& p) {
   CanyonOptions& c = p.canyon;
-  c.wall_height_mean_m = 9.0, c.wall_height_sd_m = 3.0, c.wall_height_min_m = 4.0;
-  c.setback_mean_m = 15.0, c.setback_sd_m = 3.0, c.setback_min_m = 8.0;
+  c.wall_height_mean_m = 9.0, c.wall_height_sd_m = 2.0, c.wall_height_min_m = 4.0;
+  c.street_height_sd_m = 2.0, c.street_setback_sd_m = 2.0;
+  c.setback_mean_m = 15.0, c.setback_sd_m = 2.0, c.setback_min_m = 8.0;
   c.block_length_mean_m = 35.0, c.block_length_sd_m = 15.0;
   c.side_street_probability = 0.6, c.junction_gap_m = 10.0;
   p.receiver.multipath_los_m = 1.2;
@@ -96,11 +99,16 @@ std::vector<NamedParameter> parameterTable(ScenarioParameters& p) {
       OMMGPS_PARAM(canyon, side_street_probability),
       OMMGPS_PARAM(canyon, junction_gap_m),
       OMMGPS_PARAM(canyon, reflections),
+      OMMGPS_PARAM(canyon, street_height_sd_m),
+      OMMGPS_PARAM(canyon, street_setback_sd_m),
       OMMGPS_PARAM(constellation, gps_satellites),
       OMMGPS_PARAM(constellation, gps_interval_s),
       OMMGPS_PARAM(constellation, galileo),
       OMMGPS_PARAM(constellation, galileo_satellites),
       OMMGPS_PARAM(constellation, galileo_interval_s),
+      OMMGPS_PARAM(constellation, beidou),
+      OMMGPS_PARAM(constellation, beidou_satellites),
+      OMMGPS_PARAM(constellation, beidou_interval_s),
       OMMGPS_PARAM(constellation, clock_bias_max_s),
       OMMGPS_PARAM(constellation, clock_drift_max),
       OMMGPS_PARAM(constellation, group_delay_max_s),
@@ -115,6 +123,9 @@ std::vector<NamedParameter> parameterTable(ScenarioParameters& p) {
       OMMGPS_PARAM(receiver, multipath_los_m),
       OMMGPS_PARAM(receiver, multipath_time_s),
       OMMGPS_PARAM(receiver, nlos_diffuse_mean_m),
+      OMMGPS_PARAM(receiver, doppler_sigma_45dbhz_mps),
+      OMMGPS_PARAM(receiver, doppler_nlos_sigma_mps),
+      OMMGPS_PARAM(receiver, phase_sigma_45dbhz_m),
       OMMGPS_PARAM(clock, initial_bias_max_s),
       OMMGPS_PARAM(clock, drift_max),
       OMMGPS_PARAM(clock, drift_walk),
@@ -152,6 +163,40 @@ void setParameter(ScenarioParameters& p, const std::string& assignment) {
   }
   throw InputError("--param",
                    "unknown parameter '" + name + "' (ommgps simulate --help lists them)");
+}
+
+std::vector<gnss::System> simulatedSystems(const ScenarioParameters& p) {
+  std::vector<gnss::System> systems{gnss::System::Gps};
+  if (p.constellation.galileo > 0.5) systems.push_back(gnss::System::Galileo);
+  if (p.constellation.beidou > 0.5) systems.push_back(gnss::System::Beidou);
+  return systems;
+}
+
+std::string systemsText(const ScenarioParameters& p) {
+  std::string text;
+  for (const gnss::System s : simulatedSystems(p)) {
+    text += (text.empty() ? "" : ",") + std::string(1, static_cast<char>(s));
+  }
+  return text;
+}
+
+void setSystems(ScenarioParameters& p, const std::string& systems) {
+  bool gps = false, galileo = false, beidou = false;
+  for (size_t at = 0; at <= systems.size();) {
+    const size_t comma = std::min(systems.find(',', at), systems.size());
+    const std::string item = systems.substr(at, comma - at);
+    bool* flag = item == "G" ? &gps : item == "E" ? &galileo : item == "C" ? &beidou : nullptr;
+    if (!flag || *flag) {
+      throw InputError("--systems", "'" + systems +
+                                        "': expected a list of G, E and C, each once, with G "
+                                        "(e.g. G,E,C or G)");
+    }
+    *flag = true;
+    at = comma + 1;
+  }
+  if (!gps) throw InputError("--systems", "'" + systems + "': GPS (G) is always simulated");
+  p.constellation.galileo = galileo ? 1.0 : 0.0;
+  p.constellation.beidou = beidou ? 1.0 : 0.0;
 }
 
 }  // namespace ommgps::sim

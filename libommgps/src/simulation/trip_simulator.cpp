@@ -100,13 +100,15 @@ World buildWorld(const ScenarioParameters& p, const io::RouteLine& route,
   auto halts = planHalts(p.vehicle, bus_line.length3d(),
                          turnChainages(bus_line, p.vehicle.turn_angle_deg, true), halt_rng);
   Trajectory trajectory = simulateMotion(p.vehicle, halts, motion_rng);
-  std::vector<double> junctions = turnChainages(centre, p.vehicle.turn_angle_deg, false);
+  const std::vector<double> turns = turnChainages(centre, p.vehicle.turn_angle_deg, false);
+  std::vector<double> junctions;
   for (const Halt& h : halts) {
     if (h.kind == HaltKind::TrafficLight || h.kind == HaltKind::Turn) {
       junctions.push_back(centre.snap(bus_line.atChainage3d(h.chainage_m).point).at.s2);
     }
   }
-  UrbanCanyon canyon = UrbanCanyon::generate(p.canyon, centre.length2d(), junctions, canyon_rng);
+  UrbanCanyon canyon =
+      UrbanCanyon::generate(p.canyon, centre.length2d(), turns, junctions, canyon_rng);
   return {std::move(terrain), std::move(bus_line),   std::move(centre), geo::Frames(route.crs),
           std::move(halts),   std::move(trajectory), std::move(canyon)};
 }
@@ -139,6 +141,7 @@ struct EpochOutputs {
   std::vector<gnss::ObservationEpoch> observations;
   std::vector<io::TruthRow> truth;
   int epochs_4_above_15 = 0, tracked_above_15 = 0, nlos_above_15 = 0;
+  std::map<gnss::System, int> tracked_above_15_by_system;
 };
 
 void countSky(const ReceivedEpoch& received, EpochOutputs& out) {
@@ -146,10 +149,25 @@ void countSky(const ReceivedEpoch& received, EpochOutputs& out) {
   for (const auto& look : received.looks) {
     if (!look.tracked || look.azel.elevation < 15.0 * kDegToRad) continue;
     ++tracked;
+    ++out.tracked_above_15_by_system[look.sat.system];
     if (look.path == PathKind::Reflected) ++out.nlos_above_15;
   }
   out.tracked_above_15 += tracked;
   if (tracked >= 4) ++out.epochs_4_above_15;
+}
+
+// The antenna at a time of the trip (s since the start), placed at GPST time, not at the
+// receiver's time tag: < 1 cm apart at bus speeds.
+struct AntennaAt {
+  Vec2 en;
+  double ground_m;
+  Vec3 ecef;
+};
+AntennaAt antennaAt(const ScenarioParameters& p, const World& w, double time_s) {
+  const Vec2 en = w.bus_line.atChainage3d(w.trajectory.at(time_s).chainage_m).point;
+  const double ground = w.terrain.height(en).value_or(p.geometry.synthetic_base_m);
+  const double h = w.frames.ellipsoidalHeight(en, ground + p.geometry.antenna_height_m);
+  return {en, ground, w.frames.toEcef(en, h)};
 }
 
 EpochOutputs runEpochs(const ScenarioParameters& p, const World& w,
@@ -157,32 +175,31 @@ EpochOutputs runEpochs(const ScenarioParameters& p, const World& w,
                        const std::vector<OdometerSample>& odometer, Rng& rng) {
   const int epochs = static_cast<int>(odometer.size());
   Rng clock_rng = rng.fork("clock");
-  const auto bias = simulateReceiverClock(p.clock, epochs, clock_rng);
+  const auto clock = simulateReceiverClock(p.clock, epochs, clock_rng);
   TrueAtmosphere atmosphere(p.atmosphere, broadcastKlobuchar(), rng.fork("atmosphere"));
   PseudorangeModel receiver(p.receiver, nav, std::move(sats), rng.fork("receiver"));
   EpochOutputs out;
   double centre_s = 0.0;
   for (int k = 0; k < epochs; ++k) {
     const MotionSample m = w.trajectory.at(k);
-    const Vec2 en = w.bus_line.atChainage3d(m.chainage_m).point;
-    const double ground = w.terrain.height(en).value_or(p.geometry.synthetic_base_m);
-    const geo::Snap street = w.centre.snap(en, {centre_s - 50.0, centre_s + 200.0}, centre_s);
+    const AntennaAt at = antennaAt(p, w, k);
+    const geo::Snap street = w.centre.snap(at.en, {centre_s - 50.0, centre_s + 200.0}, centre_s);
     centre_s = street.at.s2;
     AntennaState antenna;
-    antenna.orthometric_height_m = ground + p.geometry.antenna_height_m;
-    antenna.ecef =
-        w.frames.toEcef(en, w.frames.ellipsoidalHeight(en, antenna.orthometric_height_m));
+    antenna.orthometric_height_m = at.ground_m + p.geometry.antenna_height_m;
+    antenna.ecef = at.ecef;
+    constexpr double h = 0.05;  // s, half the central difference of the velocity
+    antenna.velocity = (antennaAt(p, w, k + h).ecef - antennaAt(p, w, k - h).ecef) / (2.0 * h);
     antenna.geodetic = ecefToGeodetic(antenna.ecef);
     antenna.street = {street.at.s2, street.cross_track, p.geometry.antenna_height_m,
                       street.bearing};
     const GpsTime t = p.start + static_cast<double>(k);
-    // The antenna is placed at GPST t, not t - bias: < 1 cm at bus speeds.
-    const ReceivedEpoch received = receiver.observe(t, bias[k], antenna, w.canyon, atmosphere);
+    const ReceivedEpoch received = receiver.observe(t, clock[k], antenna, w.canyon, atmosphere);
     atmosphere.advance(1.0);
     countSky(received, out);
     out.observations.push_back(received.epoch);
     out.truth.push_back({t,
-                         {en.x(), en.y(), ground},
+                         {at.en.x(), at.en.y(), at.ground_m},
                          m.chainage_m,
                          m.speed_mps,
                          odometer[k].true_scale,
@@ -211,8 +228,8 @@ void writeCsvFiles(const ScenarioParameters& p, const World& w,
   io::writeTruthCsv((out / TripFiles::kTruth).string(), epochs.truth);
 }
 
-TripSummary summarise(const World& w, const std::vector<OdometerSample>& odometer,
-                      const EpochOutputs& e) {
+TripSummary summarise(const ScenarioParameters& p, const World& w,
+                      const std::vector<OdometerSample>& odometer, const EpochOutputs& e) {
   TripSummary s;
   s.epochs = static_cast<int>(odometer.size());
   s.route_length_m = w.bus_line.length3d();
@@ -223,6 +240,11 @@ TripSummary summarise(const World& w, const std::vector<OdometerSample>& odomete
   }
   s.share_epochs_4_above_15 = static_cast<double>(e.epochs_4_above_15) / s.epochs;
   s.mean_tracked_above_15 = static_cast<double>(e.tracked_above_15) / s.epochs;
+  for (const gnss::System system : simulatedSystems(p)) {
+    const auto n = e.tracked_above_15_by_system.find(system);
+    s.mean_tracked_above_15_by_system[system] =
+        n == e.tracked_above_15_by_system.end() ? 0.0 : double(n->second) / s.epochs;
+  }
   s.share_nlos_above_15 = e.tracked_above_15 ? double(e.nlos_above_15) / e.tracked_above_15 : 0.0;
   const auto [lo, hi] =
       std::minmax_element(odometer.begin(), odometer.end(),
@@ -232,12 +254,21 @@ TripSummary summarise(const World& w, const std::vector<OdometerSample>& odomete
   return s;
 }
 
+nlohmann::ordered_json bySystem(const TripSummary& s) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [system, mean] : s.mean_tracked_above_15_by_system) {
+    j[std::string(1, static_cast<char>(system))] = mean;
+  }
+  return j;
+}
+
 void writeScenarioJson(ScenarioParameters p, const TripSummary& s, const std::string& dtm_source,
                        const std::filesystem::path& path) {
   nlohmann::ordered_json j;
   j["program"] = kProgram;
   j["preset"] = p.preset;
   j["seed"] = p.seed;
+  j["systems"] = systemsText(p);
   j["start_gpst"] = p.start.iso();
   j["dtm_source"] = dtm_source;
   j["odometer_pulses_per_metre"] = p.odometer.pulses_per_metre;
@@ -250,6 +281,7 @@ void writeScenarioJson(ScenarioParameters p, const TripSummary& s, const std::st
                   {"red_lights", s.red_lights},
                   {"share_epochs_4_sats_above_15deg", s.share_epochs_4_above_15},
                   {"mean_tracked_above_15deg", s.mean_tracked_above_15},
+                  {"mean_tracked_above_15deg_by_system", bySystem(s)},
                   {"share_nlos_above_15deg", s.share_nlos_above_15},
                   {"odometer_scale_min", s.odometer_scale_min},
                   {"odometer_scale_max", s.odometer_scale_max}};
@@ -287,11 +319,12 @@ TripSummary simulateTrip(const ScenarioParameters& p, const io::RouteLine& route
   header.marker = "OMMGPS-SIM";
   header.approx_position = world.frames.toEcef(route.vertices.front(), 0.0);
   header.leap_seconds = nav.leap_seconds;
-  header.obs_types[gnss::System::Gps] = {"C1C", "S1C"};
-  if (p.constellation.galileo > 0.5) header.obs_types[gnss::System::Galileo] = {"C1C", "S1C"};
+  for (const gnss::System system : simulatedSystems(p)) {
+    header.obs_types[system] = observationCodes(system);
+  }
   io::writeRinexObs((out / TripFiles::kObservations).string(), header, epochs.observations);
   writeCsvFiles(p, world, odometer, beacons, epochs, out);
-  const TripSummary summary = summarise(world, odometer, epochs);
+  const TripSummary summary = summarise(p, world, odometer, epochs);
   writeScenarioJson(p, summary, dtm ? *dtm : "synthetic", out / TripFiles::kScenario);
   return summary;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ommgps::sim {
@@ -40,7 +41,51 @@ bool stops(const std::optional<Hit>& hit, double z0, const Ray& ray) {
   return hit && z0 + hit->range * ray.tan_el < hit->block->height_m;
 }
 
+// The street a chainage is on (the first or last beyond the route's ends); streets non-empty.
+size_t streetIndex(const std::vector<Street>& streets, double s) {
+  size_t i = 0;
+  while (i + 1 < streets.size() && s >= streets[i].end_m) ++i;
+  return i;
+}
+
+// True where the end wall ahead (or behind) of the ray's street stops it within max_range:
+// the far facade of the next (previous) street, across this street's width.
+bool endWallStops(const std::vector<Street>& streets, double s0, double y0, double z0,
+                  const Ray& ray, double max_range) {
+  if (streets.size() < 2 || std::fabs(ray.along) < 1e-12) return false;
+  const size_t i = streetIndex(streets, s0);
+  const bool ahead = ray.along > 0.0;
+  if (ahead ? i + 1 == streets.size() : i == 0) return false;
+  const Street& here = streets[i];
+  const Street& beyond = streets[ahead ? i + 1 : i - 1];
+  const double wall_s = ahead ? here.end_m + beyond.setback_m : here.start_m - beyond.setback_m;
+  const double range = (wall_s - s0) / ray.along;
+  if (range <= 0.0 || range >= max_range) return false;
+  return std::fabs(y0 + range * ray.lateral) <= here.setback_m &&
+         z0 + range * ray.tan_el < beyond.height_m;
+}
+
+std::vector<Street> randomStreets(const CanyonOptions& o, double length_m,
+                                  std::vector<double> turns, Rng& rng) {
+  turns.erase(std::remove_if(turns.begin(), turns.end(),
+                             [&](double s) { return s <= 0.0 || s >= length_m; }),
+              turns.end());
+  turns.push_back(length_m);
+  std::vector<Street> streets;
+  double start = 0.0;
+  for (const double end : turns) {
+    const double height =
+        std::max(o.wall_height_min_m, rng.normal(o.wall_height_mean_m, o.street_height_sd_m));
+    const double setback =
+        std::max(o.setback_min_m, rng.normal(o.setback_mean_m, o.street_setback_sd_m));
+    streets.push_back({start, end, height, setback});
+    start = end;
+  }
+  return streets;
+}
+
 std::vector<Block> randomSide(const CanyonOptions& o, double length_m,
+                              const std::vector<Street>& streets,
                               const std::vector<double>& junctions, Rng& rng) {
   std::vector<Block> side;
   const double half_gap = 0.5 * o.junction_gap_m;
@@ -54,9 +99,10 @@ std::vector<Block> randomSide(const CanyonOptions& o, double length_m,
       end = *next_junction - half_gap;
       next = *next_junction + half_gap;
     }
+    const Street& street = streets[streetIndex(streets, s)];
     const double height =
-        std::max(o.wall_height_min_m, rng.normal(o.wall_height_mean_m, o.wall_height_sd_m));
-    const double setback = std::max(o.setback_min_m, rng.normal(o.setback_mean_m, o.setback_sd_m));
+        std::max(o.wall_height_min_m, rng.normal(street.height_m, o.wall_height_sd_m));
+    const double setback = std::max(o.setback_min_m, rng.normal(street.setback_m, o.setback_sd_m));
     if (end > s) side.push_back({s, end, height, setback});
     s = next;
   }
@@ -65,16 +111,26 @@ std::vector<Block> randomSide(const CanyonOptions& o, double length_m,
 
 }  // namespace
 
-UrbanCanyon::UrbanCanyon(std::vector<Block> left, std::vector<Block> right, bool reflections)
-    : left_(std::move(left)), right_(std::move(right)), reflections_(reflections) {}
+UrbanCanyon::UrbanCanyon(std::vector<Block> left, std::vector<Block> right, bool reflections,
+                         std::vector<Street> streets)
+    : left_(std::move(left)),
+      right_(std::move(right)),
+      reflections_(reflections),
+      streets_(std::move(streets)) {}
 
 UrbanCanyon UrbanCanyon::generate(const CanyonOptions& options, double length_m,
+                                  const std::vector<double>& turn_chainages_m,
                                   const std::vector<double>& junction_chainages_m, Rng& rng) {
-  std::vector<double> junctions = junction_chainages_m;
+  std::vector<double> turns = turn_chainages_m, junctions = junction_chainages_m;
+  std::sort(turns.begin(), turns.end());
+  junctions.insert(junctions.end(), turns.begin(), turns.end());
   std::sort(junctions.begin(), junctions.end());
-  auto left = randomSide(options, length_m, junctions, rng);
-  auto right = randomSide(options, length_m, junctions, rng);
-  return UrbanCanyon(std::move(left), std::move(right), options.reflections > 0.5);
+  Rng street_rng = rng.fork("streets");
+  auto streets = randomStreets(options, length_m, turns, street_rng);
+  auto left = randomSide(options, length_m, streets, junctions, rng);
+  auto right = randomSide(options, length_m, streets, junctions, rng);
+  return UrbanCanyon(std::move(left), std::move(right), options.reflections > 0.5,
+                     std::move(streets));
 }
 
 SignalPath UrbanCanyon::trace(const AntennaPose& pose, double azimuth, double elevation) const {
@@ -85,7 +141,11 @@ SignalPath UrbanCanyon::trace(const AntennaPose& pose, double azimuth, double el
   const auto& near_side = toward_left ? left_ : right_;
   const auto& far_side = toward_left ? right_ : left_;
   const double near_sign = toward_left ? kLeft : kRight;
-  if (!stops(firstFacade(near_side, near_sign, s0, y0, ray), z0, ray)) return {};
+  const auto near = firstFacade(near_side, near_sign, s0, y0, ray);
+  const bool near_stops = stops(near, z0, ray);
+  const double near_range = near_stops ? near->range : std::numeric_limits<double>::infinity();
+  if (endWallStops(streets_, s0, y0, z0, ray, near_range)) return {PathKind::Blocked, 0.0};
+  if (!near_stops) return {};
   if (!reflections_) return {PathKind::Blocked, 0.0};
 
   // The wave reaches the antenna off the far facade: the same elevation, mirrored azimuth.

@@ -2,6 +2,7 @@
 // our RINEX readers, the gnss module's transmission-time code, RTKLIB's rnx2rtkp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -25,9 +26,10 @@ namespace {
 const Geodetic kLondon{51.5145 * kDegToRad, -0.1440 * kDegToRad, 75.0};
 const GpsTime kStart = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
 
-gnss::NavigationData simulatedNav(bool galileo, double duration_s = 3600.0) {
+gnss::NavigationData simulatedNav(bool galileo, bool beidou, double duration_s = 3600.0) {
   ConstellationOptions o;
   o.galileo = galileo ? 1.0 : 0.0;
+  o.beidou = beidou ? 1.0 : 0.0;
   Rng rng(21);
   gnss::NavigationData nav;
   nav.kepler = generateEphemerides(o, kStart, duration_s, rng);
@@ -43,7 +45,7 @@ std::string writtenNav(const gnss::NavigationData& nav, const std::string& name)
 }
 
 TEST(SimulatedRinex, NavigationFileReadsBackAsWritten) {
-  const auto nav = simulatedNav(true);
+  const auto nav = simulatedNav(true, true);
   const auto read = gnss::readRinexNavigation(writtenNav(nav, "sim-nav"));
   ASSERT_EQ(read.kepler.size(), nav.kepler.size());
   ASSERT_TRUE(read.klobuchar);
@@ -59,7 +61,9 @@ TEST(SimulatedRinex, NavigationFileReadsBackAsWritten) {
     EXPECT_EQ(match->omega0, expected.omega0);
     EXPECT_EQ(match->af0, expected.af0);
     EXPECT_EQ(match->iode, original.iode);
-    EXPECT_EQ(match->toc, original.toc);
+    EXPECT_EQ(match->toc, original.toc);  // BeiDou: written in BDT, read back to GPST
+    EXPECT_EQ(match->week, original.week);
+    EXPECT_EQ(match->tgd[0], expected.tgd[0]);
     EXPECT_EQ(match->health, 0);
     EXPECT_NE(match->m0, original.m0);  // rounding really happened, so the test has teeth
   }
@@ -78,12 +82,20 @@ int visibleAbove(const gnss::NavigationStore& store, const std::vector<gnss::Sat
   return n;
 }
 
-TEST(SimulatedRinex, ConstellationLooksLikeGpsAndGalileo) {
-  const auto nav = simulatedNav(true, 86400.0);
+TEST(SimulatedRinex, ConstellationLooksLikeGpsGalileoAndBeidou) {
+  const auto nav = simulatedNav(true, true, 86400.0);
   const gnss::NavigationStore store(nav);
-  std::vector<gnss::SatId> gps, gal;
+  std::vector<gnss::SatId> gps, gal, bds;
   for (int prn = 1; prn <= 31; ++prn) gps.push_back({gnss::System::Gps, prn});
   for (int prn = 1; prn <= 24; ++prn) gal.push_back({gnss::System::Galileo, prn});
+  for (const auto& r : nav.kepler) {
+    if (r.sat.system == gnss::System::Beidou &&
+        std::find(bds.begin(), bds.end(), r.sat) == bds.end())
+      bds.push_back(r.sat);
+  }
+  ASSERT_EQ(bds.size(), 24u);
+  EXPECT_EQ(bds.front().prn, 19);  // BeiDou-3 MEO numbering: C19-C30, C32-C37, C41-C46
+  EXPECT_EQ(bds.back().prn, 46);
   double gps_sum = 0.0;
   for (int h = 0; h < 24; ++h) {
     const GpsTime t = kStart + 3600.0 * h;
@@ -91,18 +103,28 @@ TEST(SimulatedRinex, ConstellationLooksLikeGpsAndGalileo) {
     EXPECT_GE(n_gps, 5) << t.iso();
     EXPECT_LE(n_gps, 13) << t.iso();
     EXPECT_GE(n_gal, 3) << t.iso();
+    EXPECT_GE(visibleAbove(store, bds, t, 15.0), 3) << t.iso();
     gps_sum += n_gps;
   }
   EXPECT_GT(gps_sum / 24.0, 6.5);  // 31 satellites: 7-10 above 15 deg at mid-latitudes
   EXPECT_LT(gps_sum / 24.0, 11.0);
   for (const auto& r : nav.kepler) {
     const double a = r.sqrt_a * r.sqrt_a;
-    EXPECT_NEAR(a, r.sat.system == gnss::System::Gps ? 26559.7e3 : 29599.8e3, 3e3);
+    const double design = r.sat.system == gnss::System::Gps       ? 26559.7e3
+                          : r.sat.system == gnss::System::Galileo ? 29599.8e3
+                                                                  : 27906.1e3;
+    EXPECT_NEAR(a, design, 3e3);
+  }
+  // BeiDou reference times fall on whole BDT hours, 14 s past the GPST hour.
+  for (const auto& r : nav.kepler) {
+    if (r.sat.system == gnss::System::Beidou) {
+      EXPECT_EQ(std::fmod(r.toe.tow(), 3600.0), 14.0);
+    }
   }
 }
 
 TEST(SimulatedRinex, PseudorangesAgreeWithTheNavigationFileAsRead) {
-  const auto nav = simulatedNav(true);
+  const auto nav = simulatedNav(true, true);
   const gnss::NavigationStore as_read(gnss::readRinexNavigation(writtenNav(nav, "sim-nav2")));
   gnss::NavigationData rounded = nav;
   for (auto& r : rounded.kepler) r = io::asWritten(r);
@@ -138,17 +160,19 @@ struct StaticTrip {
   std::vector<gnss::ObservationEpoch> epochs;
 };
 
-StaticTrip staticOpenSky(const std::string& name, int epochs) {
+StaticTrip staticOpenSky(const std::string& name, int epochs, bool multi_gnss = false) {
   StaticTrip trip;
   const auto dir = test::scratchDir(name);
-  const auto nav = simulatedNav(false);
+  const auto nav = simulatedNav(multi_gnss, multi_gnss);
   trip.nav = (dir / "nav.rnx").string();
   io::writeRinexNav(trip.nav, nav, "test", kStart);
   gnss::NavigationData rounded = nav;
   for (auto& r : rounded.kepler) r = io::asWritten(r);
   const gnss::NavigationStore store(rounded);
   std::vector<gnss::SatId> sats;
-  for (int prn = 1; prn <= 31; ++prn) sats.push_back({gnss::System::Gps, prn});
+  for (const auto& r : nav.kepler) {
+    if (std::find(sats.begin(), sats.end(), r.sat) == sats.end()) sats.push_back(r.sat);
+  }
   const ScenarioParameters p = presetParameters("open-sky");
   PseudorangeModel receiver(p.receiver, store, sats, Rng(5));
   TrueAtmosphere atmosphere(p.atmosphere, broadcastKlobuchar(), Rng(6));
@@ -159,12 +183,15 @@ StaticTrip staticOpenSky(const std::string& name, int epochs) {
   antenna.street.height_m = 4.0;
   for (int k = 0; k < epochs; ++k) {
     trip.epochs.push_back(
-        receiver.observe(kStart + double(k), 2e-4, antenna, UrbanCanyon(), atmosphere).epoch);
+        receiver.observe(kStart + double(k), {2e-4, 0.0}, antenna, UrbanCanyon(), atmosphere)
+            .epoch);
     atmosphere.advance(1.0);
   }
   io::RinexObsHeader header;
   header.approx_position = trip.truth;
-  header.obs_types[gnss::System::Gps] = {"C1C", "S1C"};
+  for (const auto system : {gnss::System::Gps, gnss::System::Galileo, gnss::System::Beidou}) {
+    header.obs_types[system] = observationCodes(system);
+  }
   trip.obs = (dir / "obs.rnx").string();
   io::writeRinexObs(trip.obs, header, trip.epochs);
   return trip;
@@ -179,7 +206,7 @@ TEST(SimulatedRinex, ObservationFileReadsBack) {
   const StaticTrip trip = staticOpenSky("sim-obs", 20);
   gnss::RinexObservationReader reader(trip.obs);
   EXPECT_EQ(reader.header().obs_types.at(gnss::System::Gps),
-            (std::vector<std::string>{"C1C", "S1C"}));
+            (std::vector<std::string>{"C1C", "L1C", "D1C", "S1C"}));
   gnss::ObservationEpoch e;
   size_t k = 0;
   for (; reader.next(e); ++k) {
@@ -189,40 +216,36 @@ TEST(SimulatedRinex, ObservationFileReadsBack) {
     ASSERT_EQ(e.sats.size(), w.sats.size());
     for (size_t i = 0; i < e.sats.size(); ++i) {
       EXPECT_EQ(e.sats[i].sat, w.sats[i].sat);
-      ASSERT_EQ(e.sats[i].signals.size(), 2u);
-      EXPECT_NEAR(e.sats[i].signals[0].value, w.sats[i].signals[0].value, 5e-4);
-      EXPECT_NEAR(e.sats[i].signals[1].value, w.sats[i].signals[1].value, 5e-4);
+      ASSERT_EQ(e.sats[i].signals.size(), w.sats[i].signals.size());
+      for (size_t j = 0; j < w.sats[i].signals.size(); ++j) {
+        EXPECT_STREQ(e.sats[i].signals[j].code, w.sats[i].signals[j].code);
+        EXPECT_NEAR(e.sats[i].signals[j].value, w.sats[i].signals[j].value, 5e-4);
+        EXPECT_EQ(e.sats[i].signals[j].lli, w.sats[i].signals[j].lli);
+      }
     }
   }
   EXPECT_EQ(k, trip.epochs.size());
 }
 
-TEST(SimulatedRinex, OpenSkyTripSolvesToTheTruth) {
-  const StaticTrip trip = staticOpenSky("sim-spp", 300);
-  const gnss::NavigationStore nav(gnss::readRinexNavigation(trip.nav));
-  const gnss::SppSolver solver;
-  double ours = 0.0;
-  int solved = 0;
-  for (const auto& e : trip.epochs) {
-    const auto fix = solver.solve(e, nav);
-    if (!fix.ok()) continue;
-    ours += horizontalError(fix.position, trip.truth);
-    ++solved;
-  }
-  ASSERT_GT(solved, 290);
-  EXPECT_LT(ours / solved, 5.0);
-
-  if (std::system("command -v rnx2rtkp > /dev/null 2>&1") != 0) GTEST_SKIP() << "no rnx2rtkp";
+// rnx2rtkp single point on the trip's files, options explicit; the mean horizontal error
+// against the truth over its solutions, and their count. navsys (1 GPS, 8 Galileo, 32 BeiDou)
+// is what selects the systems: RTKLIB 2.4.3's -sys only adds to it, so "-sys G" is not GPS
+// only; it is passed for the multi-system run, as the command to reproduce it says.
+std::pair<double, int> rnx2rtkpError(const StaticTrip& trip, int navsys) {
   const auto dir = std::filesystem::path(trip.obs).parent_path();
-  std::ofstream(dir / "spp.conf") << "pos1-posmode=single\npos1-elmask=15\npos1-ionoopt=brdc\n"
-                                     "pos1-tropopt=saas\npos1-navsys=1\nout-solformat=xyz\n";
-  const std::string command = "rnx2rtkp -k " + (dir / "spp.conf").string() + " -o " +
-                              (dir / "spp.pos").string() + " " + trip.obs + " " + trip.nav + " > " +
+  const auto conf = dir / ("spp-" + std::to_string(navsys) + ".conf");
+  const auto out = dir / ("spp-" + std::to_string(navsys) + ".pos");
+  std::ofstream(conf) << "pos1-posmode=single\npos1-elmask=15\npos1-ionoopt=brdc\n"
+                         "pos1-tropopt=saas\npos1-navsys="
+                      << navsys << "\nout-solformat=xyz\n";
+  const std::string sys = navsys == 1 ? "" : " -sys G,E,C";
+  const std::string command = "rnx2rtkp -k " + conf.string() + " -p 0 -f 1 -m 15" + sys + " -o " +
+                              out.string() + " " + trip.obs + " " + trip.nav + " > " +
                               (dir / "rnx2rtkp.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream pos(dir / "spp.pos");
+  if (std::system(command.c_str()) != 0) return {NAN, 0};
+  std::ifstream pos(out);
   std::string line;
-  double rtklib = 0.0;
+  double sum = 0.0;
   int rows = 0;
   while (std::getline(pos, line)) {
     if (line.empty() || line[0] == '%') continue;
@@ -230,11 +253,58 @@ TEST(SimulatedRinex, OpenSkyTripSolvesToTheTruth) {
     std::string date, time;
     Vec3 x;
     in >> date >> time >> x.x() >> x.y() >> x.z();
-    rtklib += horizontalError(x, trip.truth);
+    sum += horizontalError(x, trip.truth);
     ++rows;
   }
-  ASSERT_GT(rows, 290) << "rnx2rtkp solved too few epochs";
-  EXPECT_LT(rtklib / rows, 5.0);
+  return {rows ? sum / rows : NAN, rows};
+}
+
+double oursError(const StaticTrip& trip, std::vector<gnss::System> systems, int& solved) {
+  const gnss::NavigationStore nav(gnss::readRinexNavigation(trip.nav));
+  gnss::SppOptions options;
+  options.systems = std::move(systems);
+  const gnss::SppSolver solver(options);
+  double sum = 0.0;
+  solved = 0;
+  gnss::RinexObservationReader reader(trip.obs);
+  gnss::ObservationEpoch e;
+  while (reader.next(e)) {
+    const auto fix = solver.solve(e, nav);
+    if (!fix.ok()) continue;
+    sum += horizontalError(fix.position, trip.truth);
+    ++solved;
+  }
+  return sum / solved;
+}
+
+TEST(SimulatedRinex, OpenSkyTripSolvesToTheTruth) {
+  const StaticTrip trip = staticOpenSky("sim-spp", 300, true);
+  using gnss::System;
+  int solved_g = 0, solved_gec = 0;
+  const double ours_g = oursError(trip, {System::Gps}, solved_g);
+  const double ours_gec =
+      oursError(trip, {System::Gps, System::Galileo, System::Beidou}, solved_gec);
+  ASSERT_GT(solved_g, 290);
+  ASSERT_GT(solved_gec, 290);
+  // Open sky: 0.5 m code noise at 45 dB-Hz, 0.5 m multipath at the horizon, the ionosphere
+  // 1.3 +- 0.2 times the broadcast one plus a 0.8 m residual: metre-level horizontally.
+  EXPECT_LT(ours_g, 1.5);
+  EXPECT_LT(ours_gec, 1.0);
+  EXPECT_LT(ours_gec, ours_g);  // 20 satellites instead of 8
+
+  if (std::system("command -v rnx2rtkp > /dev/null 2>&1") != 0) GTEST_SKIP() << "no rnx2rtkp";
+  const auto [rtk_g, rows_g] = rnx2rtkpError(trip, 1);
+  const auto [rtk_gec, rows_gec] = rnx2rtkpError(trip, 1 + 8 + 32);
+  ASSERT_GT(rows_g, 290) << "rnx2rtkp solved too few GPS epochs";
+  ASSERT_GT(rows_gec, 290) << "rnx2rtkp solved too few G+E+C epochs: it does not read them";
+  std::printf(
+      "open sky, mean horizontal error: ours G %.3f m, G+E+C %.3f m; rnx2rtkp G %.3f m, "
+      "G+E+C %.3f m\n",
+      ours_g, ours_gec, rtk_g, rtk_gec);
+  // The same files, the same broadcast models: the two solvers agree on what the simulated
+  // errors give, to centimetres (measured: 0.850 / 0.847 m and 0.501 / 0.502 m).
+  EXPECT_NEAR(rtk_g, ours_g, 0.05);
+  EXPECT_NEAR(rtk_gec, ours_gec, 0.05);
 }
 
 }  // namespace

@@ -165,14 +165,16 @@ TEST(ReceiverClock, StepsByOneMillisecondWhenTheBiasRunsOff) {
   int resets = 0;
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     Rng rng(seed);
-    const auto bias = simulateReceiverClock(o, 4 * 3600, rng);
-    for (size_t k = 1; k < bias.size(); ++k) {
-      const double step = bias[k] - bias[k - 1];
+    const auto clock = simulateReceiverClock(o, 4 * 3600, rng);
+    for (size_t k = 1; k < clock.size(); ++k) {
+      const double step = clock[k].bias_s - clock[k - 1].bias_s;
       if (std::fabs(step) > 1e-4) {
         ++resets;
         EXPECT_NEAR(std::fabs(step), 1e-3, 2e-6);
+      } else {  // between steps the bias advances by the drift, up to its 2e-10 s walk
+        EXPECT_NEAR(step, clock[k - 1].drift, 1e-9);
       }
-      EXPECT_LE(std::fabs(bias[k]), o.reset_threshold_s + 2e-6);
+      EXPECT_LE(std::fabs(clock[k].bias_s), o.reset_threshold_s + 2e-6);
     }
   }
   EXPECT_GE(resets, 3);

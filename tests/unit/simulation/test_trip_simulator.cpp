@@ -4,7 +4,10 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <set>
 
+#include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
 #include "ommgps/geo/route.hpp"
 #include "ommgps/geo/terrain.hpp"
@@ -53,6 +56,51 @@ TEST(TripSimulator, SameSeedSameBytes) {
   p.seed = 4;
   simulateTrip(p, shortRoute(), std::nullopt, b);
   EXPECT_FALSE(bytes(a / TripFiles::kObservations) == bytes(b / TripFiles::kObservations));
+}
+
+// GPS C1C of every epoch and satellite, as read back from a trip's observation file.
+std::map<std::pair<std::string, int>, double> gpsCodes(const std::filesystem::path& dir,
+                                                       std::set<gnss::System>& systems) {
+  gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
+  gnss::ObservationEpoch e;
+  std::map<std::pair<std::string, int>, double> codes;
+  while (obs.next(e)) {
+    for (const auto& s : e.sats) {
+      systems.insert(s.sat.system);
+      if (s.sat.system != gnss::System::Gps) continue;
+      for (const auto& sig : s.signals) {
+        if (std::string(sig.code) == "C1C") codes[{e.time.iso(3), s.sat.prn}] = sig.value;
+      }
+    }
+  }
+  return codes;
+}
+
+TEST(TripSimulator, AddingSystemsLeavesTheGpsCodeOfASeedAsItWas) {
+  auto p = presetParameters("open-sky");
+  p.seed = 6;
+  const auto all = test::scratchDir("sim-trip-gec"), gps = test::scratchDir("sim-trip-g");
+  simulateTrip(p, shortRoute(), std::nullopt, all);
+  setSystems(p, "G");
+  EXPECT_EQ(systemsText(p), "G");
+  simulateTrip(p, shortRoute(), std::nullopt, gps);
+  std::set<gnss::System> in_all, in_gps;
+  const auto a = gpsCodes(all, in_all), g = gpsCodes(gps, in_gps);
+  EXPECT_EQ(in_all, (std::set<gnss::System>{gnss::System::Gps, gnss::System::Galileo,
+                                            gnss::System::Beidou}));
+  EXPECT_EQ(in_gps, std::set<gnss::System>{gnss::System::Gps});
+  ASSERT_GT(g.size(), 1000u);
+  EXPECT_TRUE(a == g) << "GPS C1C changed when Galileo and BeiDou were added";
+}
+
+TEST(TripSimulator, SystemsListIsCheckedAndNamed) {
+  auto p = presetParameters("london-canyon");
+  EXPECT_EQ(systemsText(p), "G,E,C");  // the default of every preset
+  setSystems(p, "C,G");
+  EXPECT_EQ(systemsText(p), "G,C");
+  for (const char* bad : {"", "E,C", "G,G", "G,R", "G,,E", "G,E,"}) {
+    EXPECT_THROW(setSystems(p, bad), InputError) << bad;
+  }
 }
 
 TEST(TripSimulator, FilesReadBackThroughTheProjectReaders) {
@@ -130,8 +178,10 @@ TEST(TripSimulator, PresetsSpanOpenSkyToThePapersLondonCanyon) {
   const auto open = test::scratchDir("sim-trip-open"), canyon = test::scratchDir("sim-trip-canyon");
   const TripSummary o =
       simulateTrip(presetParameters("open-sky"), shortRoute(), std::nullopt, open);
-  const TripSummary c =
-      simulateTrip(presetParameters("london-canyon"), shortRoute(), std::nullopt, canyon);
+  // The paper's receiver was GPS only.
+  auto gps_canyon = presetParameters("london-canyon");
+  setSystems(gps_canyon, "G");
+  const TripSummary c = simulateTrip(gps_canyon, shortRoute(), std::nullopt, canyon);
   EXPECT_EQ(o.share_epochs_4_above_15, 1.0);
   EXPECT_EQ(o.share_nlos_above_15, 0.0);
   EXPECT_LT(meanSppError(open), 3.0);  // clean: metres

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ommgps/core/geodesy.hpp"
+#include "ommgps/geo/route.hpp"
 #include "ommgps/simulation/urban_canyon.hpp"
 
 namespace ommgps::sim {
@@ -74,11 +75,96 @@ TEST(UrbanCanyon, ReflectedLegMustClearTheNearWall) {
   EXPECT_EQ(canyon.trace(kPose, 1.5 * kPi, 60.0 * kDegToRad).kind, PathKind::Blocked);
 }
 
+// An L-shaped route: 200 m north, then 200 m east. Both streets have 20 m walls at 10 m
+// from the centre-line on both sides, junction gaps of 14 m at the corner (s = 200).
+UrbanCanyon lStreets(bool reflections) {
+  const std::vector<Block> side{{-150.0, 193.0, 20.0, 10.0}, {207.0, 550.0, 20.0, 10.0}};
+  return UrbanCanyon(side, side, reflections,
+                     {{0.0, 200.0, 20.0, 10.0}, {200.0, 400.0, 20.0, 10.0}});
+}
+
+// The antenna on the route centre-line at (east, north), 4 m up, posed as the trip simulator
+// poses it: chainage, cross-track and bearing of the centre-line snap.
+AntennaPose onRoute(const geo::Route& route, const Vec2& en) {
+  const geo::Snap snap = route.snap(en);
+  return {snap.at.s2, snap.cross_track, 4.0, snap.bearing};
+}
+
+TEST(UrbanCanyon, TurningRouteChangesWhichSatellitesAreSeen) {
+  const geo::Route route(geo::Polyline{{0.0, 0.0}, {0.0, 200.0}, {200.0, 200.0}});
+  const AntennaPose north_street = onRoute(route, {0.0, 100.0});
+  const AntennaPose east_street = onRoute(route, {100.0, 200.0});
+  ASSERT_NEAR(north_street.street_azimuth, 0.0, 1e-12);
+  ASSERT_NEAR(east_street.street_azimuth, 0.5 * kPi, 1e-12);
+  ASSERT_NEAR(east_street.chainage_m, 300.0, 1e-9);
+  const double el = 30.0 * kDegToRad;  // below the walls' 58 deg (atan(16 / 10)) seen across
+  for (const bool reflections : {false, true}) {
+    const UrbanCanyon canyon = lStreets(reflections);
+    // Due north: along the north-south street, across the east-west one.
+    EXPECT_EQ(canyon.trace(north_street, 0.0, el).kind, PathKind::LineOfSight);
+    const SignalPath across = canyon.trace(east_street, 0.0, el);
+    // Due east: the other way round.
+    EXPECT_EQ(canyon.trace(east_street, 0.5 * kPi, el).kind, PathKind::LineOfSight);
+    EXPECT_NE(canyon.trace(north_street, 0.5 * kPi, el).kind, PathKind::LineOfSight);
+    if (!reflections) {
+      EXPECT_EQ(across.kind, PathKind::Blocked);
+      continue;
+    }
+    // Off the south facade (10 m beyond the centre-line, the antenna on it): 2 d cos(el).
+    ASSERT_EQ(across.kind, PathKind::Reflected);
+    EXPECT_NEAR(across.extra_path_m, 2.0 * 10.0 * std::cos(el), 1e-9);
+  }
+}
+
+TEST(UrbanCanyon, StreetEndsInTheFacadeOfTheStreetItTurnsInto) {
+  const UrbanCanyon canyon = lStreets(true);
+  const geo::Route route(geo::Polyline{{0.0, 0.0}, {0.0, 200.0}, {200.0, 200.0}});
+  // 20 m before the corner, looking north: the east-west street's north facade stands at
+  // 30 m, 20 m high; the ray clears it above atan(16 / 30) = 28.07 deg.
+  const AntennaPose near_corner = onRoute(route, {0.0, 180.0});
+  const double top = std::atan2(16.0, 30.0);
+  EXPECT_EQ(canyon.trace(near_corner, 0.0, top - 1e-4).kind, PathKind::Blocked);
+  EXPECT_EQ(canyon.trace(near_corner, 0.0, top + 1e-4).kind, PathKind::LineOfSight);
+  // Looking back south along the first street: no street behind it, nothing closes the view.
+  EXPECT_EQ(canyon.trace(near_corner, kPi, 5.0 * kDegToRad).kind, PathKind::LineOfSight);
+  // 20 m into the east-west street, looking back west: the north-south street's west facade
+  // at 20 + 10 = 30 m.
+  const AntennaPose past_corner = onRoute(route, {20.0, 200.0});
+  EXPECT_EQ(canyon.trace(past_corner, 1.5 * kPi, top - 1e-4).kind, PathKind::Blocked);
+  EXPECT_EQ(canyon.trace(past_corner, 1.5 * kPi, top + 1e-4).kind, PathKind::LineOfSight);
+}
+
+TEST(UrbanCanyon, GeneratedStreetsEachHaveTheirOwnHeightAndWidth) {
+  CanyonOptions o;
+  Rng rng(11);
+  const std::vector<double> turns{400.0, 900.0};
+  const UrbanCanyon canyon = UrbanCanyon::generate(o, 1500.0, turns, {}, rng);
+  const auto& streets = canyon.streets();
+  ASSERT_EQ(streets.size(), 3u);
+  EXPECT_EQ(streets[0].start_m, 0.0);
+  EXPECT_EQ(streets[1].start_m, 400.0);
+  EXPECT_EQ(streets[2].end_m, 1500.0);
+  EXPECT_NE(streets[0].height_m, streets[1].height_m);
+  // Each street's blocks scatter around its own mean: the block mean of a street is within
+  // 3 standard errors of the street's height.
+  for (const Street& street : streets) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto* side : {&canyon.left(), &canyon.right()}) {
+      for (const Block& b : *side) {
+        if (b.start_m >= street.start_m && b.start_m < street.end_m) sum += b.height_m, ++n;
+      }
+    }
+    ASSERT_GE(n, 4);
+    EXPECT_NEAR(sum / n, street.height_m, 3.0 * o.wall_height_sd_m / std::sqrt(n) + 1e-9);
+  }
+}
+
 TEST(UrbanCanyon, GeneratedBlocksLeaveGapsAtJunctions) {
   CanyonOptions o;
   Rng rng(7);
   const std::vector<double> junctions{300.0, 750.0};
-  const UrbanCanyon canyon = UrbanCanyon::generate(o, 1000.0, junctions, rng);
+  const UrbanCanyon canyon = UrbanCanyon::generate(o, 1000.0, {}, junctions, rng);
   for (const auto* side : {&canyon.left(), &canyon.right()}) {
     ASSERT_GT(side->size(), 5u);
     for (const Block& b : *side) {

@@ -18,8 +18,14 @@ struct ReceiverClockOptions {
   double reset_step_s = 1e-3;        // s, the step (1 ms, low-cost receivers) [R]
 };
 
-// The bias (s, receiver minus GPS time) at each of `epochs` epochs 1 s apart.
-std::vector<double> simulateReceiverClock(const ReceiverClockOptions& options, int epochs,
-                                          Rng& rng);
+struct ReceiverClockSample {
+  double bias_s = 0.0;  // s, receiver minus GPS time
+  double drift = 0.0;   // s/s, the oscillator's frequency offset over the next second
+};
+
+// The clock at each of `epochs` epochs 1 s apart. The drift is the rate Doppler sees; the
+// bias also walks (bias_walk_s) and steps (reset_step_s) beyond it.
+std::vector<ReceiverClockSample> simulateReceiverClock(const ReceiverClockOptions& options,
+                                                       int epochs, Rng& rng);
 
 }  // namespace ommgps::sim

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ommgps/core/gps_time.hpp"
+#include "ommgps/gnss/observation.hpp"
 #include "ommgps/simulation/atmosphere_errors.hpp"
 #include "ommgps/simulation/beacons.hpp"
 #include "ommgps/simulation/constellation.hpp"
@@ -55,5 +56,13 @@ struct NamedParameter {
 std::vector<NamedParameter> parameterTable(ScenarioParameters& p);
 // "name=value"; InputError("--param", ...) for an unknown name or a bad number.
 void setParameter(ScenarioParameters& p, const std::string& assignment);
+
+// The systems written: GPS always, then Galileo and BeiDou where switched on
+// (constellation.galileo, constellation.beidou; every preset has both, "G,E,C").
+std::vector<gnss::System> simulatedSystems(const ScenarioParameters& p);
+std::string systemsText(const ScenarioParameters& p);  // "G,E,C"
+// A comma-separated list of G, E and C that holds G ("G" for GPS only); sets the two switches.
+// InputError("--systems", ...) otherwise.
+void setSystems(ScenarioParameters& p, const std::string& systems);
 
 }  // namespace ommgps::sim

@@ -4,6 +4,7 @@
 // odometer, beacons and truth CSVs, and scenario.json with every parameter and the seed.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,7 @@ struct TripSummary {
   int bus_stops = 0, red_lights = 0;
   double share_epochs_4_above_15 = 0.0;  // epochs with >= 4 tracked satellites above 15 deg
   double mean_tracked_above_15 = 0.0;
+  std::map<gnss::System, double> mean_tracked_above_15_by_system;  // every system written
   double share_nlos_above_15 = 0.0;  // of the tracked satellites above 15 deg
   double odometer_scale_min = 0.0, odometer_scale_max = 0.0;
 };

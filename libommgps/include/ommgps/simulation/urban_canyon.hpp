@@ -1,11 +1,18 @@
 #pragma once
-// Building walls along both sides of the street, per block, and what they do to a satellite
-// signal: pass it (line of sight), stop it, or let it through as a reflection off the
-// opposite wall (non-line-of-sight, with the extra path the mirror geometry gives).
+// Building walls along both sides of the route's streets, per block, and what they do to a
+// satellite signal: pass it (line of sight), stop it, or let it through as a reflection off
+// the opposite wall (non-line-of-sight, with the extra path the mirror geometry gives).
 //
-// The street is taken as locally straight at the antenna: facades are vertical planes
-// parallel to the centre-line at a setback per block, blocks cover chainage intervals of the
-// centre-line, and gaps between blocks are junctions and side streets.
+// The walls follow the route: the route is a chain of streets, one per straight stretch
+// between its turns, each with a height and a width of its own around which its blocks vary.
+// At the antenna the street is taken as locally straight, in the direction of travel there
+// (AntennaPose::street_azimuth): facades are vertical planes parallel to the centre-line at a
+// setback per block, blocks cover chainage intervals of the centre-line, and gaps between
+// blocks are junctions and side streets. A signal is judged by its azimuth relative to the
+// street: one arriving along the street passes between the walls, one from across it meets a
+// facade. So where the route turns, the satellites it sees change. Where a street ends at a
+// turn, the far facade of the street it turns into closes the view ahead (and likewise
+// behind, at its start): an end wall that blocks, and never reflects.
 
 #include <vector>
 
@@ -15,10 +22,10 @@ namespace ommgps::sim {
 
 struct CanyonOptions {
   double wall_height_mean_m = 26.0;      // m, mean building height (central London) [R]
-  double wall_height_sd_m = 8.0;         // m, block-to-block height spread [R]
+  double wall_height_sd_m = 5.0;         // m, block-to-block height spread in a street [R]
   double wall_height_min_m = 10.0;       // m, lowest block [R]
   double setback_mean_m = 10.0;          // m, centre-line to facade (Oxford St ~ 20 m wide) [R]
-  double setback_sd_m = 2.0;             // m, block-to-block setback spread [R]
+  double setback_sd_m = 1.0;             // m, block-to-block setback spread in a street [R]
   double setback_min_m = 6.0;            // m, narrowest half-width (must clear the bus) [R]
   double block_length_mean_m = 100.0;    // m, facade length between gaps [R]
   double block_length_sd_m = 40.0;       // m [R]
@@ -26,6 +33,15 @@ struct CanyonOptions {
   double side_street_probability = 0.2;  // share of block ends that open on a side street [R]
   double junction_gap_m = 14.0;          // m, width of a side street or junction opening [R]
   double reflections = 1.0;              // 1 = model NLOS reflections off the opposite wall [R]
+  double street_height_sd_m = 6.0;       // m, street-to-street spread of the mean height [R]
+  double street_setback_sd_m = 2.5;      // m, street-to-street spread of the half-width [R]
+};
+
+// One straight stretch of the route between turns: its blocks' mean height and setback.
+struct Street {
+  double start_m = 0.0, end_m = 0.0;  // centre-line chainage
+  double height_m = 0.0;              // m, mean building height
+  double setback_m = 0.0;             // m, mean centre-line to facade distance
 };
 
 struct Block {
@@ -54,11 +70,16 @@ struct SignalPath {
 class UrbanCanyon {
  public:
   UrbanCanyon() = default;  // open sky
-  // Blocks of each side, in any order; they must not overlap within a side.
-  UrbanCanyon(std::vector<Block> left, std::vector<Block> right, bool reflections = true);
+  // Blocks of each side, in any order; they must not overlap within a side. streets: in
+  // chainage order, each ending where the next starts; their ends between two streets are
+  // the turns that carry end walls (none with fewer than two streets).
+  UrbanCanyon(std::vector<Block> left, std::vector<Block> right, bool reflections = true,
+              std::vector<Street> streets = {});
 
-  // Seeded random blocks over [0, length_m], with gaps forced at the junction chainages.
+  // Seeded random streets between the turn chainages, and blocks over [0, length_m] around
+  // each street's height and setback, with gaps forced at the turns and junction chainages.
   static UrbanCanyon generate(const CanyonOptions& options, double length_m,
+                              const std::vector<double>& turn_chainages_m,
                               const std::vector<double>& junction_chainages_m, Rng& rng);
 
   // azimuth (clockwise from north) and elevation of the satellite, rad.
@@ -66,10 +87,12 @@ class UrbanCanyon {
 
   const std::vector<Block>& left() const { return left_; }
   const std::vector<Block>& right() const { return right_; }
+  const std::vector<Street>& streets() const { return streets_; }
 
  private:
   std::vector<Block> left_, right_;
   bool reflections_ = true;
+  std::vector<Street> streets_;
 };
 
 }  // namespace ommgps::sim
