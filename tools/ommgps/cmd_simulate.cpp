@@ -88,10 +88,12 @@ int runSimulate(int argc, char** argv) {
   }
   std::printf(
       "%s: %d epochs (%.0f s), route %.0f m, %d stops, %d red lights; >= 4 satellites above "
-      "15 deg in %.1f %% of epochs (mean %.1f: %s; %.1f %% NLOS); odometer scale %.4f .. %.4f\n",
+      "15 deg in %.1f %% of epochs (mean %.1f: %s; %.1f %% NLOS; %.1f %% of line of sight "
+      "within 30 deg of the street); odometer scale %.4f .. %.4f\n",
       out.c_str(), s.epochs, s.duration_s, s.route_length_m, s.bus_stops, s.red_lights,
       100.0 * s.share_epochs_4_above_15, s.mean_tracked_above_15, by_system.c_str(),
-      100.0 * s.share_nlos_above_15, s.odometer_scale_min, s.odometer_scale_max);
+      100.0 * s.share_nlos_above_15, 100.0 * s.share_los_along_street_above_15,
+      s.odometer_scale_min, s.odometer_scale_max);
   return 0;
 }
 

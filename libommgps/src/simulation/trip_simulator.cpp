@@ -141,16 +141,21 @@ struct EpochOutputs {
   std::vector<gnss::ObservationEpoch> observations;
   std::vector<io::TruthRow> truth;
   int epochs_4_above_15 = 0, tracked_above_15 = 0, nlos_above_15 = 0;
+  int los_above_15 = 0, los_along_street_above_15 = 0;
   std::map<gnss::System, int> tracked_above_15_by_system;
 };
 
-void countSky(const ReceivedEpoch& received, EpochOutputs& out) {
+void countSky(const ReceivedEpoch& received, double street_azimuth, EpochOutputs& out) {
   int tracked = 0;
   for (const auto& look : received.looks) {
     if (!look.tracked || look.azel.elevation < 15.0 * kDegToRad) continue;
     ++tracked;
     ++out.tracked_above_15_by_system[look.sat.system];
     if (look.path == PathKind::Reflected) ++out.nlos_above_15;
+    if (look.path != PathKind::LineOfSight) continue;
+    ++out.los_above_15;
+    const double off_axis = std::fabs(std::sin(look.azel.azimuth - street_azimuth));
+    if (off_axis < std::sin(30.0 * kDegToRad)) ++out.los_along_street_above_15;
   }
   out.tracked_above_15 += tracked;
   if (tracked >= 4) ++out.epochs_4_above_15;
@@ -196,7 +201,7 @@ EpochOutputs runEpochs(const ScenarioParameters& p, const World& w,
     const GpsTime t = p.start + static_cast<double>(k);
     const ReceivedEpoch received = receiver.observe(t, clock[k], antenna, w.canyon, atmosphere);
     atmosphere.advance(1.0);
-    countSky(received, out);
+    countSky(received, street.bearing, out);
     out.observations.push_back(received.epoch);
     out.truth.push_back({t,
                          {at.en.x(), at.en.y(), at.ground_m},
@@ -246,6 +251,8 @@ TripSummary summarise(const ScenarioParameters& p, const World& w,
         n == e.tracked_above_15_by_system.end() ? 0.0 : double(n->second) / s.epochs;
   }
   s.share_nlos_above_15 = e.tracked_above_15 ? double(e.nlos_above_15) / e.tracked_above_15 : 0.0;
+  s.share_los_along_street_above_15 =
+      e.los_above_15 ? double(e.los_along_street_above_15) / e.los_above_15 : 0.0;
   const auto [lo, hi] =
       std::minmax_element(odometer.begin(), odometer.end(),
                           [](const auto& a, const auto& b) { return a.true_scale < b.true_scale; });
@@ -283,6 +290,7 @@ void writeScenarioJson(ScenarioParameters p, const TripSummary& s, const std::st
                   {"mean_tracked_above_15deg", s.mean_tracked_above_15},
                   {"mean_tracked_above_15deg_by_system", bySystem(s)},
                   {"share_nlos_above_15deg", s.share_nlos_above_15},
+                  {"share_los_along_street_above_15deg", s.share_los_along_street_above_15},
                   {"odometer_scale_min", s.odometer_scale_min},
                   {"odometer_scale_max", s.odometer_scale_max}};
   io::AtomicOutput output(path);

@@ -187,6 +187,10 @@ TEST(TripSimulator, PresetsSpanOpenSkyToThePapersLondonCanyon) {
   EXPECT_LT(meanSppError(open), 3.0);  // clean: metres
   // Paper conditions: frequent epochs below four satellites, tens of metres of plain SPP.
   EXPECT_LT(c.share_epochs_4_above_15, 0.97);
+  // The walls keep the sky open along the street: a third of an open sky's satellites are
+  // within 30 deg of its axis, well over half of the canyon's line-of-sight ones.
+  EXPECT_NEAR(o.share_los_along_street_above_15, 1.0 / 3.0, 0.12);
+  EXPECT_GT(c.share_los_along_street_above_15, 0.5);
   EXPECT_GT(c.share_nlos_above_15, 0.1);
   const double canyon_error = meanSppError(canyon);
   EXPECT_GT(canyon_error, 10.0);

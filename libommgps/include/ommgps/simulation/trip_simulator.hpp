@@ -34,6 +34,9 @@ struct TripSummary {
   double mean_tracked_above_15 = 0.0;
   std::map<gnss::System, double> mean_tracked_above_15_by_system;  // every system written
   double share_nlos_above_15 = 0.0;  // of the tracked satellites above 15 deg
+  // Of the line-of-sight satellites above 15 deg, those within 30 deg of the street's axis
+  // (either way): a third in an open sky, more where the walls leave the street open.
+  double share_los_along_street_above_15 = 0.0;
   double odometer_scale_min = 0.0, odometer_scale_max = 0.0;
 };
 
