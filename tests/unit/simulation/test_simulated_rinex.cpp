@@ -230,7 +230,7 @@ TEST(SimulatedRinex, ObservationFileReadsBack) {
 // rnx2rtkp single point on the trip's files, options explicit; the mean horizontal error
 // against the truth over its solutions, and their count. navsys (1 GPS, 8 Galileo, 32 BeiDou)
 // is what selects the systems: RTKLIB 2.4.3's -sys only adds to it, so "-sys G" is not GPS
-// only; it is passed for the multi-system run, as the command to reproduce it says.
+// only; it is passed for the G+E+C run, as the command to reproduce it says.
 std::pair<double, int> rnx2rtkpError(const StaticTrip& trip, int navsys) {
   const auto dir = std::filesystem::path(trip.obs).parent_path();
   const auto conf = dir / ("spp-" + std::to_string(navsys) + ".conf");
@@ -238,7 +238,7 @@ std::pair<double, int> rnx2rtkpError(const StaticTrip& trip, int navsys) {
   std::ofstream(conf) << "pos1-posmode=single\npos1-elmask=15\npos1-ionoopt=brdc\n"
                          "pos1-tropopt=saas\npos1-navsys="
                       << navsys << "\nout-solformat=xyz\n";
-  const std::string sys = navsys == 1 ? "" : " -sys G,E,C";
+  const std::string sys = navsys == 1 + 8 + 32 ? " -sys G,E,C" : "";
   const std::string command = "rnx2rtkp -k " + conf.string() + " -p 0 -f 1 -m 15" + sys + " -o " +
                               out.string() + " " + trip.obs + " " + trip.nav + " > " +
                               (dir / "rnx2rtkp.log").string() + " 2>&1";
@@ -280,31 +280,36 @@ double oursError(const StaticTrip& trip, std::vector<gnss::System> systems, int&
 TEST(SimulatedRinex, OpenSkyTripSolvesToTheTruth) {
   const StaticTrip trip = staticOpenSky("sim-spp", 300, true);
   using gnss::System;
-  int solved_g = 0, solved_gec = 0;
-  const double ours_g = oursError(trip, {System::Gps}, solved_g);
-  const double ours_gec =
-      oursError(trip, {System::Gps, System::Galileo, System::Beidou}, solved_gec);
-  ASSERT_GT(solved_g, 290);
-  ASSERT_GT(solved_gec, 290);
-  // Open sky: 0.5 m code noise at 45 dB-Hz, 0.5 m multipath at the horizon, the ionosphere
-  // 1.3 +- 0.2 times the broadcast one plus a 0.8 m residual: metre-level horizontally.
-  EXPECT_LT(ours_g, 1.5);
-  EXPECT_LT(ours_gec, 1.0);
-  EXPECT_LT(ours_gec, ours_g);  // 20 satellites instead of 8
+  // Each system alone, then all three: our SPP and rnx2rtkp (navsys bits 1 G, 8 E, 32 C).
+  const std::vector<std::pair<std::vector<System>, int>> runs{
+      {{System::Gps}, 1},
+      {{System::Galileo}, 8},
+      {{System::Beidou}, 32},
+      {{System::Gps, System::Galileo, System::Beidou}, 1 + 8 + 32}};
+  std::vector<double> ours;
+  for (const auto& [systems, navsys] : runs) {
+    int solved = 0;
+    ours.push_back(oursError(trip, systems, solved));
+    ASSERT_GT(solved, 290) << navsys;
+    // Open sky: 0.5 m code noise at 45 dB-Hz, 0.5 m multipath at the horizon, the ionosphere
+    // 1.3 +- 0.2 times the broadcast one plus a 0.8 m residual: metre-level horizontally.
+    // A BeiDou record misread by its 14 s of BDT would be kilometres off.
+    EXPECT_LT(ours.back(), 2.5) << navsys;
+  }
+  EXPECT_LT(ours[3], 1.0);
+  EXPECT_LT(ours[3], ours[0]);  // 20 satellites instead of 8
 
   if (std::system("command -v rnx2rtkp > /dev/null 2>&1") != 0) GTEST_SKIP() << "no rnx2rtkp";
-  const auto [rtk_g, rows_g] = rnx2rtkpError(trip, 1);
-  const auto [rtk_gec, rows_gec] = rnx2rtkpError(trip, 1 + 8 + 32);
-  ASSERT_GT(rows_g, 290) << "rnx2rtkp solved too few GPS epochs";
-  ASSERT_GT(rows_gec, 290) << "rnx2rtkp solved too few G+E+C epochs: it does not read them";
-  std::printf(
-      "open sky, mean horizontal error: ours G %.3f m, G+E+C %.3f m; rnx2rtkp G %.3f m, "
-      "G+E+C %.3f m\n",
-      ours_g, ours_gec, rtk_g, rtk_gec);
-  // The same files, the same broadcast models: the two solvers agree on what the simulated
-  // errors give, to centimetres (measured: 0.850 / 0.847 m and 0.501 / 0.502 m).
-  EXPECT_NEAR(rtk_g, ours_g, 0.05);
-  EXPECT_NEAR(rtk_gec, ours_gec, 0.05);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto [rtklib, rows] = rnx2rtkpError(trip, runs[i].second);
+    ASSERT_GT(rows, 290) << "rnx2rtkp navsys=" << runs[i].second << " solved too few epochs";
+    std::printf("open sky, navsys %2d: mean horizontal error ours %.3f m, rnx2rtkp %.3f m\n",
+                runs[i].second, ours[i], rtklib);
+    // The same files, the same broadcast models: the two solvers agree on what the simulated
+    // errors give, to centimetres (measured, ours / rnx2rtkp: G 0.847 / 0.850 m, E 0.853 /
+    // 0.851 m, C 0.860 / 0.861 m, G+E+C 0.502 / 0.501 m).
+    EXPECT_NEAR(rtklib, ours[i], 0.05) << runs[i].second;
+  }
 }
 
 }  // namespace
