@@ -14,6 +14,7 @@
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
 #include "ommgps/io/csv_table.hpp"
@@ -21,6 +22,7 @@
 #include "ommgps/io/route_source.hpp"
 #include "ommgps/io/trip_csv_columns.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
+#include "ommgps/simulation/pseudorange_model.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 #include "test_support.hpp"
 
@@ -172,6 +174,88 @@ double meanSppError(const std::filesystem::path& dir) {
     ++solved;
   }
   return solved ? sum / solved : NAN;
+}
+
+// The written canyon trip against its truth file: from one epoch to the next, the phase of
+// every satellite without LLI changes as its range does (the receiver clock removed by
+// differencing against another satellite of the system), so no arc hides a slip.
+TEST(TripSimulator, CanyonTripPhaseWithoutLossOfLockFollowsTheTruthRange) {
+  const auto dir = test::scratchDir("sim-trip-tdcp");
+  auto p = presetParameters("london-canyon");
+  p.seed = 5;
+  // The true ionosphere's residual is a first-order Gauss-Markov process: 3.8 cm steps a
+  // second (0.8 m, 900 s), which the phase sees with each satellite's obliquity and which
+  // this file-level check cannot remove (test_carrier_and_doppler removes it with the truth).
+  p.atmosphere.iono_residual_sd_m = 0.0;
+  simulateTrip(p, shortRoute(), std::nullopt, dir);
+  io::CsvTable truth((dir / TripFiles::kTruth).string());
+  size_t col[3];
+  for (int i = 0; i < 3; ++i) col[i] = truth.require(io::trip_csv::kAntennaEcef[i], "antenna ECEF");
+  const gnss::NavigationStore nav(
+      gnss::readRinexNavigation((dir / TripFiles::kNavigation).string()));
+  gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
+  // Per satellite: the phase in metres minus the range and satellite clock, and its noise
+  // variance from the C/N0 written beside it (2 mm at 45 dB-Hz, as the receiver model has it).
+  struct Phase {
+    double m, var;
+  };
+  std::map<gnss::SatId, Phase> last;
+  gnss::ObservationEpoch e;
+  int differences = 0, slips = 0;
+  double worst_m = 0.0, sum_sq = 0.0;
+  int beyond = 0;
+  while (obs.next(e) && truth.next()) {
+    const Vec3 antenna{truth.number(col[0]), truth.number(col[1]), truth.number(col[2])};
+    std::map<gnss::SatId, Phase> now;
+    std::map<gnss::System, std::vector<Phase>> steps;  // epoch-to-epoch change, its variance
+    for (const auto& s : e.sats) {
+      const auto codes = observationCodes(s.sat.system);
+      const gnss::Signal *code = nullptr, *phase = nullptr, *cn0 = nullptr;
+      for (const auto& sig : s.signals) {
+        if (codes[0] == sig.code) code = &sig;
+        if (codes[1] == sig.code) phase = &sig;
+        if (codes[3] == sig.code) cn0 = &sig;
+      }
+      if (!code || !phase) continue;
+      const auto sat = gnss::satelliteAtTransmission(nav, s.sat, e.time, code->value);
+      ASSERT_TRUE(sat);
+      const double lambda = kSpeedOfLight / carrierHz(s.sat.system);
+      const double sigma =
+          p.receiver.phase_sigma_45dbhz_m * std::pow(10.0, (45.0 - cn0->value) / 20.0);
+      const Phase here{lambda * phase->value - gnss::sagnacRange(sat->position, antenna) +
+                           kSpeedOfLight * sat->clock_s,
+                       sigma * sigma};
+      now[s.sat] = here;
+      const auto before = last.find(s.sat);
+      if (phase->lli & 1) {
+        ++slips;
+      } else {
+        ASSERT_NE(before, last.end()) << s.sat.str() << " at " << e.time.iso() << ": no LLI";
+        steps[s.sat.system].push_back({here.m - before->second.m, here.var + before->second.var});
+      }
+    }
+    for (const auto& [system, d] : steps) {
+      for (size_t i = 1; i < d.size(); ++i) {
+        const double z = (d[i].m - d[0].m) / std::sqrt(d[i].var + d[0].var);
+        worst_m = std::max(worst_m, std::fabs(d[i].m - d[0].m));
+        beyond += std::fabs(z) > 5.5;
+        sum_sq += z * z;
+        ++differences;
+      }
+    }
+    last = std::move(now);
+  }
+  EXPECT_GT(differences, 2000);
+  EXPECT_GT(slips, 50);  // the canyon breaks arcs: blocked, reflected, reacquired
+  // Normalised by the phase noise of its four phases, each double difference is a unit
+  // normal (the differences sharing a reference are correlated, the spread is still 1).
+  EXPECT_NEAR(std::sqrt(sum_sq / differences), 1.0, 0.15);
+  // Beyond the noise, rarely: the true ionosphere is a scaled Klobuchar, whose ICD cosine is
+  // cut at |x| = 1.57 with a step of 2 % of its amplitude where a pierce point crosses the
+  // terminator (seed 5, just after 09:00 local: 5.2 and 5.5 cm in 2761 differences).
+  EXPECT_LE(beyond, differences / 500);
+  // No slip hides without LLI: one cycle would stand at 19 cm (B1I 19.2 cm).
+  EXPECT_LT(worst_m, 0.10);
 }
 
 TEST(TripSimulator, PresetsSpanOpenSkyToThePapersLondonCanyon) {
