@@ -152,21 +152,39 @@ TEST(TripSimulator, FilesReadBackThroughTheProjectReaders) {
   EXPECT_NEAR((route.vertices.back() - shortRoute().vertices.back()).norm(), 0.0, 1e-6);
 }
 
+// A written trip read back epoch by epoch: the observations beside the true antenna.
+struct WrittenTrip {
+  explicit WrittenTrip(const std::filesystem::path& dir)
+      : truth((dir / TripFiles::kTruth).string()),
+        nav(gnss::readRinexNavigation((dir / TripFiles::kNavigation).string())),
+        obs((dir / TripFiles::kObservations).string()) {
+    for (int i = 0; i < 3; ++i) {
+      col[i] = truth.require(io::trip_csv::kAntennaEcef[i], "antenna ECEF");
+    }
+  }
+  // The next epoch and its true antenna (ECEF, m); false at the end.
+  bool next(gnss::ObservationEpoch& e, Vec3& antenna) {
+    if (!obs.next(e) || !truth.next()) return false;
+    antenna = {truth.number(col[0]), truth.number(col[1]), truth.number(col[2])};
+    return true;
+  }
+
+  io::CsvTable truth;
+  const gnss::NavigationStore nav;
+  gnss::RinexObservationReader obs;
+  size_t col[3] = {0, 0, 0};
+};
+
 // Mean horizontal error of plain (unaided, unvalidated) SPP over the trip, from the files.
 double meanSppError(const std::filesystem::path& dir) {
-  io::CsvTable truth((dir / TripFiles::kTruth).string());
-  size_t col[3];
-  for (int i = 0; i < 3; ++i) col[i] = truth.require(io::trip_csv::kAntennaEcef[i], "antenna ECEF");
-  const gnss::NavigationStore nav(
-      gnss::readRinexNavigation((dir / TripFiles::kNavigation).string()));
-  gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
+  WrittenTrip trip(dir);
   const gnss::SppSolver solver;
   gnss::ObservationEpoch e;
+  Vec3 antenna;
   double sum = 0.0;
   int solved = 0;
-  while (obs.next(e) && truth.next()) {
-    const Vec3 antenna{truth.number(col[0]), truth.number(col[1]), truth.number(col[2])};
-    const auto fix = solver.solve(e, nav);
+  while (trip.next(e, antenna)) {
+    const auto fix = solver.solve(e, trip.nav);
     if (!fix.ok()) continue;
     const Geodetic g = ecefToGeodetic(antenna);
     const Vec3 enu = enuRotation(g.lat, g.lon) * (fix.position - antenna);
@@ -188,12 +206,7 @@ TEST(TripSimulator, CanyonTripPhaseWithoutLossOfLockFollowsTheTruthRange) {
   // this file-level check cannot remove (test_carrier_and_doppler removes it with the truth).
   p.atmosphere.iono_residual_sd_m = 0.0;
   simulateTrip(p, shortRoute(), std::nullopt, dir);
-  io::CsvTable truth((dir / TripFiles::kTruth).string());
-  size_t col[3];
-  for (int i = 0; i < 3; ++i) col[i] = truth.require(io::trip_csv::kAntennaEcef[i], "antenna ECEF");
-  const gnss::NavigationStore nav(
-      gnss::readRinexNavigation((dir / TripFiles::kNavigation).string()));
-  gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
+  WrittenTrip trip(dir);
   // Per satellite: the phase in metres minus the range and satellite clock, and its noise
   // variance from the C/N0 written beside it (2 mm at 45 dB-Hz, as the receiver model has it).
   struct Phase {
@@ -201,11 +214,11 @@ TEST(TripSimulator, CanyonTripPhaseWithoutLossOfLockFollowsTheTruthRange) {
   };
   std::map<gnss::SatId, Phase> last;
   gnss::ObservationEpoch e;
+  Vec3 antenna;
   int differences = 0, slips = 0;
   double worst_m = 0.0, sum_sq = 0.0;
   int beyond = 0;
-  while (obs.next(e) && truth.next()) {
-    const Vec3 antenna{truth.number(col[0]), truth.number(col[1]), truth.number(col[2])};
+  while (trip.next(e, antenna)) {
     std::map<gnss::SatId, Phase> now;
     std::map<gnss::System, std::vector<Phase>> steps;  // epoch-to-epoch change, its variance
     for (const auto& s : e.sats) {
@@ -217,7 +230,7 @@ TEST(TripSimulator, CanyonTripPhaseWithoutLossOfLockFollowsTheTruthRange) {
         if (codes[3] == sig.code) cn0 = &sig;
       }
       if (!code || !phase) continue;
-      const auto sat = gnss::satelliteAtTransmission(nav, s.sat, e.time, code->value);
+      const auto sat = gnss::satelliteAtTransmission(trip.nav, s.sat, e.time, code->value);
       ASSERT_TRUE(sat);
       const double lambda = kSpeedOfLight / carrierHz(s.sat.system);
       const double sigma =
