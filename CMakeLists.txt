@@ -39,6 +39,9 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(libommgps)
 add_subdirectory(tools)
+# The Python package ommgps (API, fleet, QGIS entry point); before the plugin, which adds
+# its metadata to it.
+add_subdirectory(python)
 
 # The QGIS plugin (plugin/, ui/, metadata/), built where QGIS's development files are found.
 option(OMMGPS_BUILD_PLUGIN "Build the QGIS plugin and its Python shim" ON)

@@ -4,12 +4,13 @@
 #                (static library, linked by the plugin module and by the plugin tests)
 #   desktop/     the C++ plugin module QGIS loads (libommgpsplugin.so): entry points, and
 #                the OMMGPS panel from ui/panel/
-#   python/      the three-file shim that lets qgis_process load the same provider
+# Its Python side (the classFactory qgis_process loads, the ctypes shim) is the package
+# `ommgps` of python/ (one package for QGIS and the Python API); this adds its metadata.txt
+# and icon.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Xml Svg)
 include(${PROJECT_SOURCE_DIR}/metadata/plugin_metadata.cmake)
 
-set(OMMGPS_SHIM_DIR ${PROJECT_BINARY_DIR}/python/ommgps)  # the shim as it will be installed
-ommgps_plugin_metadata(${OMMGPS_SHIM_DIR}/metadata.txt)
+ommgps_plugin_metadata(${OMMGPS_PACKAGE_DIR}/metadata.txt)
 
 # QGIS ships no CMake targets; this one carries its headers (as system headers, so our
 # warning flags do not fire on them) and libraries.
@@ -47,15 +48,9 @@ target_link_options(ommgpsplugin PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefin
 target_link_libraries(ommgpsplugin PRIVATE ommgps_qgis_panel ommgps_qgis_processing
                       ommgps_warnings)
 
-# The Python shim, assembled in the build tree exactly as it is installed.
-file(RELATIVE_PATH OMMGPS_SHIM_TO_NATIVE ${CMAKE_INSTALL_PREFIX}/share/qgis/python/plugins/ommgps
-     ${CMAKE_INSTALL_PREFIX}/lib/qgis/plugins)
-configure_file(python/__init__.py ${OMMGPS_SHIM_DIR}/__init__.py COPYONLY)
-configure_file(python/ommgps_processing.py.in ${OMMGPS_SHIM_DIR}/ommgps_processing.py @ONLY)
-configure_file(${PROJECT_SOURCE_DIR}/ui/icons/ommgps.svg ${OMMGPS_SHIM_DIR}/icons/ommgps.svg
+configure_file(${PROJECT_SOURCE_DIR}/ui/icons/ommgps.svg ${OMMGPS_PACKAGE_DIR}/icons/ommgps.svg
                COPYONLY)
 
-# Component qgis_plugin: `cmake --install <build> --component qgis_plugin --prefix <dir>`.
+# Component qgis_plugin: `cmake --install <build> --component qgis_plugin --prefix <dir>`
+# (python/CMakeLists.txt installs the package folder with it).
 install(TARGETS ommgpsplugin LIBRARY DESTINATION lib/qgis/plugins COMPONENT qgis_plugin)
-install(DIRECTORY ${OMMGPS_SHIM_DIR} DESTINATION share/qgis/python/plugins
-        COMPONENT qgis_plugin)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, and runs the whole suite;
-# then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of every
+# then the Python suite (pytest), then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of every
 # reader and the engine (tools/fuzz.sh, FUZZ_SECONDS per target, default 15). Each step's
 # wall time is printed at the end.
 set -euo pipefail
@@ -19,5 +19,9 @@ step() {
 step bootstrap "$root/tools/bootstrap.sh"
 step build "$root/tools/build.sh"
 step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
+# The Python suite (tests/python) against the same build, with Debian's python3 (a pyenv one
+# on PATH would miss the Debian modules).
+step pytest env OMMGPS_BUILD_DIR="${BUILD_DIR:-$root/build}" /usr/bin/python3 -m pytest -q \
+  -p no:cacheprovider "$root/tests/python"
 step sanitize "$root/tools/sanitize.sh"
 step fuzz "$root/tools/fuzz.sh" "${FUZZ_SECONDS:-15}"

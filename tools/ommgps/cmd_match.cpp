@@ -50,7 +50,6 @@ int runMatch(int argc, char** argv) {
   if (!args.has("odometer")) throw UsageError("missing required option '--odometer'");
   const io::RunParameters params = runParameters(args);
   pipeline::TripSetupOptions setup_options = setupOptions(args);
-  setup_options.navigation = args.all("nav");
   const pipeline::TripSetup setup(setup_options, params.engine.route);
 
   pipeline::TripRunOptions run;

@@ -44,16 +44,16 @@ uint64_t parseSeed(const std::string& text) {
 }
 
 sim::ScenarioParameters scenarioFrom(const CliArgs& args) {
-  auto p = sim::presetParameters(args.get("preset").value_or("london-canyon"));
-  if (const auto seed = args.get("seed")) p.seed = parseSeed(*seed);
-  if (const auto start = args.get("start")) {
-    const auto t = GpsTime::parseIso(*start);
-    if (!t)
-      throw UsageError("--start expects ISO 8601 (YYYY-MM-DDThh:mm:ss), got '" + *start + "'");
-    p.start = *t;
+  std::optional<uint64_t> seed;
+  if (const auto text = args.get("seed")) seed = parseSeed(*text);
+  std::optional<GpsTime> start;
+  if (const auto text = args.get("start")) {
+    start = GpsTime::parseIso(*text);
+    if (!start)
+      throw UsageError("--start expects ISO 8601 (YYYY-MM-DDThh:mm:ss), got '" + *text + "'");
   }
-  for (const auto& assignment : args.all("param")) sim::setParameter(p, assignment);
-  return p;
+  return sim::scenarioParameters(args.get("preset").value_or("london-canyon"), seed, start,
+                                 args.all("param"));
 }
 
 int runSimulate(int argc, char** argv) {

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "ommgps/pipeline/match_report.hpp"
+#include "ommgps/pipeline/trip_request.hpp"
 
 namespace ommgps::cli {
 
@@ -31,25 +32,21 @@ std::vector<OptionSpec> parameterOptionSpecs() {
 }
 
 pipeline::TripSetupOptions setupOptions(const CliArgs& args, bool route_required) {
-  pipeline::TripSetupOptions o;
-  o.route = route_required ? args.require("route") : args.get("route").value_or("");
-  o.route_options.layer = args.get("layer").value_or("");
-  o.route_options.shape_id = args.get("shape-id").value_or("");
-  o.route_options.reverse = args.has("reverse");
-  o.route_options.crs = args.get("crs").value_or("");
-  if (!o.route_options.shape_id.empty() && o.route_options.crs.empty()) o.route_options.crs = "utm";
-  o.dtm = args.get("dtm").value_or("");
-  if (const auto g = args.get("geoid")) o.frames.geoid = geo::GeoidModel::parse(*g);
-  o.frames.search_paths = args.all("proj-path");
-  return o;
+  pipeline::RouteRequest r;
+  r.route = route_required ? args.require("route") : args.get("route").value_or("");
+  r.layer = args.get("layer").value_or("");
+  r.shape_id = args.get("shape-id").value_or("");
+  r.reverse = args.has("reverse");
+  r.crs = args.get("crs").value_or("");
+  r.dtm = args.get("dtm").value_or("");
+  r.geoid = args.get("geoid").value_or("");
+  r.proj_paths = args.all("proj-path");
+  r.navigation = args.all("nav");
+  return pipeline::setupOptions(r);
 }
 
 io::RunParameters runParameters(const CliArgs& args) {
-  io::RunParameters p;
-  const io::ParameterRegistry registry;
-  if (const auto config = args.get("config")) registry.applyConfig(p, *config);
-  for (const auto& a : args.all("param")) registry.assign(p, a);
-  return p;
+  return pipeline::runParameters(args.get("config").value_or(""), args.all("param"));
 }
 
 pipeline::TripRunReport runWithProgress(const pipeline::TripSetup& setup,

@@ -207,6 +207,24 @@ class CsvTableOutput {
 };
 
 enum Table { kPositions, kRaw, kPostprocessed, kBeacons, kTables };
+// The layer names; a CSV output writes each table but the positions beside it as
+// <stem>-<name>.csv.
+constexpr const char* kTableNames[kTables] = {"positions", "raw_fixes", "postprocessed", "beacons"};
+
+std::filesystem::path csvTablePath(const std::filesystem::path& positions, Table t) {
+  if (t == kPositions) return positions;
+  auto p = positions;
+  return p.replace_filename(positions.stem().string() + "-" + kTableNames[t] + ".csv");
+}
+
+const std::vector<FieldDef>& positionFields() {
+  static const std::vector<FieldDef> fields = fieldsOf(kPositionColumns);
+  return fields;
+}
+const std::vector<FieldDef>& rawFixFields() {
+  static const std::vector<FieldDef> fields = fieldsOf(kRawColumns);
+  return fields;
+}
 
 }  // namespace
 
@@ -267,22 +285,31 @@ std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
 
 struct MatchOutput::Impl {
   std::unique_ptr<VectorWriter> gpkg;
+  LayerSink* layers_sink = nullptr;  // the GeoPackage, or the caller's sink
   int layers[kTables] = {-1, -1, -1, -1};
   std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
   std::vector<FieldValue> epoch_row;  // kept across epochs, so its storage is reused
 
-  // xyz absent: a GeoPackage feature with a NULL geometry (a CSV row has no geometry).
+  void addLayers(LayerSink& sink) {
+    layers_sink = &sink;
+    const auto add = [&](Table t, GeometryType g, const std::vector<FieldDef>& fields) {
+      layers[t] = sink.addLayer(kTableNames[t], g, fields);
+    };
+    add(kPositions, GeometryType::kPoint25D, positionFields());
+    add(kRaw, GeometryType::kPoint25D, rawFixFields());
+    add(kPostprocessed, GeometryType::kPoint25D, kPostprocessedFields);
+    add(kBeacons, GeometryType::kPoint, kBeaconFields);
+  }
+
+  // xyz absent: a feature with a NULL geometry (a CSV row has no geometry).
   void row(Table t, const std::optional<Vec3>& xyz, const std::vector<FieldValue>& values,
-           const std::vector<FieldDef>& fields, const char* suffix) {
-    if (gpkg) {
-      return xyz ? gpkg->addPoint(layers[t], *xyz, values) : gpkg->addRecord(layers[t], values);
+           const std::vector<FieldDef>& fields) {
+    if (layers_sink) {
+      return xyz ? layers_sink->addPoint(layers[t], *xyz, values)
+                 : layers_sink->addRecord(layers[t], values);
     }
-    if (!csv[t]) {
-      auto p = csv_path;
-      if (suffix[0]) p.replace_filename(csv_path.stem().string() + "-" + suffix + ".csv");
-      csv[t] = std::make_unique<CsvTableOutput>(p, fields);
-    }
+    if (!csv[t]) csv[t] = std::make_unique<CsvTableOutput>(csvTablePath(csv_path, t), fields);
     csv[t]->row(values);
   }
 };
@@ -292,22 +319,28 @@ MatchOutput::MatchOutput(const std::string& path, const std::string& crs)
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".gpkg") {
     impl_->gpkg = std::make_unique<VectorWriter>(path, crs);
-    impl_->layers[kPositions] =
-        impl_->gpkg->addLayer("positions", GeometryType::kPoint25D, fieldsOf(kPositionColumns));
-    impl_->layers[kRaw] =
-        impl_->gpkg->addLayer("raw_fixes", GeometryType::kPoint25D, fieldsOf(kRawColumns));
-    impl_->layers[kPostprocessed] =
-        impl_->gpkg->addLayer("postprocessed", GeometryType::kPoint25D, kPostprocessedFields);
-    impl_->layers[kBeacons] = impl_->gpkg->addLayer("beacons", GeometryType::kPoint, kBeaconFields);
+    impl_->addLayers(*impl_->gpkg);
   } else if (ext == ".csv") {
     impl_->csv_path = path;
-    impl_->csv[kPositions] = std::make_unique<CsvTableOutput>(path, fieldsOf(kPositionColumns));
+    impl_->csv[kPositions] = std::make_unique<CsvTableOutput>(path, positionFields());
   } else {
     throw InputError(path, "unknown output format: expected a .gpkg or .csv file name");
   }
 }
 
+MatchOutput::MatchOutput(LayerSink& sink) : impl_(std::make_unique<Impl>()) {
+  impl_->addLayers(sink);
+}
+
 MatchOutput::~MatchOutput() = default;
+
+std::vector<std::string> MatchOutput::files(const std::string& path) {
+  if (std::filesystem::path(path).extension() != ".csv") return {path};
+  std::vector<std::string> out;
+  for (int t = 0; t < kTables; ++t)
+    out.push_back(csvTablePath(path, static_cast<Table>(t)).string());
+  return out;
+}
 
 void MatchOutput::add(const EpochSolution& e) {
   std::optional<Vec3> at;  // one feature per epoch: without a position, no geometry
@@ -315,31 +348,31 @@ void MatchOutput::add(const EpochSolution& e) {
     at = Vec3(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
   }
   fillRow(kPositionColumns, e, impl_->epoch_row);
-  impl_->row(kPositions, at, impl_->epoch_row, {}, "");
+  impl_->row(kPositions, at, impl_->epoch_row, positionFields());
   if (e.raw) {
     const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
-    static const std::vector<FieldDef> kRawFields = fieldsOf(kRawColumns);
     fillRow(kRawColumns, e, impl_->epoch_row);
-    impl_->row(kRaw, raw, impl_->epoch_row, kRawFields, "raw_fixes");
+    impl_->row(kRaw, raw, impl_->epoch_row, rawFixFields());
   }
 }
 
 void MatchOutput::addPostprocessed(const GpsTime& t, const geo::RoutePosition& p,
                                    std::optional<double> z) {
   const Vec3 xyz(p.point.x(), p.point.y(), z.value_or(0.0));
-  impl_->row(kPostprocessed, xyz, postprocessedRow(t, p, z), kPostprocessedFields, "postprocessed");
+  impl_->row(kPostprocessed, xyz, postprocessedRow(t, p, z), kPostprocessedFields);
 }
 
 void MatchOutput::addBeacons(const evaluation::BeaconReport& report,
                              const std::vector<evaluation::Beacon>& beacons) {
   for (size_t i = 0; i < report.beacons.size() && i < beacons.size(); ++i) {
     const Vec3 xyz(beacons[i].truth.x(), beacons[i].truth.y(), 0.0);
-    impl_->row(kBeacons, xyz, beaconRow(report.beacons[i], beacons[i]), kBeaconFields, "beacons");
+    impl_->row(kBeacons, xyz, beaconRow(report.beacons[i], beacons[i]), kBeaconFields);
   }
 }
 
 void MatchOutput::commit() {
   if (impl_->gpkg) return impl_->gpkg->commit();
+  if (impl_->layers_sink) return;  // the caller's sink has every row already
   for (auto& t : impl_->csv) {
     if (t) t->commit();
   }

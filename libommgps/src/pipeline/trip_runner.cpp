@@ -152,24 +152,31 @@ class TripEvaluation {
 
 }  // namespace
 
+TripStreams withParameters(TripStreams streams, const io::RunParameters& params) {
+  streams.counter = params.odometer;
+  streams.odo_time_offset_s = params.odo_time_offset_s;
+  streams.odo_merge_s = params.odo_merge_s;
+  return streams;
+}
+
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& o,
                                      const io::RunParameters& params,
                                      const EpochProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   TripRunReport report;
   report.notes = setup.notes();
-  TripStreams streams = o.streams;
-  streams.counter = params.odometer;
-  streams.odo_time_offset_s = params.odo_time_offset_s;
-  streams.odo_merge_s = params.odo_merge_s;
+  const TripStreams streams = withParameters(o.streams, params);
   if (!streams.observations.empty() && !setup.navigation()) {
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
   }
   TripEpochSource source(streams);
   engine::OmmgpsEngine engine(setup.context(), params.engine);
   std::unique_ptr<io::MatchOutput> output;
-  if (!o.output.empty())
+  if (!o.output.empty()) {
     output = std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
+  } else if (o.tables) {
+    output = std::make_unique<io::MatchOutput>(*o.tables);
+  }
 
   TripEvaluation evaluation(o, setup.route(), params);
   engine::OdometerBridging bridge(setup.route(), [&](const engine::BridgedPosition& b) {

@@ -154,4 +154,14 @@ void setParameter(ScenarioParameters& p, const std::string& assignment) {
                    "unknown parameter '" + name + "' (ommgps simulate --help lists them)");
 }
 
+ScenarioParameters scenarioParameters(const std::string& preset, std::optional<uint64_t> seed,
+                                      std::optional<GpsTime> start,
+                                      const std::vector<std::string>& assignments) {
+  ScenarioParameters p = presetParameters(preset);
+  if (seed) p.seed = *seed;
+  if (start) p.start = *start;
+  for (const auto& assignment : assignments) setParameter(p, assignment);
+  return p;
+}
+
 }  // namespace ommgps::sim

@@ -25,6 +25,11 @@ class AtomicOutput {
   void commit();
   bool committed() const { return committed_; }
 
+  // Removes the temporaries of final_path (and their SQLite sidecars) that a process killed
+  // before commit or destruction left behind; returns how many. Call only when no writer of
+  // that path is running (e.g. once a fleet's trips are all done).
+  static int removeStrayTemporaries(const std::filesystem::path& final_path);
+
  private:
   std::filesystem::path final_;
   std::filesystem::path temp_;

@@ -3,7 +3,8 @@
 // `positions` (one feature per epoch), `raw_fixes` (one per Raw), `postprocessed` (the
 // forward-backward positions) and `beacons` (accuracy at each beacon), or a CSV of the
 // positions with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv
-// and <stem>-beacons.csv. The column names are a contract (README).
+// and <stem>-beacons.csv, or the same tables into a LayerSink. The column names are a contract
+// (README).
 
 #include <memory>
 #include <string>
@@ -42,7 +43,12 @@ class MatchOutput {
  public:
   // path ending in .gpkg or .csv (InputError otherwise); crs: the route CRS.
   MatchOutput(const std::string& path, const std::string& crs);
+  // The same tables, row by row, into the caller's sink (which must outlive this).
+  explicit MatchOutput(LayerSink& sink);
   ~MatchOutput();  // without commit() nothing replaces an existing output
+
+  // The files an output path stands for: the GeoPackage, or the CSV and those beside it.
+  static std::vector<std::string> files(const std::string& path);
 
   void add(const engine::EpochSolution& epoch);
   void addPostprocessed(const GpsTime& t, const geo::RoutePosition& p, std::optional<double> z);

@@ -12,6 +12,7 @@
 #include "ommgps/core/defect_tally.hpp"
 #include "ommgps/evaluation/beacon_evaluation.hpp"
 #include "ommgps/evaluation/trajectory_errors.hpp"
+#include "ommgps/io/layer_sink.hpp"
 #include "ommgps/io/run_parameters.hpp"
 #include "ommgps/pipeline/trip_epoch_source.hpp"
 #include "ommgps/pipeline/trip_setup.hpp"
@@ -20,10 +21,11 @@ namespace ommgps::pipeline {
 
 struct TripRunOptions {
   TripStreams streams;
-  std::string beacons;      // beacons CSV, optional
-  std::string truth;        // truth CSV, optional
-  std::string output;       // .gpkg or .csv, optional (nothing written without it)
-  bool postprocess = true;  // also run the forward-backward bridge
+  std::string beacons;              // beacons CSV, optional
+  std::string truth;                // truth CSV, optional
+  std::string output;               // .gpkg or .csv, optional (nothing written without it)
+  io::LayerSink* tables = nullptr;  // without an output file, the tables go here (optional)
+  bool postprocess = true;          // also run the forward-backward bridge
   // Called with each post-processed position as the bridge delivers it (z: the DTM height
   // there, if any), for callers that write their own outputs (the QGIS plugin).
   std::function<void(const GpsTime&, const geo::RoutePosition&, std::optional<double> z)>
@@ -60,6 +62,9 @@ struct TripRunReport {
 // Called after each epoch; return false to cancel (InputError "cancelled" is not thrown:
 // the run stops, writes nothing and returns an empty optional).
 using EpochProgress = std::function<bool(long epoch, const engine::EpochSolution&)>;
+
+// The streams with the run's odometer cleaning and merging parameters.
+TripStreams withParameters(TripStreams streams, const io::RunParameters& params);
 
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& options,
                                      const io::RunParameters& params,

@@ -4,6 +4,7 @@
 // recorded in scenario.json so a trip can be reproduced byte for byte.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,5 +56,10 @@ struct NamedParameter {
 std::vector<NamedParameter> parameterTable(ScenarioParameters& p);
 // "name=value"; InputError("--param", ...) for an unknown name or a bad number.
 void setParameter(ScenarioParameters& p, const std::string& assignment);
+// The preset's parameters, then the seed and start where given, then each "name=value":
+// what `ommgps simulate` and the Python API's simulate() ask for.
+ScenarioParameters scenarioParameters(const std::string& preset, std::optional<uint64_t> seed,
+                                      std::optional<GpsTime> start,
+                                      const std::vector<std::string>& assignments);
 
 }  // namespace ommgps::sim

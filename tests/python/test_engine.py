@@ -1,0 +1,54 @@
+"""The streaming Engine, fed the trip's epochs one by one, gives the positions match gives:
+in RINEX mode and with fixes (the CLI's own SPP output read back as a fixes file)."""
+import pytest
+
+import ommgps
+from conftest import run_cli, trip_files
+from test_match import values
+
+
+def replay(engine, epochs):
+    return [engine.push(**e) for e in epochs]
+
+
+def assert_rows_equal(rows, positions):
+    assert len(rows) == len(positions)
+    assert list(rows[0]) == [c for c in positions.columns if c != "geometry"]
+    for column in rows[0]:
+        assert [r[column] for r in rows] == values(positions[column]), column
+
+
+def test_engine_fed_epoch_by_epoch_equals_match(sample_trip):
+    files = trip_files(sample_trip)
+    positions = ommgps.match(**files, geo=False).positions
+    engine = ommgps.Engine(files["route"], dtm=files["dtm"], nav=files["nav"])
+    epochs = ommgps.epochs(obs=files["obs"], odometer=files["odometer"],
+                           pulses_per_metre=files["pulses_per_metre"])
+    rows = replay(engine, epochs)
+    assert_rows_equal(rows, positions)
+    assert sum(r["source"] == "gps" for r in rows) > 100
+
+
+def test_engine_with_fixes_equals_match(sample_trip, tmp_path):
+    files = trip_files(sample_trip)
+    fixes = tmp_path / "fixes.csv"
+    run_cli("spp", "--obs", files["obs"], "--nav", files["nav"][0], "--out", fixes)
+    common = dict(route=files["route"], dtm=files["dtm"], odometer=files["odometer"],
+                  pulses_per_metre=files["pulses_per_metre"])
+    positions = ommgps.match(**common, fixes=str(fixes), geo=False).positions
+    engine = ommgps.Engine(files["route"], dtm=files["dtm"])
+    epochs = list(ommgps.epochs(fixes=str(fixes), odometer=files["odometer"],
+                                pulses_per_metre=files["pulses_per_metre"]))
+    assert any(e["fix"] for e in epochs) and all(e["observations"] is None for e in epochs)
+    assert_rows_equal(replay(engine, epochs), positions)
+
+
+def test_engine_takes_iso_times_and_refuses_time_going_back(sample_trip):
+    files = trip_files(sample_trip)
+    engine = ommgps.Engine(files["route"], dtm=files["dtm"])
+    first = engine.push("2024-03-12T09:00:00", fix={"lat": 51.5, "lon": -0.12}, odometer_m=0.0)
+    assert first["time"].startswith("2024-03-12T09:00:00") and first["source"] == "none"
+    with pytest.raises(ommgps.InputError):
+        engine.push("2024-03-12T08:59:59", odometer_m=0.0)
+    with pytest.raises(ValueError):
+        engine.push("yesterday")
