@@ -162,8 +162,10 @@ def run_fleet(args, client):
             failed += 1
             _failure(trips[index], error)
         rows[index] = row
-    for trip in trips:  # every run is over: what a killed one left can go
-        _native.remove_stray_outputs(trip)
+    stray = sum(_native.remove_stray_outputs(t) for t in trips)  # what a killed run left
+    if stray:
+        print("%s: removed %d temporary file(s) left by lost workers" % (PROGRAM, stray),
+              file=sys.stderr)
     if args.summary:
         _native.write_summary(args.summary, rows)
     if not args.quiet:
@@ -187,4 +189,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run as the module ommgps.fleet, not as __main__: Dask pickles a task's function by
+    # reference to its module, which the workers import.
+    from ommgps.fleet import main as module_main
+
+    sys.exit(module_main())

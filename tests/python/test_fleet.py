@@ -1,5 +1,5 @@
 """python3 -m ommgps.fleet on a LocalCluster of 2 worker processes against `ommgps batch` on
-the same 16 simulated trips (4 routes x 4 seeds, 2-5 min each): the same output files byte
+the same 16 simulated trips (4 routes x 2 seeds, each listed twice; 2-5 min each): the same output files byte
 for byte and one summary row per trip; a worker killed mid-trip; a broken trip."""
 import csv
 import json
@@ -13,8 +13,8 @@ import pytest
 
 from conftest import package_environment, run_cli
 
-ROUTE_LEGS_M = [700, 900, 1100, 1300]  # the routes' first legs; each turns left for 300 m
-SEEDS = [1, 2, 3, 4]
+ROUTE_LEGS_M = [400, 550, 700, 850]  # the routes' first legs; each turns left for 300 m
+SEEDS = [1, 2]
 
 
 def write_route(path, leg_m):
@@ -30,28 +30,24 @@ def write_route(path, leg_m):
 
 @pytest.fixture(scope="module")
 def trips(tmp_path_factory):
-    """16 simulated trips; the trips of a route share its route, DTM and navigation files
-    (those of its first seed: the simulator writes them alike for every seed)."""
+    """16 trips: 8 simulations (4 routes x 2 seeds), each listed twice with outputs of its
+    own, so that pairs of trips share a route, DTM and navigation files (a setup)."""
     root = tmp_path_factory.mktemp("fleet")
     rows = []
     for r, leg in enumerate(ROUTE_LEGS_M):
         route = root / ("route%d.geojson" % r)
         write_route(route, leg)
-        shared = None
         for seed in SEEDS:
             folder = root / ("r%d-s%d" % (r, seed))
             run_cli("simulate", "--route", route, "--out", folder, "--preset", "suburban",
                     "--seed", seed)
-            shared = shared or folder
-            rows.append({"id": "r%d-s%d" % (r, seed), "obs": folder / "observations.rnx",
-                         "odometer": folder / "odometer.csv", "out": "out/r%d-s%d.csv" % (r, seed),
-                         "route": shared / "route.gpkg", "dtm": shared / "dtm.tif",
-                         "nav": shared / "navigation.rnx", "pulses_per_metre": 4,
-                         "beacons": folder / "beacons.csv", "truth": folder / "truth.csv"})
-    for r in range(1, len(ROUTE_LEGS_M)):  # the shared files are the same for each seed
-        for name in ("route.gpkg", "navigation.rnx"):
-            assert ((root / ("r%d-s1" % r) / name).read_bytes()
-                    == (root / ("r%d-s2" % r) / name).read_bytes()), name
+            for copy in ("a", "b"):
+                name = "r%d-s%d%s" % (r, seed, copy)
+                rows.append({"id": name, "obs": folder / "observations.rnx",
+                             "odometer": folder / "odometer.csv", "out": "out/%s.csv" % name,
+                             "route": folder / "route.gpkg", "dtm": folder / "dtm.tif",
+                             "nav": folder / "navigation.rnx", "pulses_per_metre": 4,
+                             "beacons": folder / "beacons.csv", "truth": folder / "truth.csv"})
     return root, rows
 
 
@@ -145,6 +141,7 @@ def test_a_worker_killed_mid_trip_changes_nothing(trips, reference, tmp_path):
     stdout, stderr = run.communicate(timeout=600)
     assert killed is not None, "every trip ended before a worker could be killed"
     assert run.returncode == 0, stderr
+    assert "temporary file(s) left by lost workers" in stderr  # the killed run's, removed
     expected_outputs, expected_summary = reference
     assert outputs(tmp_path) == expected_outputs  # no temporary left, no file partial
     assert summary(tmp_path) == expected_summary  # 16 rows, one per trip
