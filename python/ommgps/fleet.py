@@ -127,17 +127,24 @@ def _failure(trip, error):
           file=sys.stderr)
 
 
-def run_fleet(args, client):
-    """Runs the list on the client's cluster; returns the exit status."""
-    from distributed import as_completed, progress
-
-    trips_path = os.path.abspath(args.trips)
-    trips = _native.read_trip_list(trips_path)
-    settings = batch_settings(args)
-    defaults = _defaults(settings[0])
+def read_trips(args):
+    """The trip list, each trip with a route (its own or --route), as `ommgps batch` checks
+    before its first trip. InputError for a bad list."""
+    trips = _native.read_trip_list(os.path.abspath(args.trips))
+    defaults = _defaults(batch_settings(args)[0])
     for trip in trips:
         if not trip.route(defaults):
             raise SystemExit("%s: trip '%s' has no route: give --route" % (PROGRAM, trip.id))
+    return trips
+
+
+def run_fleet(args, trips, client):
+    """Runs the list's trips on the client's cluster; returns the exit status."""
+    from distributed import as_completed, progress
+
+    trips_path = os.path.abspath(args.trips)
+    settings = batch_settings(args)
+    defaults = _defaults(settings[0])
     client.wait_for_workers(1)
     workers = sorted(client.scheduler_info()["workers"])
     placed = assign_workers([t.setup_key(defaults) for t in trips], workers)
@@ -179,10 +186,11 @@ def run_fleet(args, client):
 def main(argv=None):
     args = _arguments(argv)
     try:
+        trips = read_trips(args)
         with _client(args) as client:
             if not args.quiet:
                 print("Dask dashboard: %s" % client.dashboard_link, file=sys.stderr)
-            return run_fleet(args, client)
+            return run_fleet(args, trips, client)
     except _native.InputError as e:
         print("%s: %s" % (PROGRAM, e), file=sys.stderr)
         return 1

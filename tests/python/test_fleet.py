@@ -172,3 +172,14 @@ def test_trips_of_a_setup_go_to_one_worker():
     keys = ["a"] * 5 + ["b"] * 3 + ["c"] * 3 + ["d"]
     placed = assign_workers(keys, ["w1", "w2"])
     assert placed == {"a": "w1", "b": "w2", "c": "w2", "d": "w1"}  # 6 trips each
+
+
+def test_a_bad_trip_list_fails_as_batch_does_before_any_cluster_starts(tmp_path):
+    trips = tmp_path / "trips.csv"
+    trips.write_text("id,obs,out\nt1,a.rnx,a.csv\n")  # no odometer column
+    batch_run = run_cli("batch", "--trips", trips, check=False)
+    run = subprocess.run(["/usr/bin/python3", "-m", "ommgps.fleet", "--trips", str(trips)],
+                         env=package_environment(), capture_output=True, text=True, timeout=120)
+    assert batch_run.returncode == run.returncode == 1
+    message = batch_run.stderr.split("ommgps batch: ", 1)[1]
+    assert "odometer" in message and run.stderr == "ommgps.fleet: " + message

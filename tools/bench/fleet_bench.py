@@ -4,12 +4,13 @@ LocalCluster of 1 and of 2 worker processes, on the same list of simulated 1 h t
 program that prints figures, not a timed test.
 
 usage: tools/bench/fleet_bench.py [--build build] [--work /tmp/fleet-bench] [--trips 64]
-                                  [--distinct 8] [--leg-m 3000] [--legs 6] [--workers 1,2]
+                                  [--distinct 8] [--leg-m 2540] [--legs 5] [--workers 1,2]
 
 It simulates `--distinct` trips (suburban, seeds 1..N) on one back-and-forth route of
-`--legs` legs of `--leg-m` m, 150 m apart (6 x 3 km: about 1 h of bus travel), and lists
-them round-robin as `--trips` trips with outputs of their own (CSV): every trip shares the
-route, DTM and navigation files, as a fleet's day on one line does.
+`--legs` legs of `--leg-m` m, 150 m apart (5 x 2.54 km: about 1 h of a suburban bus), and
+lists them round-robin as `--trips` trips with outputs of their own (CSV). The trips of one
+simulation share its route, DTM and navigation files (the simulator's navigation data
+depend on the seed): `--trips` / `--distinct` trips per setup.
 
 Printed per run: the list's epochs, the wall and CPU time, epochs per second of wall time,
 and peak resident memory: of the batch process, and of each Dask worker process (sampled
@@ -57,7 +58,6 @@ def simulate(cli, work, args):
 
 
 def write_list(path, folders, trips):
-    shared = folders[0]
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["id", "obs", "odometer", "out", "route", "dtm", "nav", "pulses_per_metre"])
@@ -65,8 +65,8 @@ def write_list(path, folders, trips):
             sim = folders[i % len(folders)]
             w.writerow(["trip%02d" % i, os.path.join(sim, "observations.rnx"),
                         os.path.join(sim, "odometer.csv"), "out/trip%02d.csv" % i,
-                        os.path.join(shared, "route.gpkg"), os.path.join(shared, "dtm.tif"),
-                        os.path.join(shared, "navigation.rnx"), 4])
+                        os.path.join(sim, "route.gpkg"), os.path.join(sim, "dtm.tif"),
+                        os.path.join(sim, "navigation.rnx"), 4])
 
 
 def epochs_of(summary):
@@ -126,8 +126,8 @@ def main():
     p.add_argument("--work", default="/tmp/fleet-bench")
     p.add_argument("--trips", type=int, default=64)
     p.add_argument("--distinct", type=int, default=8)
-    p.add_argument("--legs", type=int, default=6)
-    p.add_argument("--leg-m", type=float, default=3000.0)
+    p.add_argument("--legs", type=int, default=5)
+    p.add_argument("--leg-m", type=float, default=2540.0)
     p.add_argument("--workers", default="1,2")
     args = p.parse_args()
     build = os.path.abspath(args.build)
