@@ -49,6 +49,26 @@ TEST(AtomicOutput, KeepsThePreviousFileUntilCommitted) {
   EXPECT_THROW(nothing.commit(), std::filesystem::filesystem_error);
 }
 
+// What a process killed mid-write leaves (its temporary and SQLite sidecars) is swept, and
+// nothing else: not the final file, not the temporary of a longer name sharing the prefix.
+TEST(AtomicOutput, RemovesTheStrayTemporariesOfAPathOnly) {
+  const auto dir = test::scratchDir("atomic-stray");
+  const auto final_path = dir / "trip1.gpkg";
+  std::ofstream(final_path) << "whole\n";
+  for (const char* name : {".trip1.gpkg.4242-0.tmp.gpkg", ".trip1.gpkg.4242-0.tmp.gpkg-journal",
+                           ".trip1.gpkg.17-3.tmp.gpkg-wal"}) {
+    std::ofstream(dir / name) << "partial";
+  }
+  const char* kept[] = {".trip10.gpkg.4242-1.tmp.gpkg", "trip1.gpkg.4242-0.tmp.gpkg",
+                        ".trip1.gpkg.x-0.tmp.gpkg"};
+  for (const char* name : kept) std::ofstream(dir / name) << "other";
+  EXPECT_EQ(AtomicOutput::removeStrayTemporaries(final_path), 3);
+  EXPECT_EQ(slurp(final_path), "whole\n");
+  for (const char* name : kept) EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 4);
+  EXPECT_EQ(AtomicOutput::removeStrayTemporaries(dir / "absent" / "x.csv"), 0);  // no folder
+}
+
 TEST(VectorWriter, GeoPackageReadsBack) {
   const auto path = test::scratchDir("vector-writer") / "out.gpkg";
   {
