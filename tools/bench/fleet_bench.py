@@ -12,9 +12,10 @@ lists them round-robin as `--trips` trips with outputs of their own (CSV). The t
 simulation share its route, DTM and navigation files (the simulator's navigation data
 depend on the seed): `--trips` / `--distinct` trips per setup.
 
-Printed per run: the list's epochs, the wall and CPU time, epochs per second of wall time,
-and peak resident memory: of the batch process, and of each Dask worker process (sampled
-every 50 ms with psutil; the scheduler and the nannies are not counted).
+Printed per run: the list's epochs, the wall and CPU time (user + system of every process
+of the run: for the fleet also the client, scheduler and worker start-up), epochs per second
+of wall time and of CPU time, and peak resident memory: of the batch process (rusage), and
+of each Dask worker process (sampled every 50 ms with psutil).
 """
 import argparse
 import csv
@@ -85,13 +86,13 @@ def run_batch(cli, folder, trips_csv):
 
 
 def worker_processes(root):
-    """The Dask worker processes under the fleet process (not the nannies)."""
+    """The Dask worker processes of the fleet: its children that multiprocessing spawned
+    (LocalCluster's nannies run inside the fleet process), not its resource tracker."""
     out = []
     for p in root.children(recursive=True):
         try:
-            if "distributed.nanny" in " ".join(p.cmdline()) or p.parent().pid == root.pid:
-                continue  # a nanny, or a helper of the client process
-            out.append(p)
+            if "spawn_main" in " ".join(p.cmdline()):
+                out.append(p)
         except psutil.Error:
             pass
     return out
@@ -143,16 +144,16 @@ def main():
         runs.append(("fleet --local %d" % n, lambda d, n=n: run_fleet(build, d, trips_csv, n)))
     print("%d trips (%d distinct simulations, first %s s long), %d cores" %
           (args.trips, args.distinct, duration, os.cpu_count()))
-    print("%-18s %9s %8s %8s %10s  %s" % ("run", "epochs", "wall s", "cpu s", "epochs/s",
-                                         "peak MB per process"))
+    print("%-18s %9s %8s %8s %10s %10s  %s" % ("run", "epochs", "wall s", "cpu s", "epochs/s",
+                                              "epochs/cpu", "peak MB per process"))
     for name, run in runs:
         folder = os.path.join(args.work, name.replace(" ", "_").replace("-", ""))
         shutil.rmtree(os.path.join(args.work, "out"), ignore_errors=True)
         os.makedirs(folder, exist_ok=True)
         wall, cpu, peaks = run(folder)
         epochs = epochs_of(os.path.join(folder, "summary.csv"))
-        print("%-18s %9d %8.2f %8.2f %10.0f  %s" % (
-            name, epochs, wall, cpu, epochs / wall,
+        print("%-18s %9d %8.2f %8.2f %10.0f %10.0f  %s" % (
+            name, epochs, wall, cpu, epochs / wall, epochs / cpu,
             ", ".join("%s %.1f" % kv for kv in sorted(peaks.items()))))
         sys.stdout.flush()
 
