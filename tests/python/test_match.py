@@ -4,13 +4,14 @@ parameter list and the simulator against the CLI's."""
 import json
 import math
 import os
-import shutil
+import subprocess
 
 import numpy as np
+import pandas
 import pytest
 
 import ommgps
-from conftest import cli_match_arguments, run_cli, trip_files, SAMPLE_ROUTE, SAMPLE_DTM, ROOT
+from conftest import ROOT, SAMPLE_ROUTE, cli_match_arguments, run_cli, trip_files
 from gpkg_tables import read_table, table_names
 
 REPORT_TIMINGS = {"seconds"}  # wall time of the run: the one key two runs do not share
@@ -18,14 +19,8 @@ REPORT_TIMINGS = {"seconds"}  # wall time of the run: the one key two runs do no
 
 def values(series):
     """A column as Python values, None for NULL (NaN, pandas.NA)."""
-    out = []
-    for v in series.tolist():
-        if v is None or v is getattr(__import__("pandas"), "NA") or (
-                isinstance(v, float) and math.isnan(v)):
-            out.append(None)
-        else:
-            out.append(v)
-    return out
+    null = lambda v: v is None or v is pandas.NA or (isinstance(v, float) and math.isnan(v))
+    return [None if null(v) else v for v in series.tolist()]
 
 
 def assert_tables_equal(result, gpkg):
@@ -96,9 +91,6 @@ def test_match_equals_the_cli_on_smartloc(shared_data, tmp_path):
     data = os.path.join(shared_data, "smartloc-berlin-potsdamer-platz")
     if not os.path.isdir(data):
         pytest.skip("smartLoc data set absent: " + data)
-    import subprocess
-    import sys
-
     subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "smartloc_convert.py"), data,
                     str(tmp_path)], check=True, capture_output=True)
     w = lambda n: str(tmp_path / n)
