@@ -183,13 +183,23 @@ def run_fleet(args, trips, client):
     return 1 if failed else 0
 
 
+def _dashboard_note():
+    """Dask serves its dashboard only where Bokeh is installed (Debian 12 has no package)."""
+    try:
+        import bokeh  # noqa: F401
+    except ImportError:
+        return " (served once Bokeh is installed: pip install bokeh)"
+    return ""
+
+
 def main(argv=None):
     args = _arguments(argv)
     try:
         trips = read_trips(args)
         with _client(args) as client:
             if not args.quiet:
-                print("Dask dashboard: %s" % client.dashboard_link, file=sys.stderr)
+                print("Dask dashboard: %s%s" % (client.dashboard_link, _dashboard_note()),
+                      file=sys.stderr)
             return run_fleet(args, trips, client)
     except _native.InputError as e:
         print("%s: %s" % (PROGRAM, e), file=sys.stderr)
