@@ -17,6 +17,7 @@ existing cluster (--scheduler tcp://HOST:8786), on a LocalCluster of N worker pr
   then 1.
 """
 import argparse
+import importlib.util
 import os
 import sys
 import threading
@@ -185,9 +186,7 @@ def run_fleet(args, trips, client):
 
 def _dashboard_note():
     """Dask serves its dashboard only where Bokeh is installed (Debian 12 has no package)."""
-    try:
-        import bokeh  # noqa: F401
-    except ImportError:
+    if importlib.util.find_spec("bokeh") is None:
         return " (served once Bokeh is installed: pip install bokeh)"
     return ""
 
