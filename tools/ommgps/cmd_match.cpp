@@ -51,7 +51,6 @@ int runMatch(int argc, char** argv) {
   if (rinex && !args.has("nav")) throw UsageError("--obs needs at least one --nav");
   const io::RunParameters params = runParameters(args);
   pipeline::TripSetupOptions setup_options = setupOptions(args);
-  setup_options.navigation = args.all("nav");
   const pipeline::TripSetup setup(setup_options, params.engine.route);
 
   pipeline::TripRunOptions run;

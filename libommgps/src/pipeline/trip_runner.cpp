@@ -234,6 +234,13 @@ class TripEvaluation {
 
 }  // namespace
 
+TripStreams withParameters(TripStreams streams, const io::RunParameters& params) {
+  streams.counter = params.odometer;
+  streams.odo_time_offset_s = params.odo_time_offset_s;
+  streams.odo_merge_s = params.odo_merge_s;
+  return streams;
+}
+
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& o,
                                      const io::RunParameters& params,
                                      const EpochProgress& progress) {
@@ -241,10 +248,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   TripRunReport report;
   report.estimator = params.engine.estimator;
   report.notes = setup.notes();
-  TripStreams streams = o.streams;
-  streams.counter = params.odometer;
-  streams.odo_time_offset_s = params.odo_time_offset_s;
-  streams.odo_merge_s = params.odo_merge_s;
+  const TripStreams streams = withParameters(o.streams, params);
   if (streams.odometer.empty() && params.engine.estimator == engine::EstimatorKind::paper) {
     throw InputError("odometer", "the paper's loop walks the route by the odometer: give an "
                                  "odometer file, or use estimator=tight, which runs without one");
@@ -256,6 +260,8 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   std::unique_ptr<io::MatchOutput> output;
   if (!o.output.empty()) {
     output = std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
+  } else if (o.tables) {
+    output = std::make_unique<io::MatchOutput>(*o.tables);
   }
 
   TripEvaluation evaluation(o, setup.route(), params);

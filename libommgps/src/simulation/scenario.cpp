@@ -199,4 +199,14 @@ void setSystems(ScenarioParameters& p, const std::string& systems) {
   p.constellation.beidou = beidou ? 1.0 : 0.0;
 }
 
+ScenarioParameters scenarioParameters(const std::string& preset, std::optional<uint64_t> seed,
+                                      std::optional<GpsTime> start,
+                                      const std::vector<std::string>& assignments) {
+  ScenarioParameters p = presetParameters(preset);
+  if (seed) p.seed = *seed;
+  if (start) p.start = *start;
+  for (const auto& assignment : assignments) setParameter(p, assignment);
+  return p;
+}
+
 }  // namespace ommgps::sim

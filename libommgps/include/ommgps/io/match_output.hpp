@@ -4,7 +4,8 @@
 // smoothed positions), `beacons` (accuracy at each beacon) and `satellites` (a table without
 // geometry: each satellite's residual and weight at each epoch), or a CSV of the positions
 // with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv,
-// <stem>-beacons.csv and <stem>-satellites.csv. The column names are a contract (README).
+// <stem>-beacons.csv and <stem>-satellites.csv, or the same tables into a LayerSink. The
+// column names are a contract (README).
 
 #include <memory>
 #include <string>
@@ -46,7 +47,12 @@ class MatchOutput {
  public:
   // path ending in .gpkg or .csv (InputError otherwise); crs: the route CRS.
   MatchOutput(const std::string& path, const std::string& crs);
+  // The same tables, row by row, into the caller's sink (which must outlive this).
+  explicit MatchOutput(LayerSink& sink);
   ~MatchOutput();  // without commit() nothing replaces an existing output
+
+  // The files an output path stands for: the GeoPackage, or the CSV and those beside it.
+  static std::vector<std::string> files(const std::string& path);
 
   // The epoch's position and its satellites.
   void add(const engine::EpochSolution& epoch);
