@@ -59,3 +59,4 @@ endif()
 if(OMMGPS_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+add_subdirectory(packaging)  # last: CPack packages every install rule above

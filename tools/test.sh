@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, and runs the whole suite;
-# then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of every
-# reader and the engine (tools/fuzz.sh, FUZZ_SECONDS per target, default 15). Each step's
-# wall time is printed at the end.
+# builds the Debian package and checks it (tools/check-package.sh: lintian, then the demo and
+# qgis_process from an unpacked scratch root); then the same suite under ASan+UBSan
+# (tools/sanitize.sh) and a bounded fuzz run of every reader and the engine (tools/fuzz.sh,
+# FUZZ_SECONDS per target, default 15). Each step's wall time is printed at the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 timings=()
@@ -19,5 +20,6 @@ step() {
 step bootstrap "$root/tools/bootstrap.sh"
 step build "$root/tools/build.sh"
 step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
+step package "$root/tools/check-package.sh"
 step sanitize "$root/tools/sanitize.sh"
 step fuzz "$root/tools/fuzz.sh" "${FUZZ_SECONDS:-15}"

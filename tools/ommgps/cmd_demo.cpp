@@ -27,11 +27,20 @@ std::vector<OptionSpec> specs() {
   };
 }
 
-// The bundled sample data: beside the executable's source tree when run from a build
-// folder, or installed under share/ommgps.
+// The sample data installed beside the executable (<prefix>/bin/ommgps and
+// <prefix>/share/ommgps), wherever the package was unpacked; empty if unknown.
+fs::path besideExecutable() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? fs::path() : exe.parent_path().parent_path() / "share" / "ommgps";
+}
+
+// The bundled sample data: installed relative to the executable, else in the source tree of
+// a build folder's executable, else under the compiled-in install prefix.
 fs::path bundled(const std::string& name) {
-  for (const fs::path& dir : {fs::path(OMMGPS_SOURCE_DATA), fs::path(OMMGPS_INSTALLED_DATA)}) {
-    if (fs::exists(dir / name)) return dir / name;
+  for (const fs::path& dir :
+       {besideExecutable(), fs::path(OMMGPS_SOURCE_DATA), fs::path(OMMGPS_INSTALLED_DATA)}) {
+    if (!dir.empty() && fs::exists(dir / name)) return dir / name;
   }
   return fs::path(OMMGPS_SOURCE_DATA) / name;
 }
