@@ -20,10 +20,16 @@ grep -q "$scratch/root/usr/share/ommgps/sample-route.geojson" "$scratch/demo.log
   { echo "check-package: the demo did not use the package's sample data" >&2; exit 1; }
 test -s "$scratch/demo/sample-match.gpkg"
 
+# A fresh profile, in which qgis_process 3.22 loads the plugin once it is enabled.
 mkdir -p "$scratch/home/runtime" && chmod 700 "$scratch/home/runtime"
-HOME="$scratch/home" XDG_RUNTIME_DIR="$scratch/home/runtime" QT_QPA_PLATFORM=offscreen \
-  QGIS_PLUGINPATH="$scratch/root/usr/share/qgis/python/plugins" \
-  env -u PYTHONPATH -u PYTHONHOME qgis_process.bin list >"$scratch/list.txt" 2>&1
+in_scratch_qgis() {
+  HOME="$scratch/home" XDG_RUNTIME_DIR="$scratch/home/runtime" QT_QPA_PLATFORM=offscreen \
+    QGIS_PLUGINPATH="$scratch/root/usr/share/qgis/python/plugins" \
+    env -u PYTHONPATH -u PYTHONHOME qgis_process.bin "$@"
+}
+in_scratch_qgis plugins enable ommgps >"$scratch/enable.txt" 2>&1 ||
+  { cat "$scratch/enable.txt" >&2; echo "check-package: cannot enable the plugin" >&2; exit 1; }
+in_scratch_qgis list >"$scratch/list.txt" 2>&1
 grep -q "ommgps:matchtrip" "$scratch/list.txt" ||
   { cat "$scratch/list.txt" >&2; echo "check-package: no ommgps provider" >&2; exit 1; }
 echo "check-package: lintian clean of errors, demo ran from $scratch/root, provider listed"
