@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "ommgps/core/input_error.hpp"
 
@@ -100,9 +101,13 @@ bool blank(const std::string& line) {
 
 CsvTable::CsvTable(std::string path) : path_(std::move(path)), in_(path_, std::ios::binary) {
   if (!in_) throw InputError(path_, "cannot open the file for reading");
+  std::error_code size_error;
+  file_bytes_ = std::filesystem::file_size(path_, size_error);
+  if (size_error) file_bytes_ = 0;
   std::string line;
   while (std::getline(in_, line)) {
     ++line_;
+    bytes_read_ += line.size() + 1;
     if (line_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
     if (!blank(line)) break;
   }
@@ -133,11 +138,17 @@ size_t CsvTable::require(std::string_view name, std::string_view expected_column
 bool CsvTable::next() {
   while (std::getline(in_, line_text_)) {
     ++line_;
+    bytes_read_ += line_text_.size() + 1;
     if (blank(line_text_)) continue;
     field_count_ = splitInto(line_text_, delimiter_, fields_);
     return true;
   }
   return false;
+}
+
+double CsvTable::fractionRead() const {
+  if (file_bytes_ == 0) return 0.0;
+  return std::min(1.0, double(bytes_read_) / double(file_bytes_));  // the last line may lack \n
 }
 
 const std::string& CsvTable::field(size_t column) const {

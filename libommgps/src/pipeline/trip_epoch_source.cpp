@@ -128,6 +128,11 @@ DefectTally TripEpochSource::defects() const {
   return all;
 }
 
+std::optional<double> TripEpochSource::fractionRead() const {
+  if (!impl_->odo) return std::nullopt;
+  return impl_->odo->fractionRead();
+}
+
 const gnss::RinexObservationReader* TripEpochSource::observationReader() const {
   return impl_->obs.get();
 }

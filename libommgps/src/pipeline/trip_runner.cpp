@@ -194,6 +194,9 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     if (o.postprocess) bridge.add(e);
     if (output) output->add(e);
     report.final_calibration = e.calibration;
+    if (o.on_fraction) {
+      if (const auto f = source.fractionRead()) o.on_fraction(*f);
+    }
     if (progress && !progress(++n, e)) return std::nullopt;
   }
   if (o.postprocess) bridge.finish();

@@ -171,3 +171,20 @@ TEST(CsvTableSplit, TabDelimitedWithBlankEnds) {
   EXPECT_EQ(t.time(0), GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0}));
   EXPECT_EQ(t.number(1), 12.5);
 }
+
+TEST(CsvTable, FractionReadIsTheBytesOfTheLinesReadOverTheFileSize) {
+  // The header "t,v\r\n" is 5 bytes; the rows "1,2\n" and "3,4\n" 4 each, the blank line 1
+  // (read with the row after it), "5,6\n" 4 and "7,8" 3 without its \n: 21 bytes in all.
+  CsvTable table(writeTable("fraction", "t,v\r\n1,2\n3,4\n\n5,6\n7,8"));
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 5.0 / 21.0);
+  ASSERT_TRUE(table.next());
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 9.0 / 21.0);
+  ASSERT_TRUE(table.next());
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 13.0 / 21.0);
+  ASSERT_TRUE(table.next());  // past the blank line
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 18.0 / 21.0);
+  ASSERT_TRUE(table.next());
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 1.0);  // 22 counted for 21 read: capped
+  EXPECT_FALSE(table.next());
+  EXPECT_DOUBLE_EQ(table.fractionRead(), 1.0);
+}

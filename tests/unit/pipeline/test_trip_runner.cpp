@@ -4,6 +4,7 @@
 // must be located on the leg the bus was on at its detection time.
 
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <fstream>
@@ -240,4 +241,27 @@ TEST_F(TripRunnerTest, ABeaconFarFromTheRouteIsAnInputError) {
               std::string::npos)
         << e.problem();
   }
+}
+
+// The fraction done is the odometer file's share read: it rises with each epoch and is the
+// whole file, 1, once the last epoch is out; it is reported once per epoch.
+TEST_F(TripRunnerTest, TheFractionDoneRisesToOneOverTheOdometerFile) {
+  pipeline::TripRunOptions o;
+  o.streams.observations = (*dir_ / Files::kObservations).string();
+  o.streams.odometer = (*dir_ / Files::kOdometer).string();
+  o.streams.pulses_per_metre = 4.0;
+  std::vector<double> fractions;
+  o.on_fraction = [&](double f) { fractions.push_back(f); };
+  long epochs = 0;
+  pipeline::runTrip(*setup_, o, {}, [&](long n, const engine::EpochSolution&) {
+    epochs = n;
+    EXPECT_EQ(fractions.size(), static_cast<size_t>(n));  // reported before each epoch's call
+    return true;
+  });
+  ASSERT_GT(epochs, 100);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_GT(fractions.front(), 0.0);
+  EXPECT_LT(fractions[fractions.size() / 2], 0.6);
+  EXPECT_GT(fractions[fractions.size() / 2], 0.4);  // about half the readings at half the epochs
+  EXPECT_EQ(fractions.back(), 1.0);
 }

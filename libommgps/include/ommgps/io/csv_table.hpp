@@ -2,6 +2,7 @@
 // A streaming reader of delimited text with a header row, for the trip inputs (odometer,
 // beacons, truth, fixes). It keeps line numbers so every complaint can name file and line.
 
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -28,6 +29,9 @@ class CsvTable {
   // Advances to the next non-blank data row; false at the end of the file.
   bool next();
   long line() const { return line_; }
+  // The share of the file's bytes read so far (0 to 1; 0 for an empty or unsized file), for
+  // a progress bar that needs no second pass over the file.
+  double fractionRead() const;
   const std::string& field(size_t column) const;
 
   // Field conversions that throw InputError naming file, line and column on bad text.
@@ -46,6 +50,7 @@ class CsvTable {
   std::vector<std::string> fields_;  // [0, field_count_): the current row, storage reused
   size_t field_count_ = 0;
   long line_ = 0;
+  std::uintmax_t bytes_read_ = 0, file_bytes_ = 0;
 };
 
 }  // namespace ommgps::io

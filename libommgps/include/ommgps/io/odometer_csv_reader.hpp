@@ -25,6 +25,7 @@ class OdometerCsvReader {
   // InputError naming the line.
   bool next(OdometerReading& out);
   const DefectTally& defects() const { return defects_; }
+  double fractionRead() const { return table_.fractionRead(); }  // see CsvTable
 
  private:
   CsvTable table_;

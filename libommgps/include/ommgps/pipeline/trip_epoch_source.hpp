@@ -42,6 +42,10 @@ class TripEpochSource {
   // Everything skipped or repaired, by input, for the run report.
   DefectTally defects() const;
   const gnss::RinexObservationReader* observationReader() const;
+  // How far through the trip the epochs given out are (0 to 1): the share of the odometer
+  // file read, since its readings span the trip and it is plain text of known size (a
+  // compressed RINEX file's position says little). Nullopt without an odometer.
+  std::optional<double> fractionRead() const;
 
  private:
   struct Impl;

@@ -28,6 +28,10 @@ struct TripRunOptions {
   // there, if any), for callers that write their own outputs (the QGIS plugin).
   std::function<void(const GpsTime&, const geo::RoutePosition&, std::optional<double> z)>
       on_postprocessed;
+  // Called after each epoch (before the EpochProgress) with the fraction of the trip done,
+  // 0 to 1 (TripEpochSource::fractionRead(): the odometer file's bytes read over its size),
+  // for a progress bar that needs no second pass over the inputs; never without an odometer.
+  std::function<void(double fraction)> on_fraction;
 };
 
 struct EpochCounts {
