@@ -13,7 +13,6 @@
 #include <qgsprocessingutils.h>
 #include <qgsrasterlayer.h>
 
-#include <QFile>
 #include <cmath>
 #include <optional>
 
@@ -24,6 +23,7 @@
 #include "processing/route_layer.hpp"
 #include "processing/run_parameter_inputs.hpp"
 #include "processing/table_fields.hpp"
+#include "processing/table_sink.hpp"
 
 namespace ommgps::plugin {
 
@@ -47,24 +47,40 @@ bool isRequested(const QVariant& value) {
   return sink.isValid() && !sink.isNull() && !sink.toString().isEmpty();
 }
 
-// The odometer's data rows: one per second on a bus, so about the number of epochs, for
-// the progress bar only (a RINEX file would have to be read twice to count its epochs).
-long odometerRows(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return 0;
-  long rows = -1;  // the header
-  while (!file.atEnd()) rows += !file.readLine().trimmed().isEmpty();
-  return rows;
+std::optional<QgsGeometry> positionGeometry(const engine::EpochSolution& e) {
+  if (!e.position) return QgsGeometry();  // a row without geometry: no position
+  return pointZ({e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0)});
 }
 
-// The features of one output, kept until the run has finished: a canceled or failed run
-// writes nothing.
-struct PendingTable {
-  QgsFields fields;
-  QgsFeatureList features;
-  void add(const std::vector<io::FieldValue>& row, const QgsGeometry& geometry) {
-    features << tableFeature(fields, row, geometry);
-  }
+std::optional<QgsGeometry> rawGeometry(const engine::EpochSolution& e) {
+  if (!e.raw) return std::nullopt;
+  return pointZ({e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal});
+}
+
+// The tables with a row per epoch, from libommgps's column registries.
+struct EpochTableOutput {
+  const char* name;  // the sink parameter
+  EpochTable table;
+  OutputStyle style;
+};
+const EpochTableOutput kEpochTables[] = {
+    {"OUTPUT", {io::positionColumns, positionGeometry}, OutputStyle::kPositions},
+    {"RAW_FIXES", {io::rawFixColumns, rawGeometry}, OutputStyle::kRawFixes},
+};
+
+// A trip read from the parameters, ready to run.
+struct PreparedTrip {
+  io::RunParameters params;
+  pipeline::TripRunOptions options;
+  QgsCoordinateReferenceSystem crs;
+  std::unique_ptr<pipeline::TripSetup> setup;  // not movable
+};
+
+// The sinks a run streams into, created before it starts; any not finished (a cancel, an
+// error) deletes its file.
+struct TripSinks {
+  std::vector<EpochTableSink> epochs;  // in the order of kEpochTables
+  std::optional<TableSink> postprocessed;
 };
 
 // Processing algorithm "Match trip to route (OMMGPS)": a whole trip through libommgps's
@@ -90,10 +106,15 @@ class MatchTrip : public Algorithm {
   void addOutputParameters();
   pipeline::TripRunOptions runOptions(const QVariantMap& parameters, QgsProcessingContext& context,
                                       FeedbackProgress& progress) const;
-  QString writeTable(const QVariantMap& parameters, const QString& name,
-                     QgsProcessingContext& context, const PendingTable& table,
-                     QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs,
-                     std::optional<OutputStyle> style, const FeedbackProgress& progress) const;
+  PreparedTrip prepare(const QVariantMap& parameters, QgsProcessingContext& context,
+                       FeedbackProgress& progress) const;
+  TripSinks createSinks(const QVariantMap& parameters, QgsProcessingContext& context,
+                        const PreparedTrip& trip) const;
+  pipeline::TripRunReport stream(PreparedTrip& trip, TripSinks& sinks,
+                                 FeedbackProgress& progress) const;
+  void addBeacons(const QVariantMap& parameters, QgsProcessingContext& context,
+                  const PreparedTrip& trip, const pipeline::TripRunReport& report,
+                  const FeedbackProgress& progress, QVariantMap& results) const;
 };
 
 }  // namespace
@@ -110,8 +131,9 @@ QString MatchTrip::helpSummary() const {
       "engine parameter of <code>ommgps params</code> is a parameter here, named by its group "
       "and name joined by an underscore and upper-cased (matching / gate_dist_m is "
       "MATCHING_GATE_DIST_M); the rarely tuned ones are under Advanced.</p>"
-      "<p>Positions has one feature per epoch (no geometry where there was no position). "
-      "Cancel stops the run and writes nothing.</p>");
+      "<p>Positions has one feature per epoch (no geometry where there was no position). The "
+      "features are written as the epochs are solved, so a trip of any length runs in flat "
+      "memory. Cancel stops the run and deletes what it had written.</p>");
 }
 
 void MatchTrip::initAlgorithm(const QVariantMap&) {
@@ -248,28 +270,16 @@ pipeline::TripRunOptions MatchTrip::runOptions(const QVariantMap& parameters,
   return o;
 }
 
-QString MatchTrip::writeTable(const QVariantMap& parameters, const QString& name,
-                              QgsProcessingContext& context, const PendingTable& table,
-                              QgsWkbTypes::Type geometry, const QgsCoordinateReferenceSystem& crs,
-                              std::optional<OutputStyle> style,
-                              const FeedbackProgress& progress) const {
-  OutputSink sink = createSink(parameters, name, context, table.fields, geometry, crs);
-  for (QgsFeature f : table.features) sink.add(f);
-  const QString destination = sink.finish();
-  if (style) styleOutput(destination, *style, context, progress);
-  return destination;
-}
-
-QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& context,
-                           QgsProcessingFeedback* feedback) {
-  FeedbackProgress progress(feedback);
+PreparedTrip MatchTrip::prepare(const QVariantMap& parameters, QgsProcessingContext& context,
+                                FeedbackProgress& progress) const {
   const io::ParameterRegistry registry;
-  const io::RunParameters params = runParametersFrom(registry, parameters, *this, context);
-  pipeline::TripRunOptions options = runOptions(parameters, context, progress);
-
+  PreparedTrip trip{runParametersFrom(registry, parameters, *this, context),
+                    runOptions(parameters, context, progress),
+                    {},
+                    nullptr};
   const std::unique_ptr<QgsProcessingFeatureSource> route_source =
       requiredSource(parameters, QStringLiteral("INPUT"), context);
-  const QgsCoordinateReferenceSystem crs = route_source->sourceCrs();
+  trip.crs = route_source->sourceCrs();
   io::RouteLine route = readRouteLine(
       *route_source, parameterAsBool(parameters, QStringLiteral("REVERSE"), context), progress);
   pipeline::TripSetupOptions setup_options;
@@ -282,76 +292,103 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
     if (!nav.isEmpty()) setup_options.navigation.push_back(nav.toStdString());
   }
   progress.throwIfCanceled();
-  const pipeline::TripSetup setup(std::move(route), setup_options, params.engine.route);
-  for (const std::string& note : setup.notes()) progress.info(QString::fromStdString(note));
+  trip.setup = std::make_unique<pipeline::TripSetup>(std::move(route), setup_options,
+                                                     trip.params.engine.route);
+  for (const std::string& note : trip.setup->notes()) progress.info(QString::fromStdString(note));
+  return trip;
+}
 
-  PendingTable positions{qgsFields(io::fieldsOf(io::positionColumns())), {}};
-  PendingTable raw{qgsFields(io::fieldsOf(io::rawFixColumns())), {}};
-  PendingTable postprocessed{qgsFields(io::postprocessedFields()), {}};
-  const bool want_postprocessed =
-      options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")));
-  if (want_postprocessed) {
+TripSinks MatchTrip::createSinks(const QVariantMap& parameters, QgsProcessingContext& context,
+                                 const PreparedTrip& trip) const {
+  TripSinks sinks;
+  sinks.epochs.reserve(std::size(kEpochTables));
+  for (const EpochTableOutput& o : kEpochTables) {
+    sinks.epochs.emplace_back(o.table, createSink(parameters, QString::fromLatin1(o.name), context,
+                                                  qgsFields(io::fieldsOf(o.table.columns())),
+                                                  QgsWkbTypes::PointZ, trip.crs));
+  }
+  if (trip.options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")))) {
+    sinks.postprocessed.emplace(createSink(parameters, QStringLiteral("POSTPROCESSED"), context,
+                                           qgsFields(io::postprocessedFields()),
+                                           QgsWkbTypes::PointZ, trip.crs));
+  }
+  return sinks;
+}
+
+// Each epoch goes to the sinks as it is solved; a cancel is seen within one epoch.
+pipeline::TripRunReport MatchTrip::stream(PreparedTrip& trip, TripSinks& sinks,
+                                          FeedbackProgress& progress) const {
+  pipeline::TripRunOptions& options = trip.options;
+  if (sinks.postprocessed) {
     options.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p,
                                    std::optional<double> z) {
-      postprocessed.add(io::postprocessedRow(t, p, z),
-                        pointZ({p.point.x(), p.point.y(), z.value_or(0.0)}));
+      sinks.postprocessed->add(io::postprocessedRow(t, p, z),
+                               pointZ({p.point.x(), p.point.y(), z.value_or(0.0)}));
     };
   }
-  const long total = odometerRows(QString::fromStdString(options.streams.odometer));
-  const auto on_epoch = [&](long n, const engine::EpochSolution& e) {
+  options.on_fraction = [&](double done) { progress.fraction(done); };
+  const auto on_epoch = [&](long, const engine::EpochSolution& e) {
     if (progress.canceled()) return false;
-    progress.step(std::min(n, total), total);
-    QgsGeometry at;  // none where the epoch has no position
-    if (e.position)
-      at = pointZ({e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0)});
-    positions.add(io::rowOf(io::positionColumns(), e), at);
-    if (e.raw)
-      raw.add(io::rowOf(io::rawFixColumns(), e),
-              pointZ({e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal}));
+    for (EpochTableSink& sink : sinks.epochs) sink.add(e);
     return true;
   };
-  const std::optional<pipeline::TripRunReport> report =
-      pipeline::runTrip(setup, options, params, on_epoch);
-  if (!report) throw QgsProcessingException(QObject::tr("canceled by the user: nothing written"));
+  std::optional<pipeline::TripRunReport> report =
+      pipeline::runTrip(*trip.setup, options, trip.params, on_epoch);
+  if (!report) {
+    progress.info(QObject::tr("canceled by the user: nothing written"));
+    throw QgsProcessingException(QObject::tr("canceled by the user: nothing written"));
+  }
   if (!report->defects.empty()) {
     progress.warn(
         QObject::tr("skipped: %1").arg(QString::fromStdString(report->defects.summary())));
   }
+  return std::move(*report);
+}
+
+void MatchTrip::addBeacons(const QVariantMap& parameters, QgsProcessingContext& context,
+                           const PreparedTrip& trip, const pipeline::TripRunReport& report,
+                           const FeedbackProgress& progress, QVariantMap& results) const {
+  const auto& beacons = report.ommgps.beacons;
+  if (!beacons || !isRequested(parameters.value(QStringLiteral("BEACONS_OUTPUT")))) return;
+  TableSink table(createSink(parameters, QStringLiteral("BEACONS_OUTPUT"), context,
+                             qgsFields(io::beaconFields()), QgsWkbTypes::Point, trip.crs));
+  for (size_t i = 0; i < beacons->beacons.size() && i < report.beacons.size(); ++i) {
+    const Vec2& b = report.beacons[i].truth;
+    table.add(io::beaconRow(beacons->beacons[i], report.beacons[i]),
+              QgsGeometry(new QgsPoint(b.x(), b.y())));
+  }
+  const QString destination = table.sink().finish();
+  styleOutput(destination, OutputStyle::kBeaconErrors, context, progress);
+  results.insert(QStringLiteral("BEACONS_OUTPUT"), destination);
+}
+
+QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& context,
+                           QgsProcessingFeedback* feedback) {
+  FeedbackProgress progress(feedback);
+  PreparedTrip trip = prepare(parameters, context, progress);
+  TripSinks sinks = createSinks(parameters, context, trip);
+  const pipeline::TripRunReport report = stream(trip, sinks, progress);
 
   QVariantMap results;
-  results.insert(QStringLiteral("OUTPUT"),
-                 writeTable(parameters, QStringLiteral("OUTPUT"), context, positions,
-                            QgsWkbTypes::PointZ, crs, OutputStyle::kPositions, progress));
-  results.insert(QStringLiteral("RAW_FIXES"),
-                 writeTable(parameters, QStringLiteral("RAW_FIXES"), context, raw,
-                            QgsWkbTypes::PointZ, crs, OutputStyle::kRawFixes, progress));
-  if (want_postprocessed) {
-    results.insert(QStringLiteral("POSTPROCESSED"),
-                   writeTable(parameters, QStringLiteral("POSTPROCESSED"), context, postprocessed,
-                              QgsWkbTypes::PointZ, crs, std::nullopt, progress));
+  for (size_t i = 0; i < std::size(kEpochTables); ++i) {
+    const QString destination = sinks.epochs[i].sink().finish();
+    styleOutput(destination, kEpochTables[i].style, context, progress);
+    results.insert(QString::fromLatin1(kEpochTables[i].name), destination);
   }
-  const auto& beacons = report->ommgps.beacons;
-  if (beacons && isRequested(parameters.value(QStringLiteral("BEACONS_OUTPUT")))) {
-    PendingTable table{qgsFields(io::beaconFields()), {}};
-    for (size_t i = 0; i < beacons->beacons.size() && i < report->beacons.size(); ++i) {
-      const Vec2& b = report->beacons[i].truth;
-      table.add(io::beaconRow(beacons->beacons[i], report->beacons[i]),
-                QgsGeometry(new QgsPoint(b.x(), b.y())));
-    }
-    results.insert(QStringLiteral("BEACONS_OUTPUT"),
-                   writeTable(parameters, QStringLiteral("BEACONS_OUTPUT"), context, table,
-                              QgsWkbTypes::Point, crs, OutputStyle::kBeaconErrors, progress));
-  }
+  if (sinks.postprocessed)
+    results.insert(QStringLiteral("POSTPROCESSED"), sinks.postprocessed->sink().finish());
+  addBeacons(parameters, context, trip, report, progress, results);
   if (isRequested(parameters.value(QStringLiteral("REPORT")))) {
     const QString path = parameterAsFileOutput(parameters, QStringLiteral("REPORT"), context);
-    pipeline::writeReportJson(path.toStdString(), *report, params);
+    pipeline::writeReportJson(path.toStdString(), report, trip.params);
     results.insert(QStringLiteral("REPORT"), path);
   }
-  const pipeline::EpochCounts& c = report->epochs;
+  const pipeline::EpochCounts& c = report.epochs;
   const long counts[] = {c.total, c.gps, c.odometer, c.none};
   for (size_t i = 0; i < std::size(counts); ++i) {
     results.insert(kEpochOutputs[i][0], static_cast<qlonglong>(counts[i]));
   }
+  const auto& beacons = report.ommgps.beacons;
   const double mean = beacons ? beacons->ommgps.mean : std::nan("");
   results.insert(QStringLiteral("MEAN_ERROR"), std::isfinite(mean) ? QVariant(mean) : QVariant());
   return results;

@@ -4,6 +4,7 @@
 #include <qgsprocessingparameters.h>
 
 #include <QCoreApplication>
+#include <QFileInfo>
 
 #include "plugin_metadata.hpp"
 #include "processing/exception_boundary.hpp"
@@ -113,11 +114,16 @@ OutputSink Algorithm::createSink(const QVariantMap& parameters, const QString& n
                                  QgsProcessingContext& context, const QgsFields& fields,
                                  QgsWkbTypes::Type geometry,
                                  const QgsCoordinateReferenceSystem& crs) const {
+  // A file that is there before the sink is the user's: it is never deleted.
+  const QString file = OutputSink::localFile(parameterAsOutputLayer(parameters, name, context));
+  const bool existed = !file.isEmpty() && QFileInfo::exists(file);
   QString destination;
   std::unique_ptr<QgsFeatureSink> sink(
       parameterAsSink(parameters, name, context, destination, fields, geometry, crs));
   if (!sink) throw QgsProcessingException(invalidSinkError(parameters, name));
-  return OutputSink(std::move(sink), destination, name, fields);
+  const QString created = OutputSink::localFile(destination);
+  return OutputSink(std::move(sink), destination, name, fields,
+                    existed || !QFileInfo::exists(created) ? QString() : created);
 }
 
 QVariantMap Algorithm::processAlgorithm(const QVariantMap& parameters,

@@ -4,12 +4,20 @@
 #include <qgsprocessingfeedback.h>
 
 #include <QObject>
+#include <cmath>
 
 namespace ommgps::plugin {
 
 void FeedbackProgress::step(long done, long total) {
   throwIfCanceled();
   if (feedback_ && total > 0) feedback_->setProgress(100.0 * double(done) / double(total));
+}
+
+void FeedbackProgress::fraction(double done) {
+  const double percent = 100.0 * done;
+  if (!feedback_ || std::fabs(percent - reported_percent_) < 0.1) return;
+  reported_percent_ = percent;
+  feedback_->setProgress(percent);
 }
 
 bool FeedbackProgress::canceled() const {

@@ -16,6 +16,9 @@ class FeedbackProgress {
 
   // Reports done/total of the current stage; throws if the user has canceled.
   void step(long done, long total);
+  // Reports a fraction done (0 to 1) of the current stage, at most once per 0.1 %: it is
+  // called once per epoch. Does not cancel (see canceled()).
+  void fraction(double done);
   // Throws QgsProcessingException("canceled") if the user has canceled.
   void throwIfCanceled() const;
   void info(const QString& message) const;
@@ -24,6 +27,7 @@ class FeedbackProgress {
 
  private:
   QgsProcessingFeedback* feedback_;
+  double reported_percent_ = -1.0;
 };
 
 }  // namespace ommgps::plugin

@@ -1,7 +1,9 @@
 #pragma once
 // One feature-sink output of an algorithm (any format QGIS writes, or a memory layer), with
 // the checks every output needs written once: each feature was written, the sink is closed
-// before QGIS opens the result, and the result map gets the destination's identifier.
+// before QGIS opens the result, and the result map gets the destination's identifier. An
+// output is whole or absent: a sink destroyed before finish() (a cancel, an error) deletes
+// the file it created.
 
 #include <qgscoordinatereferencesystem.h>
 #include <qgsfeaturesink.h>
@@ -14,9 +16,11 @@ namespace ommgps::plugin {
 
 class OutputSink {
  public:
-  // Made by Algorithm::createSink(), which checks that QGIS could create it.
+  // Made by Algorithm::createSink(), which checks that QGIS could create it. created_file:
+  // the local file the sink created (it did not exist before), to delete if the output is
+  // never finished; empty for a memory layer or a file that was there before.
   OutputSink(std::unique_ptr<QgsFeatureSink> sink, QString destination, QString name,
-             QgsFields fields);
+             QgsFields fields, QString created_file = QString());
   OutputSink(OutputSink&&) noexcept;
   ~OutputSink();
 
@@ -26,11 +30,17 @@ class OutputSink {
   // Flushes and closes the sink; returns the destination identifier for the results map.
   QString finish();
 
+  // The local file a destination names ("path.gpkg|layername=x" is path.gpkg), or empty.
+  static QString localFile(const QString& destination);
+
  private:
+  void discard();
+
   std::unique_ptr<QgsFeatureSink> sink_;
   QString destination_;
   QString name_;
   QgsFields fields_;
+  QString created_file_;
 };
 
 }  // namespace ommgps::plugin

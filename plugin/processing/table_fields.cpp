@@ -37,12 +37,17 @@ QgsFields qgsFields(const std::vector<io::FieldDef>& fields) {
 QgsFeature tableFeature(const QgsFields& fields, const std::vector<io::FieldValue>& values,
                         const QgsGeometry& geometry) {
   QgsFeature feature(fields);
+  setTableRow(feature, values, geometry);
+  return feature;
+}
+
+void setTableRow(QgsFeature& feature, const std::vector<io::FieldValue>& values,
+                 const QgsGeometry& geometry) {
   QgsAttributes attributes;
   attributes.reserve(static_cast<int>(values.size()));
   for (const io::FieldValue& v : values) attributes.append(variant(v));
   feature.setAttributes(attributes);
   feature.setGeometry(geometry);
-  return feature;
 }
 
 }  // namespace ommgps::plugin

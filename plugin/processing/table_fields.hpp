@@ -21,5 +21,8 @@ QgsFields qgsFields(const std::vector<io::FieldDef>& fields);
 // A feature of `fields` with the values (in field order; monostate is NULL) and geometry.
 QgsFeature tableFeature(const QgsFields& fields, const std::vector<io::FieldValue>& values,
                         const QgsGeometry& geometry);
+// The same into an existing feature of the fields, its storage reused.
+void setTableRow(QgsFeature& feature, const std::vector<io::FieldValue>& values,
+                 const QgsGeometry& geometry);
 
 }  // namespace ommgps::plugin
