@@ -1,28 +1,25 @@
 // libommgps first: Qt's `signals` keyword macro would rewrite a gnss member of that name.
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/evaluation/beacon_evaluation.hpp"
-#include "ommgps/evaluation/track_geometry.hpp"
-#include "ommgps/geo/route.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
-#include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/run_parameters.hpp"
-#include "ommgps/pipeline/trip_setup.hpp"
 
 #include "processing/algorithm.hpp"
 #include "processing/algorithms.hpp"
 
-#include <qgsfeatureiterator.h>
 #include <qgsprocessingoutputs.h>
 #include <qgsprocessingparameters.h>
 
-#include <QDateTime>
 #include <QFile>
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 #include <string>
 
+#include "processing/beacon_html_report.hpp"
+#include "processing/beacon_layers.hpp"
+#include "processing/beacon_location.hpp"
+#include "processing/beacon_statistics_table.hpp"
 #include "processing/feedback_progress.hpp"
 #include "processing/output_style.hpp"
 #include "processing/route_layer.hpp"
@@ -33,163 +30,6 @@ namespace ommgps::plugin {
 
 namespace {
 
-std::string layerName(const QgsFeatureSource& source) {
-  return QStringLiteral("layer '%1'").arg(source.sourceName()).toStdString();
-}
-
-int requiredField(const QgsFeatureSource& source, const QString& name) {
-  const int i = source.fields().lookupField(name);
-  if (i < 0) {
-    throw InputError(layerName(source), "has no field '" + name.toStdString() +
-                                            "': expected the positions of 'Match trip to route'");
-  }
-  return i;
-}
-
-// A time attribute: ISO text (GPS time without a zone) or a date-time.
-GpsTime timeOf(const QVariant& value, const std::string& where) {
-  const QString text = value.type() == QVariant::DateTime
-                           ? value.toDateTime().toString(Qt::ISODateWithMs)
-                           : value.toString();
-  const auto t = GpsTime::parseIso(text.toStdString());
-  if (!t) throw InputError(where, "time '" + text.toStdString() + "' is not ISO 8601");
-  return *t;
-}
-
-std::string featureName(const QgsFeatureSource& source, const QgsFeature& f) {
-  return QStringLiteral("feature %1 of layer '%2'")
-      .arg(f.id())
-      .arg(source.sourceName())
-      .toStdString();
-}
-
-Vec2 pointOf(const QgsFeatureSource& source, const QgsFeature& f) {
-  const QgsPointXY p = f.geometry().asPoint();
-  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
-    throw InputError(featureName(source, f), "has no usable point");
-  }
-  return {p.x(), p.y()};
-}
-
-bool located(const QgsFeature& f) {
-  return f.hasGeometry() && !f.geometry().isEmpty();
-}
-
-template <class Record>
-void sortByTime(std::vector<Record>& records) {
-  std::stable_sort(records.begin(), records.end(),
-                   [](const Record& a, const Record& b) { return a.t < b.t; });
-}
-
-// The OMMGPS track: the positioned epochs of a positions layer (time, chainage, source).
-std::vector<evaluation::TrackEpoch> readTrack(QgsFeatureSource& source) {
-  const int time = requiredField(source, QStringLiteral("time"));
-  const int chainage = requiredField(source, QStringLiteral("chainage"));
-  const int from = requiredField(source, QStringLiteral("source"));
-  std::vector<evaluation::TrackEpoch> track;
-  QgsFeatureIterator it = source.getFeatures();
-  for (QgsFeature f; it.nextFeature(f);) {
-    if (!located(f)) continue;  // an epoch without a position
-    const auto src = f.attribute(from).toString() == QLatin1String("gps")
-                         ? evaluation::PositionSource::gps_anchored
-                         : evaluation::PositionSource::odometer;
-    track.push_back({timeOf(f.attribute(time), featureName(source, f)), pointOf(source, f),
-                     f.attribute(chainage).toDouble(), src});
-  }
-  if (track.size() < 2) throw InputError(layerName(source), "has fewer than 2 positions");
-  sortByTime(track);
-  return track;
-}
-
-std::vector<evaluation::RawFix> readRaw(QgsFeatureSource& source) {
-  const int time = requiredField(source, QStringLiteral("time"));
-  std::vector<evaluation::RawFix> raw;
-  QgsFeatureIterator it = source.getFeatures();
-  for (QgsFeature f; it.nextFeature(f);) {
-    if (located(f))
-      raw.push_back({timeOf(f.attribute(time), featureName(source, f)), pointOf(source, f)});
-  }
-  sortByTime(raw);
-  return raw;
-}
-
-// The route line as the track draws it: its positions, in time order, without repeats
-// (a stopped bus), with their chainage along R.
-struct TrackLine {
-  std::unique_ptr<geo::Route> line;
-  std::vector<double> chainage;     // R's chainage at each vertex
-  std::vector<std::size_t> vertex;  // the line's vertex of each track epoch
-};
-
-TrackLine trackLine(const std::vector<evaluation::TrackEpoch>& track) {
-  TrackLine t;
-  geo::Polyline points;
-  for (const auto& e : track) {
-    if (points.empty() || (e.en - points.back()).norm() > 1e-6) {
-      points.push_back(e.en);
-      t.chainage.push_back(e.chainage_m);
-    }
-    t.vertex.push_back(points.size() - 1);
-  }
-  if (points.size() < 2) throw InputError("positions", "the vehicle never moved");
-  t.line = std::make_unique<geo::Route>(points);
-  return t;
-}
-
-// The beacon detections and what names them in error messages (the CSV, the layer).
-struct Detections {
-  std::vector<io::BeaconDetection> beacons;
-  std::string source;
-};
-
-// The beacons on R as Match trip builds it from the same route line (pipeline::TripSetup; without
-// the DTM, whose heights change neither the foot points nor the 2D chainage), located as
-// runTrip locates them.
-std::vector<evaluation::Beacon> onRoute(Detections d, io::RouteLine route,
-                                        const std::vector<evaluation::TrackEpoch>& track,
-                                        const geo::RouteParameters& rp) {
-  const pipeline::TripSetup setup(std::move(route), pipeline::TripSetupOptions{}, rp);
-  io::BeaconLocator locator(std::move(d.beacons), d.source);
-  for (const auto& e : track) locator.add(e);
-  return locator.locate(setup.route(), rp);
-}
-
-// Without the route, the track line stands for R: the detections within the track's time
-// span are located on it as on R, each with R's chainage interpolated between the track
-// line's vertices around its foot point (a chord at a bend). A detection outside the span has
-// no OMMGPS estimate; its own point is the truth of its GPS-only error.
-std::vector<evaluation::Beacon> onTrackLine(const Detections& d,
-                                            const std::vector<evaluation::TrackEpoch>& track,
-                                            const geo::RouteParameters& rp) {
-  const TrackLine line = trackLine(track);
-  const auto within = [&](const io::BeaconDetection& b) {
-    return !(b.time < track.front().t) && !(track.back().t < b.time);
-  };
-  std::vector<io::BeaconDetection> inside;
-  std::copy_if(d.beacons.begin(), d.beacons.end(), std::back_inserter(inside), within);
-  io::BeaconLocator locator(std::move(inside), d.source);
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    evaluation::TrackEpoch e = track[i];
-    e.chainage_m = line.line->chainage2d(line.vertex[i]);  // along the track line
-    locator.add(e);
-  }
-  const std::vector<evaluation::Beacon> located = locator.locate(*line.line, rp);
-  std::vector<evaluation::Beacon> out;
-  auto next = located.begin();
-  for (const auto& b : d.beacons) {
-    if (!within(b)) {
-      out.push_back({b.id, b.time, b.position, std::nan(""), std::nullopt});
-      continue;
-    }
-    evaluation::Beacon on_line = *next++;
-    const geo::RoutePosition at = line.line->atChainage2d(on_line.chainage_m);
-    on_line.chainage_m =
-        evaluation::lerp(line.chainage[at.segment], line.chainage[at.segment + 1], at.u);
-    out.push_back(std::move(on_line));
-  }
-  return out;
-}
-
 // The run parameters this algorithm reads: the evaluation's, and those that build R and
 // locate the beacons on it (named as in Match trip, so that the two can be given the same).
 bool readsParameter(const io::ParameterInfo& p) {
@@ -197,51 +37,6 @@ bool readsParameter(const io::ParameterInfo& p) {
                                        "chainage_window_ahead_m", "beacon_max_offset_m"};
   return p.group == "eval" || (p.group == "route" && std::find(std::begin(kRoute), std::end(kRoute),
                                                                p.name) != std::end(kRoute));
-}
-
-const char* const kStatisticsColumns[] = {"set", "n", "mean", "sd", "range", "min", "max"};
-
-QgsFields statisticsFields() {
-  QgsFields f;
-  f.append(QgsField(kStatisticsColumns[0], QVariant::String));
-  f.append(QgsField(kStatisticsColumns[1], QVariant::LongLong));
-  for (int i = 2; i < 7; ++i) f.append(QgsField(kStatisticsColumns[i], QVariant::Double));
-  return f;
-}
-
-QVariant number(double v) {
-  return std::isfinite(v) ? QVariant(v) : QVariant();
-}
-
-QgsAttributes statisticsRow(const char* set, const evaluation::ErrorStatistics& s) {
-  QgsAttributes row;
-  row << QString::fromLatin1(set) << static_cast<qlonglong>(s.n) << number(s.mean) << number(s.sd)
-      << number(s.range) << number(s.min) << number(s.max);
-  return row;
-}
-
-QString htmlReport(const std::vector<QgsAttributes>& rows, const evaluation::BeaconReport& r) {
-  QString html = QStringLiteral(
-      "<html><head><meta charset=\"utf-8\"><title>OMMGPS accuracy at the beacons</title></head>"
-      "<body><h1>Accuracy at the beacons</h1><table border=\"1\"><tr>");
-  for (const char* c : kStatisticsColumns) html += QStringLiteral("<th>%1</th>").arg(c);
-  html += QStringLiteral("</tr>");
-  for (const QgsAttributes& row : rows) {
-    html += QStringLiteral("<tr>");
-    for (const QVariant& v : row) {
-      html += QStringLiteral("<td>%1</td>")
-                  .arg(v.type() == QVariant::Double ? QString::number(v.toDouble(), 'f', 2)
-                                                    : v.toString());
-    }
-    html += QStringLiteral("</tr>");
-  }
-  return html + QObject::tr(
-                    "</table><p>Errors in metres (2D). %1 beacons; no estimate at %2, no "
-                    "GPS at %3; cut-off: %4.</p></body></html>")
-                    .arg(r.beacons.size())
-                    .arg(r.no_estimate)
-                    .arg(r.no_gps)
-                    .arg(QString::fromStdString(r.ommgps_cutoff.rule_text));
 }
 
 // Processing algorithm "Evaluate accuracy at beacons": libommgps's beacon evaluation (paper
@@ -361,23 +156,9 @@ Detections EvaluateBeacons::detections(const QVariantMap& parameters,
                      "give exactly one: a beacons CSV or a beacon point layer");
   }
   if (!csv.isEmpty()) return {io::readBeaconCsv(csv.toStdString()), csv.toStdString()};
-  const int id = layer->fields().lookupField(
-      parameterAsString(parameters, QStringLiteral("BEACON_ID_FIELD"), context));
-  const int time = layer->fields().lookupField(
+  return readDetections(
+      *layer, parameterAsString(parameters, QStringLiteral("BEACON_ID_FIELD"), context),
       parameterAsString(parameters, QStringLiteral("BEACON_TIME_FIELD"), context));
-  if (id < 0 || time < 0) {
-    throw InputError(layerName(*layer),
-                     "has no such id or time field (BEACON_ID_FIELD, "
-                     "BEACON_TIME_FIELD)");
-  }
-  Detections out{{}, layerName(*layer)};
-  QgsFeatureIterator it = layer->getFeatures();
-  for (QgsFeature f; it.nextFeature(f);) {
-    out.beacons.push_back({f.attribute(id).toString().toStdString(),
-                           timeOf(f.attribute(time), featureName(*layer, f)), pointOf(*layer, f),
-                           static_cast<long>(f.id())});
-  }
-  return out;
 }
 
 std::vector<evaluation::Beacon> EvaluateBeacons::locatedBeacons(
@@ -429,9 +210,7 @@ QVariantMap EvaluateBeacons::run(const QVariantMap& parameters, QgsProcessingCon
   const QString destination = out.finish();
   styleOutput(destination, OutputStyle::kBeaconErrors, context, progress);
 
-  const std::vector<QgsAttributes> rows = {statisticsRow("ommgps", report.ommgps),
-                                           statisticsRow("ommgps_95", report.ommgps_cutoff.kept),
-                                           statisticsRow("gps_only", report.gps_only)};
+  const std::vector<QgsAttributes> rows = statisticsRows(report);
   OutputSink table =
       createSink(parameters, QStringLiteral("STATISTICS"), context, statisticsFields(),
                  QgsWkbTypes::NoGeometry, QgsCoordinateReferenceSystem());
@@ -442,8 +221,8 @@ QVariantMap EvaluateBeacons::run(const QVariantMap& parameters, QgsProcessingCon
   }
   QVariantMap results{{QStringLiteral("OUTPUT"), destination},
                       {QStringLiteral("STATISTICS"), table.finish()},
-                      {QStringLiteral("MEAN_ERROR"), number(report.ommgps.mean)},
-                      {QStringLiteral("GPS_ONLY_MEAN_ERROR"), number(report.gps_only.mean)}};
+                      {QStringLiteral("MEAN_ERROR"), finiteOrNull(report.ommgps.mean)},
+                      {QStringLiteral("GPS_ONLY_MEAN_ERROR"), finiteOrNull(report.gps_only.mean)}};
   const QString html = parameterAsFileOutput(parameters, QStringLiteral("OUTPUT_HTML"), context);
   if (!html.isEmpty()) {
     QFile file(html);
