@@ -9,8 +9,10 @@
 
 #include <QAction>
 #include <QMainWindow>
+#include <stdexcept>
 
 #include "plugin_metadata.hpp"
+#include "processing/exception_boundary.hpp"
 #include "processing/provider_registration.hpp"
 
 namespace ommgps::plugin {
@@ -25,17 +27,17 @@ OmmgpsPlugin::OmmgpsPlugin(QgisInterface* iface)
       iface_(iface) {}
 
 void OmmgpsPlugin::initGui() {
-  registered_ = registerProvider();
-  if (!registered_) {
-    QgsMessageLog::logMessage(QObject::tr("the OMMGPS Processing provider could not be added"),
-                              QString::fromUtf8(metadata::kName), Qgis::MessageLevel::Critical);
-  }
-  if (iface_) addPanel();
+  loggingFailures(QObject::tr("adding the OMMGPS Processing provider"), [&] {
+    registered_ = registerProvider();
+    if (!registered_) throw std::runtime_error("QGIS refused the provider");
+  });
+  if (iface_) loggingFailures(QObject::tr("adding the OMMGPS panel"), [&] { addPanel(); });
 }
 
 void OmmgpsPlugin::unload() {
-  removePanel();
-  if (registered_) unregisterProvider();
+  loggingFailures(QObject::tr("removing the OMMGPS panel"), [&] { removePanel(); });
+  if (registered_)
+    loggingFailures(QObject::tr("removing the OMMGPS provider"), [] { unregisterProvider(); });
   registered_ = false;
 }
 

@@ -7,9 +7,11 @@
 
 #include "desktop/ommgps_plugin.hpp"
 #include "plugin_metadata.hpp"
+#include "processing/exception_boundary.hpp"
 #include "processing/provider_registration.hpp"
 
 namespace {
+using ommgps::plugin::loggingFailures;
 using ommgps::plugin::OmmgpsPlugin;
 namespace metadata = ommgps::plugin::metadata;
 
@@ -19,19 +21,18 @@ const QString kCategory = QString::fromUtf8(metadata::kCategory);
 const QString kVersion = QString::fromUtf8(metadata::kVersion);
 const QString kIcon = QString::fromUtf8(metadata::kIconResource);
 
-void logFailure(const char* what) {
-  QgsMessageLog::logMessage(QStringLiteral("%1 failed").arg(what), kName,
-                            Qgis::MessageLevel::Critical);
-}
 }  // namespace
 
 #define OMMGPS_EXPORT extern "C" Q_DECL_EXPORT
 
 OMMGPS_EXPORT QgisPlugin* classFactory(QgisInterface* iface) {
-  return new OmmgpsPlugin(iface);
+  QgisPlugin* plugin = nullptr;  // QGIS reports a plugin it could not create
+  loggingFailures(QStringLiteral("creating the OMMGPS plugin"),
+                  [&] { plugin = new OmmgpsPlugin(iface); });
+  return plugin;
 }
 OMMGPS_EXPORT void unload(QgisPlugin* plugin) {
-  delete plugin;
+  loggingFailures(QStringLiteral("unloading the OMMGPS plugin"), [&] { delete plugin; });
 }
 OMMGPS_EXPORT const QString* name() {
   return &kName;
@@ -54,18 +55,13 @@ OMMGPS_EXPORT int type() {
 
 // 1 when the provider is registered, -1 when it could not be (the reason is logged).
 OMMGPS_EXPORT int ommgps_register_processing_provider() {
-  try {
-    return ommgps::plugin::registerProvider() ? 1 : -1;
-  } catch (...) {
-    logFailure("registering the OMMGPS provider");
-    return -1;
-  }
+  bool registered = false;
+  const bool ok = loggingFailures(QStringLiteral("registering the OMMGPS provider"),
+                                  [&] { registered = ommgps::plugin::registerProvider(); });
+  return ok && registered ? 1 : -1;
 }
 
 OMMGPS_EXPORT void ommgps_unregister_processing_provider() {
-  try {
-    ommgps::plugin::unregisterProvider();
-  } catch (...) {
-    logFailure("removing the OMMGPS provider");
-  }
+  loggingFailures(QStringLiteral("removing the OMMGPS provider"),
+                  [] { ommgps::plugin::unregisterProvider(); });
 }

@@ -1,5 +1,7 @@
 #include "processing/exception_boundary.hpp"
 
+#include <qgsmessagelog.h>
+
 #include <QObject>
 #include <new>
 
@@ -23,6 +25,11 @@ QgsProcessingException currentAsProcessingException() {
   } catch (...) {
     return QgsProcessingException(QObject::tr("unknown error"));
   }
+}
+
+void logFailure(const QString& what, const QString& reason) {
+  QgsMessageLog::logMessage(QObject::tr("%1 failed: %2").arg(what, reason),
+                            QStringLiteral("OMMGPS"), Qgis::MessageLevel::Critical);
 }
 
 }  // namespace ommgps::plugin

@@ -219,12 +219,14 @@ void OmmgpsDock::showResults(QgsVectorLayer* positions, QgsVectorLayer* beacon_a
   setStatus(QString());
   if (!positions) return;
   try {  // a layer without the expected fields is reported, never drawn half
-    QVector<PlotSeries> errors = rawDistanceAlongChainage(*positions);
+    QVector<PlotSeries> errors;
+    if (const std::optional<PlotSeries> band = bound95Band(*positions)) errors << *band;
+    errors << rawDistanceAlongChainage(*positions);
     if (beacon_accuracy) errors << beaconErrorsAlongChainage(*beacon_accuracy, *positions);
     error_plot_->setSeries(errors);
     factor_plot_->setSeries(correctionFactorOverTime(*positions));
     if (statistics) fillAccuracyTable(*accuracy_table_, *statistics);
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // InputError (a layer without the fields), bad_alloc
     setStatus(QString::fromStdString(e.what()), true);
   }
 }
