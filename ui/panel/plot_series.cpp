@@ -147,6 +147,25 @@ QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
   return gps_error >= 0 ? QVector<PlotSeries>{ommgps, gps_only} : QVector<PlotSeries>{ommgps};
 }
 
+std::optional<PlotSeries> bound95Band(const QgsVectorLayer& positions) {
+  const int bound = positions.fields().lookupField(QStringLiteral("bound95_m"));
+  if (bound < 0) return std::nullopt;
+  const int chainage = requireFields(positions, {"chainage"})[0];
+  PlotSeries band{QObject::tr("\u00b1 95 % bound"), QColor(120, 150, 200, 90),
+                  PlotSeries::Style::kBand};
+  bool any = false;
+  forEachFeature(positions, [&](const QgsFeature& feature) {
+    const double s = number(feature.attribute(chainage));
+    const double b = number(feature.attribute(bound));
+    if (!std::isfinite(s)) return;  // an epoch without a position
+    any = any || std::isfinite(b);
+    band.points.push_back({s, b, feature.id()});  // NaN: a gap in the band
+  });
+  if (!any) return std::nullopt;
+  sortByX(band);
+  return band;
+}
+
 QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions) {
   const QVector<int> f = requireFields(positions, {"time", "C", "Ct"});
   PlotSeries c{QObject::tr("C (global factor)"), QColor(200, 40, 40), PlotSeries::Style::kLine};

@@ -10,6 +10,7 @@
 #include <QColor>
 #include <QString>
 #include <QVector>
+#include <optional>
 
 class QgsVectorLayer;
 
@@ -22,7 +23,9 @@ struct PlotPoint {
 };
 
 struct PlotSeries {
-  enum class Style { kDots, kLine, kDiamonds };
+  // kBand: a shaded band from -y to +y about zero at each x (no markers, not clickable); a
+  // point with a NaN y breaks the band.
+  enum class Style { kDots, kLine, kDiamonds, kBand };
   PlotSeries() = default;
   PlotSeries(const QString& label_, const QColor& color_, Style style_ = Style::kDots)
       : label(label_), color(color_), style(style_) {}
@@ -47,6 +50,11 @@ QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions);
 // that epoch. Throws InputError as above.
 QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
                                               const QgsVectorLayer& positions);
+
+// The +-bound95_m band of the positions layer against chainage: the 95 % bound of each
+// epoch's position error, a gap at an epoch where it is NULL. Nullopt where the layer has no
+// bound95_m field or no value in it: then no band is drawn.
+std::optional<PlotSeries> bound95Band(const QgsVectorLayer& positions);
 
 // The odometer correction factors, C (global) and Ct (moving window; ALGORITHMS.md §4.1),
 // against seconds since the first epoch.

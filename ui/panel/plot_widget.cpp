@@ -37,6 +37,28 @@ void drawMarker(QPainter& painter, const QPointF& p, PlotSeries::Style style) {
 
 }  // namespace
 
+QVector<QPolygonF> bandPolygons(const PlotFrame& f, const QVector<PlotPoint>& points) {
+  QVector<QPolygonF> runs;
+  QPolygonF upper, lower;
+  const auto close = [&] {
+    if (upper.size() >= 2) {
+      std::reverse(lower.begin(), lower.end());
+      runs << (upper << lower);
+    }
+    upper.clear(), lower.clear();
+  };
+  for (const PlotPoint& p : points) {
+    if (!std::isfinite(p.y)) {
+      close();
+      continue;
+    }
+    upper << f.toPixel(p.x, p.y);
+    lower << f.toPixel(p.x, -p.y);
+  }
+  close();
+  return runs;
+}
+
 PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent) {
   setBackgroundRole(QPalette::Base);
   setAutoFillBackground(true);
@@ -57,9 +79,11 @@ PlotFrame PlotWidget::frame() const {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double x_lo = inf, x_hi = -inf, y_lo = inf, y_hi = -inf;
   for (const PlotSeries& s : series_) {
+    const bool band = s.style == PlotSeries::Style::kBand;
     for (const PlotPoint& p : s.points) {
+      if (!std::isfinite(p.y)) continue;  // a gap in a band
       x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
-      y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+      y_lo = std::min(y_lo, band ? -p.y : p.y), y_hi = std::max(y_hi, p.y);
     }
   }
   // Margins from the font: room for the tick labels and the axis titles.
@@ -81,6 +105,7 @@ std::optional<PlotPoint> PlotWidget::pointAt(const QPointF& pixel) const {
   std::optional<PlotPoint> best;
   double best_distance = kPickRadiusPx;
   for (const PlotSeries& s : series_) {
+    if (s.style == PlotSeries::Style::kBand) continue;  // shading, not points
     for (const PlotPoint& p : s.points) {
       const QPointF d = f.toPixel(p.x, p.y) - pixel;
       const double distance = std::hypot(d.x(), d.y());
@@ -103,11 +128,12 @@ void PlotWidget::paintEvent(QPaintEvent*) {
   painter.save();
   painter.setClipRect(
       f.area().adjusted(-kMarkerPx - 2, -kMarkerPx - 2, kMarkerPx + 2, kMarkerPx + 2));
-  for (const PlotSeries& s : series_) {  // lines last, over the dots
-    if (s.style != PlotSeries::Style::kLine) drawSeries(painter, f, s);
-  }
-  for (const PlotSeries& s : series_) {
-    if (s.style == PlotSeries::Style::kLine) drawSeries(painter, f, s);
+  // Bands beneath everything, lines last, over the dots.
+  for (const PlotSeries::Style layer : {PlotSeries::Style::kBand, PlotSeries::Style::kDots,
+                                        PlotSeries::Style::kDiamonds, PlotSeries::Style::kLine}) {
+    for (const PlotSeries& s : series_) {
+      if (s.style == layer) drawSeries(painter, f, s);
+    }
   }
   painter.restore();
   drawLegend(painter, f);
@@ -152,6 +178,12 @@ void PlotWidget::drawAxes(QPainter& painter, const PlotFrame& f) const {
 }
 
 void PlotWidget::drawSeries(QPainter& painter, const PlotFrame& f, const PlotSeries& s) const {
+  if (s.style == PlotSeries::Style::kBand) {
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(s.color);
+    for (const QPolygonF& run : bandPolygons(f, s.points)) painter.drawPolygon(run);
+    return;
+  }
   painter.setPen(QPen(s.color, 1.2));
   QPolygonF pixels;
   for (const PlotPoint& p : s.points) pixels << f.toPixel(p.x, p.y);
@@ -182,7 +214,10 @@ void PlotWidget::drawLegend(QPainter& painter, const PlotFrame& f) const {
     const QPointF mark(box.left() + 11, box.top() + 2 + row * (i + 0.5));
     painter.setPen(QPen(s.color, 1.2));
     painter.setBrush(s.color);
-    if (s.style == PlotSeries::Style::kLine) {
+    if (s.style == PlotSeries::Style::kBand) {
+      painter.setPen(Qt::NoPen);
+      painter.drawRect(QRectF(mark - QPointF(7, 4), mark + QPointF(7, 4)));
+    } else if (s.style == PlotSeries::Style::kLine) {
       painter.drawLine(mark - QPointF(7, 0), mark + QPointF(7, 0));
     } else {
       drawMarker(painter, mark, s.style);

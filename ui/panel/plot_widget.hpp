@@ -11,6 +11,10 @@
 
 namespace ommgps::plugin {
 
+// The outline of a kBand series in the frame's pixels: one polygon (upper edge, then the
+// lower edge back) per run of points between NaN gaps; a run of a single point is dropped.
+QVector<QPolygonF> bandPolygons(const PlotFrame& f, const QVector<PlotPoint>& points);
+
 class PlotWidget : public QWidget {
   Q_OBJECT
 

@@ -228,6 +228,71 @@ TEST_F(PanelTest, CorrectionFactorsAgainstSecondsSinceTheFirstEpoch) {
   EXPECT_EQ(fids(s[1]), QVector<QgsFeatureId>({p.gps1, p.gps2, p.odo2}));
 }
 
+// Positions with the bound95_m column: at chainage 10, 30 and 40 a bound, at 20 NULL (a gap
+// in the band), and an epoch without a position (left out).
+QgsVectorLayer* boundedPositionsLayer(const QVariant& b10, const QVariant& b30) {
+  QgsVectorLayer* layer = memoryLayer(
+      "Point?crs=EPSG:27700&field=time:string&field=chainage:double&field=source:string&"
+      "field=raw_distance_m:double&field=bound95_m:double",
+      "positions");
+  addFeature(layer, "Point(530010 180000)", {"2024-03-12T09:00:00", 10.0, "gps", 2.5, b10});
+  addFeature(layer, "Point(530030 180000)", {"2024-03-12T09:00:01", 30.0, "odometer", 12.0, b30});
+  addFeature(layer, "Point(530020 180000)", {"2024-03-12T09:00:02", 20.0, "gps", 4.0, kNull});
+  addFeature(layer, "", {"2024-03-12T09:00:03", kNull, "none", kNull, kNull});
+  addFeature(layer, "Point(530040 180000)", {"2024-03-12T09:00:04", 40.0, "odometer", kNull, 8.0});
+  return layer;
+}
+
+TEST_F(PanelTest, TheBound95BandFollowsChainageWithAGapWhereItIsNull) {
+  const std::optional<PlotSeries> band =
+      ommgps::plugin::bound95Band(*boundedPositionsLayer(3.0, 6.0));
+  ASSERT_TRUE(band.has_value());
+  EXPECT_EQ(band->style, PlotSeries::Style::kBand);
+  EXPECT_EQ(xs(*band), QVector<double>({10.0, 20.0, 30.0, 40.0}));
+  ASSERT_EQ(band->points.size(), 4);
+  EXPECT_EQ(band->points[0].y, 3.0);
+  EXPECT_TRUE(std::isnan(band->points[1].y));  // NULL: a gap
+  EXPECT_EQ(band->points[2].y, 6.0);
+  EXPECT_EQ(band->points[3].y, 8.0);
+}
+
+TEST_F(PanelTest, NoBandWithoutTheBound95Column) {
+  EXPECT_FALSE(ommgps::plugin::bound95Band(*positionsLayer().layer).has_value());
+  QgsVectorLayer* all_null =
+      memoryLayer("Point?crs=EPSG:27700&field=chainage:double&field=bound95_m:double", "positions");
+  addFeature(all_null, "Point(530010 180000)", {10.0, kNull});
+  EXPECT_FALSE(ommgps::plugin::bound95Band(*all_null).has_value());
+}
+
+TEST(PlotFrame, ABandIsOnePolygonPerRunBetweenGaps) {
+  // x 0..100 -> 50..250 px, y -10..10 (ticks step 5) -> 110..10 px.
+  const PlotFrame f(QRectF(50, 10, 200, 100), 0.0, 100.0, -10.0, 10.0);
+  const double nan = std::nan("");
+  // A single point before the gap makes no polygon; the run after it is 60..100.
+  const QVector<QPolygonF> runs =
+      ommgps::plugin::bandPolygons(f, {{0, 5}, {50, nan}, {60, 5}, {100, 10}});
+  ASSERT_EQ(runs.size(), 1);
+  // Upper edge +y left to right, then the lower edge -y back: y = 5 is 35 px, -5 is 85 px.
+  EXPECT_EQ(runs[0], QPolygonF({{170, 35}, {250, 10}, {250, 110}, {170, 85}}));
+}
+
+TEST_F(PanelTest, TheErrorPlotDrawsTheBandBeneathThePointsAndScalesToIt) {
+  QgsMapCanvas canvas;
+  OmmgpsDock dock(QgsProject::instance(), &canvas);
+  dock.showResults(boundedPositionsLayer(30.0, 6.0), nullptr, nullptr, EpochCounts());
+  PlotWidget* plot = dock.errorPlot();
+  plot->resize(400, 250);
+  ASSERT_EQ(plot->series().size(), 3);  // the band, then GPS and odometer raw distances
+  EXPECT_EQ(plot->series()[0].style, PlotSeries::Style::kBand);
+  EXPECT_EQ(plot->series()[1].label,
+            ommgps::plugin::rawDistanceAlongChainage(*boundedPositionsLayer(30.0, 6.0))[0].label);
+  // The y axis reaches -30 (the band's lower edge): that pixel is inside the plot.
+  const QPointF low = plot->pixelOf({10.0, -30.0, FID_NULL});
+  EXPECT_TRUE(QRectF(QPointF(0, 0), QSizeF(plot->size())).contains(low));
+  EXPECT_FALSE(plot->pointAt(plot->pixelOf({10.0, 30.0, FID_NULL})).has_value())
+      << "the band's edge is not a point to pick";
+}
+
 TEST_F(PanelTest, ALayerWithoutTheFieldsIsNamedNotPlotted) {
   QgsVectorLayer* wrong = memoryLayer("Point?crs=EPSG:27700&field=time:string", "not positions");
   try {
