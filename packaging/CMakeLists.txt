@@ -16,6 +16,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/ui/styles/ DESTINATION ${CMAKE_INSTALL_D
 
 set(doc_dir ${CMAKE_INSTALL_DATADIR}/doc/ommgps)
 install(FILES debian/copyright DESTINATION ${doc_dir})
+install(FILES debian/lintian-overrides DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
+        RENAME ommgps)
 # A native package's changelog is changelog.gz, compressed to the maximum (Debian policy 12.7).
 set(changelog_gz ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
 add_custom_command(OUTPUT ${changelog_gz}
@@ -57,7 +59,6 @@ Processing provider for QGIS and qgis_process) and the Python module ommgps.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/ommgps")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # shlibdeps finds the libraries the binaries link; the Python module needs these besides.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, python3-pandas")
