@@ -117,13 +117,18 @@ OutputSink Algorithm::createSink(const QVariantMap& parameters, const QString& n
   // A file that is there before the sink is the user's: it is never deleted.
   const QString file = OutputSink::localFile(parameterAsOutputLayer(parameters, name, context));
   const bool existed = !file.isEmpty() && QFileInfo::exists(file);
+  const QStringList layer_options =
+      geometry == QgsWkbTypes::NoGeometry ? QStringList() : OutputSink::layerOptions(file);
   QString destination;
-  std::unique_ptr<QgsFeatureSink> sink(
-      parameterAsSink(parameters, name, context, destination, fields, geometry, crs));
+  std::unique_ptr<QgsFeatureSink> sink(parameterAsSink(
+      parameters, name, context, destination, fields, geometry, crs, {}, {}, {}, layer_options));
   if (!sink) throw QgsProcessingException(invalidSinkError(parameters, name));
   const QString created = OutputSink::localFile(destination);
+  // The options reached the file only where the destination is the file asked for.
+  const bool unindexed = !layer_options.isEmpty() && created == file;
   return OutputSink(std::move(sink), destination, name, fields,
-                    existed || !QFileInfo::exists(created) ? QString() : created);
+                    existed || !QFileInfo::exists(created) ? QString() : created,
+                    unindexed ? created : QString());
 }
 
 QVariantMap Algorithm::processAlgorithm(const QVariantMap& parameters,

@@ -1,3 +1,6 @@
+// libommgps first: Qt's `signals` keyword macro would rewrite a gnss member of that name.
+#include "ommgps/io/geopackage_rtree.hpp"
+
 #include "processing/output_sink.hpp"
 
 #include <qgsexception.h>
@@ -7,15 +10,18 @@
 #include <QObject>
 #include <stdexcept>
 
+#include "processing/exception_boundary.hpp"
+
 namespace ommgps::plugin {
 
 OutputSink::OutputSink(std::unique_ptr<QgsFeatureSink> sink, QString destination, QString name,
-                       QgsFields fields, QString created_file)
+                       QgsFields fields, QString created_file, QString packed_index)
     : sink_(std::move(sink)),
       destination_(std::move(destination)),
       name_(std::move(name)),
       fields_(std::move(fields)),
-      created_file_(std::move(created_file)) {}
+      created_file_(std::move(created_file)),
+      packed_index_(std::move(packed_index)) {}
 
 OutputSink::OutputSink(OutputSink&&) noexcept = default;
 
@@ -49,10 +55,32 @@ void OutputSink::add(QgsFeature& feature) {
   }
 }
 
+QStringList OutputSink::layerOptions(const QString& file) {
+  if (!file.endsWith(QLatin1String(".gpkg"), Qt::CaseInsensitive)) return {};
+  return {QStringLiteral("SPATIAL_INDEX=NO")};
+}
+
 QString OutputSink::finish() {
-  if (sink_) sink_->flushBuffer();
+  if (!sink_) return destination_;
+  sink_->flushBuffer();
   sink_.reset();  // closes the file, so that it is complete when QGIS opens it
+  if (!packed_index_.isEmpty()) buildIndex();
   return destination_;
+}
+
+// The layer is the destination's layername, else the file's base name (as QGIS names it);
+// its key and geometry columns are OGR's GeoPackage defaults. Without the index the output
+// is still whole: a failure is logged, not thrown.
+void OutputSink::buildIndex() const {
+  QString layer = QFileInfo(packed_index_).completeBaseName();
+  for (const QString& part : destination_.split(QLatin1Char('|')).mid(1)) {
+    if (part.startsWith(QLatin1String("layername="))) layer = part.mid(10);
+  }
+  try {
+    io::buildPackedRtrees(packed_index_.toStdString(), {{layer.toStdString(), "fid", "geom"}});
+  } catch (const std::exception& e) {
+    logFailure(QObject::tr("the spatial index of output '%1'").arg(name_), e.what());
+  }
 }
 
 }  // namespace ommgps::plugin
