@@ -51,11 +51,13 @@ set(CPACK_PACKAGE_CONTACT "OMMGPS project <ommgps@example.invalid>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# The extended description: lines under 80 characters (Debian policy 5.6.13).
 set(CPACK_PACKAGE_DESCRIPTION
-    "OMMGPS positions a vehicle on a known route (a bus route, a railway) every second from\n\
-GPS and its odometer, and tells how accurate each GPS fix really is, after Taylor et al.\n\
-(2006). This package holds the ommgps command-line tool, the native QGIS plugin (with its\n\
-Processing provider for QGIS and qgis_process) and the Python module ommgps.")
+    "OMMGPS positions a vehicle on a known route (a bus route, a railway) every\n\
+second from GPS and its odometer, and tells how accurate each GPS fix really\n\
+is, after Taylor et al. (2006). This package holds the ommgps command-line\n\
+tool, the native QGIS plugin (with its Processing provider for QGIS and\n\
+qgis_process) and the Python module ommgps.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

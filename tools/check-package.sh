@@ -3,14 +3,14 @@
 # lintian reports no error; unpacked into a scratch root with dpkg-deb -x (not installed),
 # its `ommgps demo` finds its sample data and runs, and qgis_process.bin, pointed at the
 # scratch root's QGIS plugin folder, lists the ommgps provider. Prints the package's size
-# and Depends line.
+# and Depends line. Usage: tools/check-package.sh [PACKAGE.deb] (default: build it).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-deb=$("$root/tools/package.sh" "$@")
+deb=${1:-$("$root/tools/package.sh")}
 echo "package: $deb ($(du -k "$deb" | cut -f1) KiB)"
 dpkg-deb -f "$deb" Depends | sed 's/^/Depends: /'
 
-lintian --fail-on error --no-tag-display-limit "$deb"
+lintian --fail-on error --tag-display-limit 0 "$deb"
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
