@@ -34,10 +34,6 @@ const char* const kEpochOutputs[][2] = {{"TOTAL_EPOCHS", "Epochs"},
                                         {"ODOMETER_EPOCHS", "Epochs positioned by the odometer"},
                                         {"NONE_EPOCHS", "Epochs without a position"}};
 
-QgsGeometry pointZ(const Vec3& xyz) {
-  return QgsGeometry(new QgsPoint(xyz.x(), xyz.y(), xyz.z()));
-}
-
 // Where an optional output was asked for: an optional sink or file left empty is skipped.
 bool isRequested(const QVariant& value) {
   QVariant sink = value;
@@ -47,14 +43,18 @@ bool isRequested(const QVariant& value) {
   return sink.isValid() && !sink.isNull() && !sink.toString().isEmpty();
 }
 
-std::optional<QgsGeometry> positionGeometry(const engine::EpochSolution& e) {
-  if (!e.position) return QgsGeometry();  // a row without geometry: no position
-  return pointZ({e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0)});
+bool everyEpoch(const engine::EpochSolution&) {
+  return true;
 }
-
-std::optional<QgsGeometry> rawGeometry(const engine::EpochSolution& e) {
-  if (!e.raw) return std::nullopt;
-  return pointZ({e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal});
+bool hasRaw(const engine::EpochSolution& e) {
+  return e.raw.has_value();
+}
+std::optional<Vec3> positionPoint(const engine::EpochSolution& e) {  // none: no position
+  if (!e.position) return std::nullopt;
+  return Vec3(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
+}
+std::optional<Vec3> rawPoint(const engine::EpochSolution& e) {
+  return Vec3(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
 }
 
 // The tables with a row per epoch, from libommgps's column registries.
@@ -64,8 +64,8 @@ struct EpochTableOutput {
   OutputStyle style;
 };
 const EpochTableOutput kEpochTables[] = {
-    {"OUTPUT", {io::positionColumns, positionGeometry}, OutputStyle::kPositions},
-    {"RAW_FIXES", {io::rawFixColumns, rawGeometry}, OutputStyle::kRawFixes},
+    {"OUTPUT", {io::positionColumns, everyEpoch, positionPoint}, OutputStyle::kPositions},
+    {"RAW_FIXES", {io::rawFixColumns, hasRaw, rawPoint}, OutputStyle::kRawFixes},
 };
 
 // A trip read from the parameters, ready to run.
@@ -80,7 +80,7 @@ struct PreparedTrip {
 // error) deletes its file.
 struct TripSinks {
   std::vector<EpochTableSink> epochs;  // in the order of kEpochTables
-  std::optional<TableSink> postprocessed;
+  std::unique_ptr<RowSink> postprocessed;
 };
 
 // Processing algorithm "Match trip to route (OMMGPS)": a whole trip through libommgps's
@@ -300,17 +300,19 @@ PreparedTrip MatchTrip::prepare(const QVariantMap& parameters, QgsProcessingCont
 
 TripSinks MatchTrip::createSinks(const QVariantMap& parameters, QgsProcessingContext& context,
                                  const PreparedTrip& trip) const {
+  const auto sink = [&](const QString& name, const std::vector<io::FieldDef>& fields) {
+    return rowSink(
+        createSink(parameters, name, context, qgsFields(fields), QgsWkbTypes::PointZ, trip.crs),
+        fields, trip.crs);
+  };
   TripSinks sinks;
   sinks.epochs.reserve(std::size(kEpochTables));
   for (const EpochTableOutput& o : kEpochTables) {
-    sinks.epochs.emplace_back(o.table, createSink(parameters, QString::fromLatin1(o.name), context,
-                                                  qgsFields(io::fieldsOf(o.table.columns())),
-                                                  QgsWkbTypes::PointZ, trip.crs));
+    sinks.epochs.emplace_back(o.table,
+                              sink(QString::fromLatin1(o.name), io::fieldsOf(o.table.columns())));
   }
   if (trip.options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")))) {
-    sinks.postprocessed.emplace(createSink(parameters, QStringLiteral("POSTPROCESSED"), context,
-                                           qgsFields(io::postprocessedFields()),
-                                           QgsWkbTypes::PointZ, trip.crs));
+    sinks.postprocessed = sink(QStringLiteral("POSTPROCESSED"), io::postprocessedFields());
   }
   return sinks;
 }
@@ -323,7 +325,7 @@ pipeline::TripRunReport MatchTrip::stream(PreparedTrip& trip, TripSinks& sinks,
     options.on_postprocessed = [&](const GpsTime& t, const geo::RoutePosition& p,
                                    std::optional<double> z) {
       sinks.postprocessed->add(io::postprocessedRow(t, p, z),
-                               pointZ({p.point.x(), p.point.y(), z.value_or(0.0)}));
+                               Vec3(p.point.x(), p.point.y(), z.value_or(0.0)));
     };
   }
   options.on_fraction = [&](double done) { progress.fraction(done); };
@@ -350,14 +352,15 @@ void MatchTrip::addBeacons(const QVariantMap& parameters, QgsProcessingContext& 
                            const FeedbackProgress& progress, QVariantMap& results) const {
   const auto& beacons = report.ommgps.beacons;
   if (!beacons || !isRequested(parameters.value(QStringLiteral("BEACONS_OUTPUT")))) return;
-  TableSink table(createSink(parameters, QStringLiteral("BEACONS_OUTPUT"), context,
-                             qgsFields(io::beaconFields()), QgsWkbTypes::Point, trip.crs));
+  const std::unique_ptr<RowSink> table =
+      rowSink(createSink(parameters, QStringLiteral("BEACONS_OUTPUT"), context,
+                         qgsFields(io::beaconFields()), QgsWkbTypes::Point, trip.crs),
+              io::beaconFields(), trip.crs, false);
   for (size_t i = 0; i < beacons->beacons.size() && i < report.beacons.size(); ++i) {
     const Vec2& b = report.beacons[i].truth;
-    table.add(io::beaconRow(beacons->beacons[i], report.beacons[i]),
-              QgsGeometry(new QgsPoint(b.x(), b.y())));
+    table->add(io::beaconRow(beacons->beacons[i], report.beacons[i]), Vec3(b.x(), b.y(), 0.0));
   }
-  const QString destination = table.sink().finish();
+  const QString destination = table->finish();
   styleOutput(destination, OutputStyle::kBeaconErrors, context, progress);
   results.insert(QStringLiteral("BEACONS_OUTPUT"), destination);
 }
@@ -371,12 +374,12 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
 
   QVariantMap results;
   for (size_t i = 0; i < std::size(kEpochTables); ++i) {
-    const QString destination = sinks.epochs[i].sink().finish();
+    const QString destination = sinks.epochs[i].finish();
     styleOutput(destination, kEpochTables[i].style, context, progress);
     results.insert(QString::fromLatin1(kEpochTables[i].name), destination);
   }
   if (sinks.postprocessed)
-    results.insert(QStringLiteral("POSTPROCESSED"), sinks.postprocessed->sink().finish());
+    results.insert(QStringLiteral("POSTPROCESSED"), sinks.postprocessed->finish());
   addBeacons(parameters, context, trip, report, progress, results);
   if (isRequested(parameters.value(QStringLiteral("REPORT")))) {
     const QString path = parameterAsFileOutput(parameters, QStringLiteral("REPORT"), context);

@@ -29,6 +29,7 @@ class OutputSink {
   ~OutputSink();
 
   const QgsFields& fields() const { return fields_; }
+  const QString& destination() const { return destination_; }
   // Throws QgsProcessingException naming the output if the feature cannot be written.
   void add(QgsFeature& feature);
   // Flushes and closes the sink; returns the destination identifier for the results map.
