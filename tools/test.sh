@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, and runs the whole suite;
-# then the Python suite (pytest), then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of every
-# reader and the engine (tools/fuzz.sh, FUZZ_SECONDS per target, default 15). Each step's
-# wall time is printed at the end.
+# then the Python suite (pytest); builds the Debian package and checks it
+# (tools/check-package.sh: lintian, then the demo and qgis_process from an unpacked scratch
+# root); then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of
+# every reader and the engine (tools/fuzz.sh, FUZZ_SECONDS per target, default 15). Each
+# step's wall time is printed at the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 timings=()
@@ -23,5 +25,6 @@ step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "
 # on PATH would miss the Debian modules).
 step pytest env OMMGPS_BUILD_DIR="${BUILD_DIR:-$root/build}" /usr/bin/python3 -m pytest -q \
   -p no:cacheprovider "$root/tests/python"
+step package "$root/tools/check-package.sh"
 step sanitize "$root/tools/sanitize.sh"
 step fuzz "$root/tools/fuzz.sh" "${FUZZ_SECONDS:-15}"

@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "ommgps/core/input_error.hpp"
+#include "ommgps/engine/estimator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/pipeline/match_report.hpp"
 #include "ommgps/pipeline/trip_request.hpp"
@@ -156,7 +157,7 @@ class Engine {
       : params_(pipeline::runParameters(config, params)),
         setup_(std::make_unique<pipeline::TripSetup>(pipeline::setupOptions(route),
                                                      params_.engine.route)),
-        engine_(setup_->context(), params_.engine) {}
+        estimator_(engine::makeEstimator(setup_->context(), params_.engine, nullptr)) {}
 
   py::dict push(const py::object& time, std::optional<py::dict> observations,
                 std::optional<py::dict> fix, std::optional<double> odometer_m) {
@@ -175,7 +176,7 @@ class Engine {
       f = fixOf(t, *fix);
       in.fix = &f;
     }
-    const engine::EpochSolution e = engine_.push(in);
+    const engine::EpochSolution e = estimator_->push(in);
     io::fillRow(io::positionColumns(), e, row_);
     return rowDict(fields_, row_);
   }
@@ -184,8 +185,8 @@ class Engine {
 
  private:
   io::RunParameters params_;
-  std::unique_ptr<pipeline::TripSetup> setup_;  // the engine keeps references into it
-  engine::OmmgpsEngine engine_;
+  std::unique_ptr<pipeline::TripSetup> setup_;  // the estimator keeps references into it
+  std::unique_ptr<engine::Estimator> estimator_;  // causal: each epoch final when pushed
   std::vector<io::FieldDef> fields_ = io::fieldsOf(io::positionColumns());
   std::vector<io::FieldValue> row_;
 };

@@ -268,6 +268,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   RawFixQueue raws(o.postprocess, [&](engine::EpochSolution& e) {
     evaluation.addRawEstimate(e);
     if (output) output->addRawFix(e);
+    if (o.on_raw_fix) o.on_raw_fix(e);
   });
   engine::SmoothedSink smoothed;
   if (o.postprocess) {
@@ -300,6 +301,9 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     if (output) output->add(e);
     if (e.raw) raws.add(e);
     report.final_calibration = e.calibration;
+    if (o.on_fraction) {
+      if (const auto f = source.fractionRead()) o.on_fraction(*f);
+    }
     if (progress && !progress(++n, e)) return std::nullopt;
   }
   estimator->finish();

@@ -30,6 +30,13 @@ struct TripRunOptions {
   // Called with each post-processed position as the smoother delivers it (z: the DTM height
   // there, if any), for callers that write their own outputs (the QGIS plugin).
   std::function<void(const engine::SmoothedEpoch&, std::optional<double> z)> on_postprocessed;
+  // Called after each epoch (before the EpochProgress) with the fraction of the trip done,
+  // 0 to 1 (TripEpochSource::fractionRead(): the odometer file's bytes read over its size),
+  // for a progress bar that needs no second pass over the inputs; never without an odometer.
+  std::function<void(double fraction)> on_fraction;
+  // Called with each raw fix once final: its epoch's smoothed position known, so its
+  // estimated_error_m set (without post-processing, at once and without it).
+  std::function<void(const engine::EpochSolution&)> on_raw_fix;
 };
 
 struct EpochCounts {
