@@ -60,6 +60,14 @@ std::string rinex3CodeFromRinex2(std::string_view name, System sys) {
   return code;
 }
 
+std::string currentRinex3Code(std::string code, System sys, double version) {
+  const bool rinex302 = version >= 3.015 && version < 3.025;
+  const bool b1 =
+      code.size() == 3 && code[1] == '1' && (code[2] == 'I' || code[2] == 'Q' || code[2] == 'X');
+  if (sys == System::Beidou && rinex302 && b1) code[1] = '2';
+  return code;
+}
+
 bool isRinex3Code(std::string_view code) {
   if (code.size() != 3) return false;
   const char type = code[0];

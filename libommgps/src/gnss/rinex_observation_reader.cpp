@@ -239,6 +239,7 @@ void RinexObservationReader::Impl::readRinex3Types() {
   std::vector<Column>& cols = columns[systemIndex(sys)];
   cols.assign(codes.size(), Column{});
   for (size_t i = 0; i < codes.size(); ++i) {
+    codes[i] = currentRinex3Code(std::move(codes[i]), sys, header.version);
     cols[i].unknown_code = !isRinex3Code(codes[i]);
     if (cols[i].unknown_code)
       defects.add(rinex_defect::kUnknownObservationCode, lineNo());

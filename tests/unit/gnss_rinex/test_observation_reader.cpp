@@ -10,7 +10,9 @@
 #include <fstream>
 #include <map>
 
+#include "ommgps/gnss/rinex_observation_codes.hpp"
 #include "ommgps/gnss/rinex_observation_reader.hpp"
+#include "ommgps/gnss/signal_selection.hpp"
 #include "rinex_test_files.hpp"
 
 namespace ommgps::gnss {
@@ -244,6 +246,39 @@ TEST(RinexObservationReader, BeidouTimeIsGpsTimeLess14Seconds) {
   EXPECT_EQ(d.count(rinex_defect::kEpochOutOfOrder), 1);
   EXPECT_EQ(d.entries().at(rinex_defect::kEpochOutOfOrder).first_line, 12);  // its epoch line
   EXPECT_EQ(d.total(), 4);
+}
+
+// RINEX 3.02, Table 8 (BDS codes): B1 is band 1, C1I/L1I/D1I/S1I; RINEX 3.03, Table 10 and
+// its release notes: B1 back to band 2 as in 3.01, C2I/L2I/D2I/S2I. The two files hold the
+// same epoch under the two names and must read alike; in 3.04 band 1 is B1C and stays so.
+TEST(RinexObservationReader, Rinex302BeidouBand1IsB1I) {
+  std::vector<SatObservation> sats;
+  for (const char* name : {"beidou_b1_r302.obs", "beidou_b1_r303.obs"}) {
+    RinexObservationReader reader(rinexTestFile(name));
+    EXPECT_EQ(reader.header().obs_types.at(System::Beidou),
+              (std::vector<std::string>{"C2I", "L2I", "D2I", "S2I"}))
+        << name;
+    ObservationEpoch epoch;
+    ASSERT_TRUE(reader.next(epoch)) << name;
+    ASSERT_EQ(epoch.sats.size(), 1u) << name;
+    sats.push_back(epoch.sats[0]);
+    EXPECT_EQ(reader.defects().total(), 0) << name;
+  }
+  for (const SatObservation& sat : sats) {
+    EXPECT_DOUBLE_EQ(signal(sat, "C2I")->value, 21512345.678);
+    EXPECT_DOUBLE_EQ(signal(sat, "L2I")->value, 112345678.123);
+    EXPECT_DOUBLE_EQ(signal(sat, "D2I")->value, -1234.567);
+    EXPECT_DOUBLE_EQ(signal(sat, "S2I")->value, 44.0);
+    ASSERT_TRUE(selectPseudorange(sat));
+    EXPECT_EQ(selectPseudorange(sat)->code, "C2I");
+  }
+  RinexObservationReader b1c(rinexTestFile("beidou_b1c_r304.obs"));
+  EXPECT_EQ(b1c.header().obs_types.at(System::Beidou),
+            (std::vector<std::string>{"C1X", "L1X", "D1X", "S1X"}));
+  EXPECT_EQ(currentRinex3Code("C1I", System::Beidou, 3.02), "C2I");
+  EXPECT_EQ(currentRinex3Code("C1I", System::Beidou, 3.03), "C1I");
+  EXPECT_EQ(currentRinex3Code("C1C", System::Gps, 3.02), "C1C");
+  EXPECT_EQ(currentRinex3Code("C1P", System::Beidou, 3.02), "C1P");
 }
 
 TEST(RinexObservationReader, EventFlagsUpdateHeaderAndAreNotEpochs) {

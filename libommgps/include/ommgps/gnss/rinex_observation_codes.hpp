@@ -31,6 +31,13 @@ std::string rinex3CodeFromRinex2(std::string_view rinex2_name, System sys);
 // True for a RINEX 2 name known to the table (C1, P2, L1, S5, D7 ...), whatever system.
 bool isKnownRinex2Name(std::string_view rinex2_name);
 
+// The name RINEX 3.03 and later give a code that a file of `version` lists for system sys.
+// RINEX 3.02 (only) named BeiDou B1I, 1561.098 MHz, band 1: C1I, L1Q, D1X, S1I ...; 3.01
+// and 3.03 name it band 2, C2I (3.03 release notes: "changed the BeiDou B1 observation
+// codes back to the RINEX 3.01 convention"), and 3.04 gave band 1 to B1C (C1D, C1P, C1X).
+// Every other code is returned as it is.
+std::string currentRinex3Code(std::string code, System sys, double version);
+
 // True for a well-formed RINEX 3 code: type C/L/D/S/X, band 1-9, attribute letter.
 bool isRinex3Code(std::string_view code);
 
