@@ -4,7 +4,8 @@
 # ommgps-spp is the `spp` subcommand built from the very same sources as `ommgps spp`, linked
 # with only the modules it uses, so that the comparison does not wait for the other commands.
 add_executable(ommgps_spp_only ../ommgps/main.cpp ../ommgps/commands.cpp ../ommgps/cli_args.cpp
-               ../ommgps/cmd_spp.cpp ../ommgps/heap_pages.cpp)
+               ../ommgps/cmd_spp.cpp ../ommgps/heap_pages.cpp ../ommgps/progress.cpp
+               ../ommgps/trip_options.cpp)
 set_target_properties(ommgps_spp_only PROPERTIES OUTPUT_NAME ommgps-spp)
 target_link_libraries(ommgps_spp_only PRIVATE ommgps::gnss ommgps::geo ommgps::pipeline ommgps_warnings)
 target_compile_definitions(ommgps_spp_only PRIVATE OMMGPS_VERSION="${PROJECT_VERSION}")

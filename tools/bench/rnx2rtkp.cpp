@@ -15,13 +15,14 @@ int rtklibNavsys(const std::string& systems) {
 
 namespace {
 
-fs::path rtklibConfig(const fs::path& work, const std::string& systems) {
-  const fs::path conf = work / ("rnx2rtkp_" + std::to_string(rtklibNavsys(systems)) + ".conf");
+fs::path rtklibConfig(const fs::path& work, const std::string& systems, bool raim) {
+  const fs::path conf = work / ("rnx2rtkp_" + std::to_string(rtklibNavsys(systems)) +
+                                (raim ? "_raim" : "") + ".conf");
   std::ofstream(conf) << "pos1-posmode=single\npos1-frequency=l1\npos1-elmask=15\n"
                          "pos1-ionoopt=brdc\npos1-tropopt=saas\npos1-navsys="
-                      << rtklibNavsys(systems)
-                      << "\npos1-raimfde=off\nout-solformat=xyz\nout-timesys=gpst\n"
-                         "out-timeform=hms\nout-timendec=3\nout-outhead=on\n";
+                      << rtklibNavsys(systems) << "\npos1-raimfde=" << (raim ? "on" : "off")
+                      << "\nout-solformat=xyz\nout-timesys=gpst\n"
+                         "out-timeform=hms\nout-timendec=3\nout-outhead=on\nout-outvel=on\n";
   return conf;
 }
 
@@ -29,10 +30,11 @@ fs::path rtklibConfig(const fs::path& work, const std::string& systems) {
 
 Process runRnx2rtkpSpp(const fs::path& obs, const std::vector<fs::path>& navs,
                        const std::string& systems, const fs::path& pos, const fs::path& work,
-                       const std::string& name) {
-  std::vector<std::string> argv = {
-      "rnx2rtkp",   "-k",        rtklibConfig(work, systems).string(), "-p", "0", "-m", "15", "-o",
-      pos.string(), obs.string()};
+                       const std::string& name, bool raim) {
+  std::vector<std::string> argv = {"rnx2rtkp",  "-k", rtklibConfig(work, systems, raim).string(),
+                                   "-p",        "0",  "-m",
+                                   "15",        "-o", pos.string(),
+                                   obs.string()};
   for (const auto& n : navs) argv.push_back(n.string());
   return runChild(argv, work / (name + ".rnx2rtkp.log"));
 }

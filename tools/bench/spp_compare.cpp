@@ -1,12 +1,19 @@
 // ommgps-spp-compare: `ommgps spp` beside RTKLIB's rnx2rtkp on the same files in one run.
 // Prints, per case and tool: epochs, epochs solved, median and 95th percentile horizontal
-// error against the reference, throughput (epochs/s, wall clock of the whole process) and
-// peak resident memory. Both tools get the same models, set explicitly: single point, L1,
-// 15 deg mask, broadcast ionosphere, Saastamoinen, no RAIM.
+// error against the reference, the largest 3D error of an epoch the tool calls solved,
+// the mean and 95th percentile of |speed - reference speed| from Doppler (dv_; a static
+// station's reference speed is 0, smartLoc's the central difference of the NovAtel GT),
+// throughput (epochs/s, wall clock of the whole process) and peak resident memory. Both
+// tools get the same models, set explicitly: single point, L1, 15 deg mask, broadcast
+// ionosphere, Saastamoinen; RAIM-FDE on both sides in the rows marked so.
 //
-// Rows: "ommgps default" (no validation, as `ommgps spp` runs by default), "ommgps
-// --validate" (chi-square and GDOP test, what rnx2rtkp always does: the like-for-like row),
-// --raim, and for smartLoc the DTM-aided runs. "common" columns: the epochs both tools solved.
+// Static stations: each system the station's files hold alone (G, E, C, R), then all of
+// them, against the station's IGS SINEX position where the excerpt holds it, else the
+// median of rnx2rtkp's own GPS solution (the header says which). Rows: "ommgps default"
+// (chi-square and GDOP test, as `ommgps spp` runs by default and rnx2rtkp always does:
+// the like-for-like row), "--no-validate" (every solved epoch), and for smartLoc --raim
+// (like for like with rnx2rtkp's RAIM-FDE) and the DTM-aided runs. "common" columns: the
+// epochs both tools solved.
 //
 // Usage: ommgps-spp-compare [--data DIR] [--work DIR] [--ommgps-spp PATH]
 
@@ -44,6 +51,7 @@ namespace {
 constexpr double kMatchToleranceS = 0.06;  // s, GT rows at 0.2/0.3 s against RINEX epochs
 // s; rnx2rtkp stamps its solutions with the receiver-clock-corrected time (ms away)
 constexpr double kSameEpochS = 0.02;
+constexpr double kMaxGtGapS = 0.7;   // s, GT rows farther apart give no reference velocity
 constexpr double kDtmCellM = 5.0;    // m, stand-in DTM spacing
 constexpr double kDtmReachM = 60.0;  // m, a node takes the nearest GT height this close
 const GpsTime kSmartlocT0 = GpsTime::fromWeekTow(1900, 126641.7);  // libRSF t = 0 (README)
@@ -51,14 +59,21 @@ const GpsTime kSmartlocT0 = GpsTime::fromWeekTow(1900, 126641.7);  // libRSF t =
 struct Fix {
   GpsTime t;
   Vec3 x;
+  Vec3 v = Vec3::Constant(NAN);  // m/s, from Doppler where the tool gives it
 };
+
+// Three numbers of a CSV or whitespace row from column i on, NaN where absent or empty.
+Vec3 vectorAt(const std::vector<std::string>& f, std::size_t i) {
+  if (f.size() < i + 3 || f[i].empty()) return Vec3::Constant(NAN);
+  return Vec3(std::stod(f[i]), std::stod(f[i + 1]), std::stod(f[i + 2]));
+}
 
 std::optional<GpsTime> parseTime(std::string text) {
   std::replace(text.begin(), text.end(), '/', '-');
   return GpsTime::parseIso(text);
 }
 
-// Our CSV: time,x,y,z,lat,lon,h,nsat,pdop,status; counts every row in *epochs.
+// Our CSV: time,x,y,z,lat,lon,h,nsat,pdop,status,vx,vy,vz,...; counts every row in *epochs.
 std::vector<Fix> readOurs(const fs::path& csv, long* epochs) {
   std::ifstream in(csv);
   std::string line;
@@ -71,23 +86,24 @@ std::vector<Fix> readOurs(const fs::path& csv, long* epochs) {
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
     if (f.size() < 10 || f[9] != "ok") continue;
-    if (const auto t = parseTime(f[0]))
-      out.push_back({*t, Vec3(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]))});
+    if (const auto t = parseTime(f[0])) out.push_back({*t, vectorAt(f, 1), vectorAt(f, 10)});
   }
   return out;
 }
 
-// rnx2rtkp xyz output: "yyyy/mm/dd hh:mm:ss.sss x y z Q ns ...", '%' comments.
+// rnx2rtkp xyz output: "yyyy/mm/dd hh:mm:ss.sss x y z Q ns sdx sdy sdz sdxy sdyz sdzx age
+// ratio vx vy vz ...", '%' comments.
 std::vector<Fix> readRtklib(const fs::path& pos) {
   std::ifstream in(pos);
   std::vector<Fix> out;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '%') continue;
     std::stringstream ss(line);
-    std::string date, time;
-    double x, y, z;
-    if (!(ss >> date >> time >> x >> y >> z)) continue;
-    if (const auto t = parseTime(date + " " + time)) out.push_back({*t, Vec3(x, y, z)});
+    std::vector<std::string> f;
+    for (std::string item; ss >> item;) f.push_back(item);
+    if (f.size() < 5) continue;
+    if (const auto t = parseTime(f[0] + " " + f[1]))
+      out.push_back({*t, vectorAt(f, 2), vectorAt(f, 16)});
   }
   return out;
 }
@@ -119,18 +135,33 @@ struct Reference {
     }
     return std::nullopt;
   }
+  // Velocity at t: zero for a fixed point, else the central difference of the GT rows
+  // either side of the nearest one (0.2-0.3 s apart).
+  std::optional<Vec3> velocityAt(const GpsTime& t) const {
+    if (fixed) return Vec3::Zero();
+    const auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t,
+                                     [](const Fix& f, const GpsTime& q) { return f.t < q; });
+    if (it == trajectory.begin() || it == trajectory.end() || it + 1 == trajectory.end())
+      return std::nullopt;
+    const Fix &a = *(it - 1), &b = *(it + 1);
+    if (b.t - a.t > kMaxGtGapS) return std::nullopt;
+    return (b.x - a.x) / (b.t - a.t);
+  }
 };
 
 struct Result {
   long epochs = 0, solved = 0;
   double median = NAN, p95 = NAN;                // over all epochs the tool solved
+  double max3d = NAN;                            // m, largest 3D error of a solved epoch
+  double speed_mean = NAN, speed_p95 = NAN;      // m/s, |speed - reference speed|
   long common = 0;                               // epochs both tools solved
   double common_median = NAN, common_p95 = NAN;  // over those
   Process process;
 };
 
 struct Errors {
-  std::vector<double> all, common;
+  std::vector<double> all, common, speed;
+  double max3d = NAN;
 };
 
 // Horizontal errors of `fixes`; `common` keeps those at epochs `other` also solved.
@@ -141,6 +172,9 @@ Errors errors(const std::vector<Fix>& fixes, const std::vector<Fix>& other, cons
     const auto x = ref.at(f.t);
     if (!x) continue;
     e.all.push_back(horizontalError(f.x, *x));
+    e.max3d = std::isnan(e.max3d) ? (f.x - *x).norm() : std::max(e.max3d, (f.x - *x).norm());
+    const auto v = ref.velocityAt(f.t);
+    if (v && f.v.allFinite()) e.speed.push_back(std::fabs(f.v.norm() - v->norm()));
     while (j < other.size() && other[j].t < f.t - kSameEpochS) ++j;
     if (j < other.size() && std::fabs(other[j].t - f.t) < kSameEpochS)
       e.common.push_back(e.all.back());
@@ -157,6 +191,13 @@ Result evaluate(const std::vector<Fix>& fixes, const std::vector<Fix>& other, lo
   const Errors e = errors(fixes, other, ref);
   r.median = percentile(e.all, 0.5);
   r.p95 = percentile(e.all, 0.95);
+  r.max3d = e.max3d;
+  if (!e.speed.empty()) {
+    double sum = 0.0;
+    for (double d : e.speed) sum += d;
+    r.speed_mean = sum / e.speed.size();
+  }
+  r.speed_p95 = percentile(e.speed, 0.95);
   r.common = static_cast<long>(e.common.size());
   r.common_median = percentile(e.common, 0.5);
   r.common_p95 = percentile(e.common, 0.95);
@@ -166,40 +207,38 @@ Result evaluate(const std::vector<Fix>& fixes, const std::vector<Fix>& other, lo
 struct Variant {
   std::string label;
   std::vector<std::string> options;  // more ommgps spp options
+  bool like_for_like = false;        // rnx2rtkp's row is printed after this one
 };
 
 struct Case {
   std::string name;
   fs::path obs;
   std::vector<fs::path> navs;
-  std::string systems;  // "G" or "G,R,E,C,J"
+  std::string systems;  // "G" or "G,R,E,C"
   std::vector<Variant> variants;
-  bool compare_rtklib = true;
+  bool rtklib_raim = false;
 };
 
 void printHeader() {
-  std::printf("%-28s %-18s %6s %6s %6s %8s %8s | %6s %8s %8s | %9s %7s\n", "case", "tool", "epochs",
-              "solved", "share", "med_h", "p95_h", "common", "med_h", "p95_h", "epochs/s",
-              "peak_MB");
+  std::printf("%-22s %-22s %6s %6s %6s %8s %8s %8s | %6s %8s %8s | %7s %7s | %9s %7s\n", "case",
+              "tool", "epochs", "solved", "share", "med_h", "p95_h", "max_3d", "common", "med_h",
+              "p95_h", "dv_mean", "dv_p95", "epochs/s", "peak_MB");
 }
 
 void printRow(const std::string& name, const std::string& tool, const Result& r) {
   const double rate = r.process.seconds > 0 ? r.epochs / r.process.seconds : NAN;
-  std::printf("%-28s %-18s %6ld %6ld %5.1f%% %8.3f %8.3f | %6ld %8.3f %8.3f | %9.0f %7.1f%s\n",
-              name.c_str(), tool.c_str(), r.epochs, r.solved,
-              100.0 * r.solved / std::max(1L, r.epochs), r.median, r.p95, r.common, r.common_median,
-              r.common_p95, rate, r.process.peak_mb,
-              r.process.exit_code == 0 ? "" : "  (exit code != 0)");
+  std::printf(
+      "%-22s %-22s %6ld %6ld %5.1f%% %8.3f %8.3f %8.2f | %6ld %8.3f %8.3f | %7.3f %7.3f | %9.0f "
+      "%7.1f%s\n",
+      name.c_str(), tool.c_str(), r.epochs, r.solved, 100.0 * r.solved / std::max(1L, r.epochs),
+      r.median, r.p95, r.max3d, r.common, r.common_median, r.common_p95, r.speed_mean, r.speed_p95,
+      rate, r.process.peak_mb, r.process.exit_code == 0 ? "" : "  (exit code != 0)");
 }
 
 void runCase(const Case& c, const Reference& ref, const fs::path& work, const std::string& spp) {
-  std::vector<Fix> rtk_fixes;
-  Process pr;
-  if (c.compare_rtklib) {
-    const fs::path pos = work / (c.name + ".pos");
-    pr = runRnx2rtkpSpp(c.obs, c.navs, c.systems, pos, work, c.name);
-    rtk_fixes = readRtklib(pos);
-  }
+  const fs::path pos = work / (c.name + ".pos");
+  const Process pr = runRnx2rtkpSpp(c.obs, c.navs, c.systems, pos, work, c.name, c.rtklib_raim);
+  const std::vector<Fix> rtk_fixes = readRtklib(pos);
   for (const auto& v : c.variants) {
     const std::string stem = c.name + " " + v.label;
     const fs::path csv = work / (stem + ".csv");
@@ -212,10 +251,9 @@ void runCase(const Case& c, const Reference& ref, const fs::path& work, const st
     const std::vector<Fix> fixes = readOurs(csv, &epochs);
     const Result ro = evaluate(fixes, rtk_fixes, epochs, ref, po);
     printRow(c.name, "ommgps " + v.label, ro);
-    if (!c.compare_rtklib) continue;
-    if (v.label == "--validate") {  // like for like: both reject epochs failing the test
+    if (v.like_for_like) {
       const Result rr = evaluate(rtk_fixes, fixes, epochs, ref, pr);
-      printRow(c.name, "rnx2rtkp", rr);
+      printRow(c.name, c.rtklib_raim ? "rnx2rtkp raim" : "rnx2rtkp", rr);
     }
   }
 }
@@ -291,6 +329,115 @@ std::string option(int argc, char** argv, const std::string& name, const std::st
   return fallback;
 }
 
+// The station's IGS SINEX position (STAX/STAY/STAZ of its 4-letter code) from the excerpt.
+std::optional<Vec3> sinexPosition(const fs::path& snx, const std::string& marker) {
+  std::ifstream in(snx);
+  Vec3 x = Vec3::Constant(NAN);
+  const std::string code = marker.substr(0, 4);
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ss(line);
+    std::string idx, type, site, pt, soln, epoch, unit, s;
+    double value = NAN;
+    if (line.empty() || line[0] == '*') continue;
+    if (!(ss >> idx >> type >> site >> pt >> soln >> epoch >> unit >> s >> value)) continue;
+    if (site != code) continue;
+    if (type == "STAX") x.x() = value;
+    if (type == "STAY") x.y() = value;
+    if (type == "STAZ") x.z() = value;
+  }
+  if (!x.allFinite()) return std::nullopt;
+  return x;
+}
+
+Vec3 componentMedian(const std::vector<Fix>& fixes) {
+  Vec3 m;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> v;
+    for (const auto& f : fixes) v.push_back(f.x[k]);
+    m[k] = percentile(v, 0.5);
+  }
+  return m;
+}
+
+struct Station {
+  std::string name;
+  fs::path obs;
+  std::vector<fs::path> navs;
+  std::vector<std::string> systems;  // each alone, then all together where more than one
+  std::vector<std::string> more;     // other combinations, e.g. G,R against G alone
+};
+
+// The reference of a static station, and what it is, for the header line.
+Reference stationReference(const Station& st, const fs::path& snx, const fs::path& work) {
+  Reference ref;
+  const std::string marker =
+      ommgps::gnss::RinexObservationReader(st.obs.string()).header().marker_name;
+  if (const auto x = sinexPosition(snx, marker)) {
+    ref.fixed = x;
+    std::printf("%s: reference = IGS SINEX position of %s (%s)\n", st.name.c_str(),
+                marker.substr(0, 4).c_str(), snx.filename().c_str());
+    return ref;
+  }
+  const fs::path pos = work / (st.name + " reference.pos");
+  runRnx2rtkpSpp(st.obs, st.navs, "G", pos, work, st.name + " reference");
+  const std::vector<Fix> fixes = readRtklib(pos);
+  ref.fixed = componentMedian(fixes);
+  std::printf(
+      "%s: reference = median of rnx2rtkp's GPS solution (%zu epochs; '%s' not in the "
+      "SINEX excerpt)\n",
+      st.name.c_str(), fixes.size(), marker.c_str());
+  return ref;
+}
+
+void runStation(const Station& st, const fs::path& snx, const fs::path& work,
+                const std::string& spp) {
+  if (!fs::exists(st.obs)) {
+    std::printf("%-22s absent: %s\n", st.name.c_str(), st.obs.c_str());
+    return;
+  }
+  const Reference ref = stationReference(st, snx, work);
+  const std::vector<Variant> variants = {{"default", {}, true},
+                                         {"--no-validate", {"--no-validate"}}};
+  std::vector<std::string> cases = st.systems;
+  if (st.systems.size() > 1) {
+    std::string all;
+    for (const auto& sys : st.systems) all += (all.empty() ? "" : ",") + sys;
+    cases.push_back(all);
+  }
+  cases.insert(cases.end(), st.more.begin(), st.more.end());
+  for (const auto& sys : cases) {
+    runCase({st.name + " " + sys, st.obs, st.navs, sys, variants, false}, ref, work, spp);
+  }
+}
+
+void runSmartloc(const fs::path& sl, const fs::path& work, const std::string& spp) {
+  Reference gt;
+  gt.trajectory = readGroundTruth(sl / "Berlin_Potsdamer_Platz_GT.txt");
+  const fs::path dtm = work / "smartloc_gt_dtm.tif";
+  writeTrajectoryDtm(gt.trajectory, dtm);
+  std::printf(
+      "smartLoc: reference = NovAtel GT (libRSF t = 0 at GPS week 1900 TOW 126641.7);\n"
+      "DTM = stand-in from the GT ellipsoidal antenna heights (%s), so --geoid 0\n"
+      "--antenna-height 0; no real DTM covers the site. rnx2rtkp with RAIM-FDE on.\n",
+      dtm.c_str());
+  const std::vector<std::string> aid = {"--dtm", dtm.string(), "--dtm-crs", "EPSG:32633"};
+  std::vector<std::string> aid3 = aid;
+  aid3.insert(aid3.end(), {"--max-sats", "3"});
+  std::vector<std::string> aid_raim = aid;
+  aid_raim.push_back("--raim");
+  const std::vector<fs::path> navs = {sl / "brdc1580.16n", sl / "brdc1580.16g"};
+  const fs::path obs = sl / "Berlin_Potsdamer_Platz.obs";
+  const std::vector<Variant> urban = {{"default", {}},
+                                      {"--no-validate", {"--no-validate"}},
+                                      {"--raim", {"--raim"}, true},
+                                      {"DTM-aided", aid},
+                                      {"DTM-aided --raim", aid_raim}};
+  runCase({"smartloc G,R", obs, navs, "G,R", urban, true}, gt, work, spp);
+  std::vector<Variant> gps = urban;
+  gps.push_back({"DTM-aided, 3 sats", aid3});
+  runCase({"smartloc G", obs, {navs[0]}, "G", gps, true}, gt, work, spp);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -299,77 +446,27 @@ int main(int argc, char** argv) {
       option(argc, argv, "work", (fs::temp_directory_path() / "ommgps-spp-compare").string());
   const std::string spp = option(argc, argv, "ommgps-spp", OMMGPS_SPP_BINARY);
   fs::create_directories(work);
-  printHeader();
-  const std::vector<Variant> plain_and_validated = {{"default", {}},
-                                                    {"--validate", {"--validate"}}};
   const fs::path st = data / "static";
-  const std::vector<Case> statics = {
-      {"geonet-0759 G",
-       st / "geonet-0759-3040-2005/07590920.05o",
-       {st / "geonet-0759-3040-2005/07590920.05n"},
-       "G",
-       plain_and_validated},
-      {"geonet-3040 G",
-       st / "geonet-0759-3040-2005/30400920.05o",
-       {st / "geonet-0759-3040-2005/30400920.05n"},
-       "G",
-       plain_and_validated},
-      {"slac G",
-       st / "slac-2021-118/slac1180.21o",
-       {st / "slac-2021-118/brdc1180.21n"},
-       "G",
-       plain_and_validated},
-      {"esbc-24h G",
-       st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz",
-       {st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx"},
-       "G",
-       plain_and_validated},
-      {"esbc-24h GREJC",
-       st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz",
-       {st / "esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx"},
-       "G,R,E,C,J",
-       plain_and_validated},
+  const fs::path snx = st / "igs20P2131_station_coords_excerpt.snx";
+  const fs::path geonet = st / "geonet-0759-3040-2005", esbc = st / "esbc-2020-177";
+  // SLAC's observations hold R and E too, but its only navigation file is GPS's.
+  const std::vector<Station> stations = {
+      {"geonet-0759", geonet / "07590920.05o", {geonet / "07590920.05n"}, {"G"}, {}},
+      {"geonet-3040", geonet / "30400920.05o", {geonet / "30400920.05n"}, {"G"}, {}},
+      {"slac", st / "slac-2021-118/slac1180.21o", {st / "slac-2021-118/brdc1180.21n"}, {"G"}, {}},
+      {"esbc-24h",
+       esbc / "ESBC00DNK_R_20201770000_01D_30S_MO.rnx.gz",
+       {esbc / "ESBC00DNK_R_20201770000_01D_MN.rnx"},
+       {"G", "E", "C", "R"},
+       {"G,R"}},
   };
-  for (const auto& c : statics) {
-    if (!fs::exists(c.obs)) {
-      std::printf("%-34s absent: %s\n", c.name.c_str(), c.obs.c_str());
-      continue;
-    }
-    Reference ref;
-    ref.fixed = ommgps::gnss::RinexObservationReader(c.obs.string()).header().approx_position;
-    runCase(c, ref, work, spp);
-  }
+  printHeader();
+  for (const auto& station : stations) runStation(station, snx, work, spp);
   const fs::path sl = data / "smartloc-berlin-potsdamer-platz";
   if (!fs::exists(sl / "Berlin_Potsdamer_Platz.obs")) {
     std::printf("smartLoc absent: %s\n", sl.c_str());
     return 0;
   }
-  Reference gt;
-  gt.trajectory = readGroundTruth(sl / "Berlin_Potsdamer_Platz_GT.txt");
-  const fs::path dtm = work / "smartloc_gt_dtm.tif";
-  writeTrajectoryDtm(gt.trajectory, dtm);
-  std::printf(
-      "smartLoc: reference = NovAtel GT (libRSF t = 0 at GPS week 1900 TOW 126641.7);\n"
-      "DTM = stand-in from the GT ellipsoidal antenna heights (%s), so --geoid 0\n"
-      "--antenna-height 0; no real DTM covers the site.\n",
-      dtm.c_str());
-  const std::vector<std::string> aid = {"--dtm", dtm.string(), "--dtm-crs", "EPSG:32633"};
-  std::vector<std::string> aid3 = aid;
-  aid3.insert(aid3.end(), {"--max-sats", "3"});
-  const std::vector<fs::path> navs = {sl / "brdc1580.16n", sl / "brdc1580.16g"};
-  const fs::path obs = sl / "Berlin_Potsdamer_Platz.obs";
-  const std::vector<Variant> urban = {{"default", {}},
-                                      {"--validate", {"--validate"}},
-                                      {"--raim", {"--raim"}},
-                                      {"DTM-aided", aid},
-                                      {"DTM-aided --raim", [&] {
-                                         auto o = aid;
-                                         o.push_back("--raim");
-                                         return o;
-                                       }()}};
-  runCase({"smartloc G,R", obs, navs, "G,R", urban}, gt, work, spp);
-  std::vector<Variant> gps = urban;
-  gps.push_back({"DTM-aided, 3 sats", aid3});
-  runCase({"smartloc G", obs, {navs[0]}, "G", gps}, gt, work, spp);
+  runSmartloc(sl, work, spp);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "ommgps/io/csv_text.hpp"
 #include "ommgps/pipeline/match_report.hpp"
 #include "ommgps/pipeline/trip_list.hpp"
+#include "progress.hpp"
 #include "trip_options.hpp"
 
 namespace ommgps::cli {
@@ -164,7 +165,13 @@ int runBatch(int argc, char** argv) {
   defaults.navigation = args.all("nav");
   SetupCache setups(defaults, params.engine.route);
   std::vector<TripOutcome> outcomes;
-  for (const auto& trip : trips) outcomes.push_back(runOne(trip, setups, args, params));
+  {
+    Progress line(args.has("quiet"));
+    for (const auto& trip : trips) {
+      line.bar(static_cast<long>(outcomes.size()), static_cast<long>(trips.size()), trip.id);
+      outcomes.push_back(runOne(trip, setups, args, params));
+    }
+  }
   if (const auto path = args.get("summary")) writeSummary(*path, outcomes);
   const auto failed = std::count_if(outcomes.begin(), outcomes.end(),
                                     [](const TripOutcome& t) { return !t.report; });

@@ -21,12 +21,24 @@ void printUsage(std::ostream& out) {
   }
 }
 
+// `ommgps --version` and `ommgps <command> ... --version`: every command answers it alike.
+bool versionRequested(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--version")) return true;
+  }
+  return false;
+}
+
 }  // namespace
 }  // namespace ommgps::cli
 
 int main(int argc, char** argv) {
   using namespace ommgps::cli;
   adviseHugePagesForTheHeap();
+  if (versionRequested(argc, argv)) {
+    std::cout << "ommgps " << OMMGPS_VERSION << "\n";
+    return 0;
+  }
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
     printUsage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;

@@ -1,11 +1,10 @@
 #include "trip_options.hpp"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "ommgps/pipeline/match_report.hpp"
+#include "progress.hpp"
 
 namespace ommgps::cli {
 
@@ -55,16 +54,17 @@ io::RunParameters runParameters(const CliArgs& args) {
 pipeline::TripRunReport runWithProgress(const pipeline::TripSetup& setup,
                                         const pipeline::TripRunOptions& options,
                                         const io::RunParameters& params, bool quiet) {
-  const bool tty = !quiet && isatty(STDERR_FILENO);
-  const auto progress = [&](long n, const engine::EpochSolution& e) {
-    if (tty && n % 200 == 0) {
-      std::fprintf(stderr, "\r  epoch %ld  %s  %s      ", n, e.time.iso(0).c_str(),
-                   std::string(engine::sourceName(e.source)).c_str());
-    }
-    return true;
-  };
-  const auto report = pipeline::runTrip(setup, options, params, progress);
-  if (tty) std::fprintf(stderr, "\r%60s\r", "");
+  std::optional<pipeline::TripRunReport> report;
+  {
+    Progress line(quiet);
+    const auto progress = [&](long n, const engine::EpochSolution& e) {
+      if (n % Progress::kCountStep == 0) {
+        line.count(n, e.time.iso(0) + "  " + std::string(engine::sourceName(e.source)));
+      }
+      return true;
+    };
+    report = pipeline::runTrip(setup, options, params, progress);
+  }
   if (!quiet) {
     for (const auto& note : report->notes) std::cout << "note: " << note << "\n";
     if (!report->defects.empty()) std::cout << "skipped: " << report->defects.summary() << "\n";

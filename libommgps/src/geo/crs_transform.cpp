@@ -32,12 +32,18 @@ CrsKind kindOf(PJ_CONTEXT* ctx, const PJ* crs) {
   }
 }
 
-// The middle of the CRS's area of use (WGS84 lon/lat), where the chosen operations are probed.
-Vec2 areaCentre(PJ_CONTEXT* ctx, const PJ* crs) {
+std::optional<std::array<double, 4>> areaOfUse(PJ_CONTEXT* ctx, const PJ* crs) {
   double west = 0, south = 0, east = 0, north = 0;
   if (!proj_get_area_of_use(ctx, crs, &west, &south, &east, &north, nullptr) || west < -180.0) {
-    return {0.0, 0.0};
+    return std::nullopt;
   }
+  return std::array<double, 4>{west, south, east, north};
+}
+
+// The middle of the CRS's area of use (WGS84 lon/lat), where the chosen operations are probed.
+Vec2 areaCentre(const std::optional<std::array<double, 4>>& area) {
+  if (!area) return {0.0, 0.0};
+  auto [west, south, east, north] = *area;
   if (east < west) east += 360.0;  // an area across the antimeridian
   return {0.5 * (west + east), 0.5 * (south + north)};
 }
@@ -59,7 +65,8 @@ CrsInfo describeCrs(const std::string& text) {
   info.wkt = detail::wkt(ctx.get(), crs.get());
   info.horizontal = info.kind;
   info.horizontal_wkt = info.wkt;
-  info.area_centre = areaCentre(ctx.get(), crs.get());
+  info.area_of_use = areaOfUse(ctx.get(), crs.get());
+  info.area_centre = areaCentre(info.area_of_use);
   if (info.kind == CrsKind::kCompound) {
     const PjPtr horizontal(proj_crs_get_sub_crs(ctx.get(), crs.get(), 0));
     info.horizontal = horizontal ? kindOf(ctx.get(), horizontal.get()) : CrsKind::kOther;

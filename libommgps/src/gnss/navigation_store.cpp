@@ -57,6 +57,23 @@ void NavigationStore::add(const NavigationData& data) {
   if (!beidou_klobuchar_) beidou_klobuchar_ = data.beidou_klobuchar;
 }
 
+std::optional<TimeSpan> NavigationStore::coverage(System system) const {
+  std::optional<TimeSpan> span;
+  const auto widen = [&](const GpsTime& toe) {
+    const TimeSpan r{toe - maxAge(system), toe + maxAge(system)};
+    if (!span) span = r;
+    span->first = std::min(span->first, r.first);
+    span->last = std::max(span->last, r.last);
+  };
+  for (const auto& [sat, list] : kepler_) {
+    if (sat.system == system && !list.empty()) widen(list.front().toe), widen(list.back().toe);
+  }
+  for (const auto& [sat, list] : glonass_) {
+    if (sat.system == system && !list.empty()) widen(list.front().toe), widen(list.back().toe);
+  }
+  return span;
+}
+
 double NavigationStore::maxAge(System system) const {
   switch (system) {
     case System::Galileo:

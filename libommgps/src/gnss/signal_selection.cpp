@@ -62,6 +62,8 @@ std::optional<SelectedPseudorange> selectPseudorange(const SatObservation& sat) 
     if (const Signal* phase = companion(sat, code, 'L')) out.lli |= phase->lli;
     if (const Signal* snr = companion(sat, code, 'S'); snr != nullptr && snr->value > 0.0)
       out.snr_dbhz = snr->value;
+    if (const Signal* d = companion(sat, code, 'D'); d != nullptr && d->value != 0.0)
+      out.doppler_hz = d->value;
     return out;
   }
   return std::nullopt;

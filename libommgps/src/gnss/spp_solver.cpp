@@ -199,6 +199,12 @@ const char* toString(SppStatus status) {
   return "unknown";
 }
 
+std::string statusText(const SppSolution& s) {
+  std::string text = toString(s.status);
+  if (s.status == SppStatus::ValidationFailed) text += ": " + s.reason;
+  return text;
+}
+
 SppSolver::SppSolver(SppOptions options) : options_(std::move(options)) {}
 
 std::vector<SppCandidate> SppSolver::candidates(const ObservationEpoch& epoch,

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "ommgps/core/input_error.hpp"
+#include "ommgps/gnss/navigation_coverage.hpp"
 
 namespace ommgps::io {
 namespace {
@@ -52,13 +53,6 @@ using Choices = std::vector<std::pair<const char*, E>>;
 std::string choiceList(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : "|") + n;
-  return s;
-}
-
-std::string systemsText(const std::vector<gnss::System>& systems) {
-  std::string s;
-  for (const auto sys : systems)
-    s += (s.empty() ? "" : ",") + std::string(1, static_cast<char>(sys));
   return s;
 }
 
@@ -177,7 +171,7 @@ void addSpp(TableBuilder& t) {
       [](RunParameters& p, const std::string& v) {
         p.engine.spp.systems = parseSystems("systems", v);
       },
-      [](const RunParameters& p) { return systemsText(p.engine.spp.systems); });
+      [](const RunParameters& p) { return gnss::systemsText(p.engine.spp.systems); });
   t.real("elevation_mask_deg", "deg", "elevation mask at the a priori position",
          FIELD(engine.spp.elevation_mask_deg), 0.0, 90.0);
   t.integer("max_satellites", "", "keep only the N highest satellites (0: all)",
@@ -202,6 +196,22 @@ void addSpp(TableBuilder& t) {
          FIELD(engine.spp.chi2_alpha), 0.0, 1.0);
   t.real("max_gdop", "", "GDOP limit of the validation", FIELD(engine.spp.max_gdop), 0.0);
   t.boolean("raim_fde", "single-satellite fault exclusion", FIELD(engine.spp.raim_fde));
+}
+
+// Issue 15: the Doppler velocity of each SPP epoch (gnss/spp_velocity.hpp).
+void addSppDoppler(TableBuilder& t) {
+  t.group("spp");
+  t.boolean("doppler_velocity", "velocity and clock drift from the Doppler of each fix",
+            FIELD(engine.spp.doppler_velocity));
+  t.real("doppler_max_residual_mps", "m/s", "a larger range-rate residual is excluded",
+         FIELD(engine.spp.doppler_max_residual_mps), 0.0);
+}
+
+// Issue 15: inputs that do not fit together.
+void addInputFit(TableBuilder& t) {
+  t.group("route");
+  t.real("first_fix_max_route_distance_m", "m", "a route farther from the first fix is a warning",
+         FIELD(first_fix_max_route_distance_m), 0.0);
 }
 
 void addHeight(TableBuilder& t) {
@@ -394,6 +404,8 @@ void addEvaluation(TableBuilder& t) {
 ParameterRegistry::ParameterRegistry() {
   TableBuilder t(infos_, bindings_);
   addSpp(t);
+  addSppDoppler(t);
+  addInputFit(t);
   addHeight(t);
   addRoute(t);
   addMatching(t);

@@ -6,9 +6,11 @@
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
 #include "ommgps/geo/terrain.hpp"
+#include "ommgps/gnss/navigation_coverage.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
+#include "ommgps/gnss/spp_velocity.hpp"
 
 namespace ommgps::pipeline {
 namespace {
@@ -62,7 +64,8 @@ struct SppRun::Impl {
         seeder(seederFor(o.spp)),
         nav(readNavigation(o)),
         height(o.dtm.empty() ? nullptr : std::make_unique<HeightAid>(o)),
-        reader(o.observations) {
+        reader(o.observations),
+        coverage(nav, reader.header(), o.observations, o.navigation, o.spp.systems) {
     aid.sigma_h_m = o.sigma_h_m;
     // With a DTM the header position is a usable first aid point, however old.
     if (height && reader.header().approx_position) last = reader.header().approx_position;
@@ -83,7 +86,13 @@ struct SppRun::Impl {
   }
 
   gnss::SppSolution solve(const gnss::ObservationEpoch& epoch) {
-    const gnss::SppSolution s = solver.solve(epoch, nav, aiding(epoch));
+    gnss::SppSolution s = solver.solve(epoch, nav, aiding(epoch));
+    if (options.spp.doppler_velocity) {
+      if (const auto v = gnss::solveVelocity(epoch, s, nav, options.spp)) {
+        s.velocity = v->velocity;
+        s.clock_drift_mps = v->clock_drift_mps;
+      }
+    }
     if (s.ok()) {
       last = s.position;
       last_time = epoch.time;
@@ -97,6 +106,7 @@ struct SppRun::Impl {
   gnss::NavigationStore nav;
   std::unique_ptr<HeightAid> height;
   gnss::RinexObservationReader reader;
+  gnss::CoverageWatch coverage;
   gnss::SppAiding aid;
   std::optional<Vec3> last;  // the a priori position: the last solution (or header)
   GpsTime last_time;
@@ -109,14 +119,16 @@ SppRun::~SppRun() = default;
 SppRunSummary SppRun::run(const SppEpochCallback& on_epoch) {
   SppRunSummary summary;
   while (impl_->reader.next(impl_->current)) {
+    impl_->coverage.observe(impl_->current.time);
     const gnss::SppSolution s = impl_->solve(impl_->current);
     ++summary.epochs;
     if (s.ok()) ++summary.solved;
     if (on_epoch && !on_epoch(impl_->current.time, s)) {
       summary.cancelled = true;
-      break;
+      return summary;
     }
   }
+  if (const std::string w = impl_->coverage.finish(); !w.empty()) summary.warnings.push_back(w);
   return summary;
 }
 

@@ -6,6 +6,7 @@
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/odometer_bridging.hpp"
+#include "ommgps/gnss/navigation_coverage.hpp"
 #include "ommgps/io/beacon_csv_reader.hpp"
 #include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
@@ -166,6 +167,11 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
   }
   TripEpochSource source(streams);
+  std::optional<gnss::CoverageWatch> coverage;
+  if (const auto* reader = source.observationReader()) {
+    coverage.emplace(*setup.navigation(), reader->header(), streams.observations,
+                     setup.navigationFiles(), params.engine.spp.systems);
+  }
   engine::OmmgpsEngine engine(setup.context(), params.engine);
   std::unique_ptr<io::MatchOutput> output;
   if (!o.output.empty())
@@ -181,9 +187,18 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   });
   engine::EpochInput in;
   long n = 0;
+  bool first_fix_seen = false;
   while (source.next(in)) {
+    if (coverage && in.observations) coverage->observe(in.time);
     const engine::EpochSolution e = engine.push(in);
     count(e, report);
+    if (e.raw && !first_fix_seen) {
+      first_fix_seen = true;
+      for (const auto& w :
+           setup.firstFixWarnings(e.raw->ecef, e.raw->en, params.first_fix_max_route_distance_m)) {
+        report.notes.push_back("warning: " + w);
+      }
+    }
     // Table 1's "GPS only": the satellites of the aided fix give a position without the
     // height row where their unaided geometry (the unit-weight DOP) is full rank. This
     // equals solving each epoch again unaided on every trip tried (canyon, suburban,
@@ -197,6 +212,10 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
     if (progress && !progress(++n, e)) return std::nullopt;
   }
   if (o.postprocess) bridge.finish();
+  if (coverage) {
+    if (const std::string w = coverage->finish(); !w.empty())
+      report.notes.push_back("warning: " + w);
+  }
   report.odometer_events = source.odometerEvents();
   report.defects = source.defects();
 

@@ -44,6 +44,36 @@ TEST(BadRouteAndDtm, DtmThatDoesNotCoverTheRouteIsAWarning) {
   EXPECT_NE(std::find(setup.notes().begin(), setup.notes().end(), warning), setup.notes().end());
 }
 
+// The receiver's first fix against the setup: on the route but where the DTM (150 km
+// away) has no height; 4.4 km off the route's end (529600, 181600): hypot(4400, 300) =
+// 4410 m; in Berlin, outside EPSG:27700's area of use (the UK, as PROJ's database bounds it).
+TEST(BadRouteAndDtm, FirstFixFarFromTheRouteOrDtmOrOutsideTheCrs) {
+  pipeline::TripSetupOptions options;
+  options.route = badInput("route_ok.geojson");
+  options.dtm = badInput("dtm_elsewhere.asc");
+  const pipeline::TripSetup setup(options, {});
+  const auto warnings = [&](const Vec2& en) {
+    return setup.firstFixWarnings(setup.frames().toEcef(en, 50.0), en, 1000.0);
+  };
+  const auto on_route = warnings({529000.0, 181300.0});
+  ASSERT_EQ(on_route.size(), 1u);
+  EXPECT_EQ(on_route[0].substr(0, on_route[0].find(" (lat")),
+            "the DTM " + options.dtm + " has no height at the receiver's first fix");
+  EXPECT_NE(on_route[0].find("; it covers no route vertex"), std::string::npos);
+  const auto off = warnings({534000.0, 181300.0});
+  ASSERT_EQ(off.size(), 2u);
+  EXPECT_EQ(off[0].substr(0, off[0].find(" from ")),
+            "the route " + setup.routeLine().description + " is 4410 m");
+  EXPECT_NE(off[0].find("more than first_fix_max_route_distance_m 1000 m"), std::string::npos);
+  const Vec3 berlin = geodeticToEcef({52.5 * kDegToRad, 13.4 * kDegToRad, 50.0});
+  const auto far = setup.firstFixWarnings(berlin, setup.frames().fromEcef(berlin).en, 1000.0);
+  ASSERT_EQ(far.size(), 3u);
+  EXPECT_EQ(far[2],
+            "the receiver's first fix (lat, lon 52.50000, 13.40000) lies outside the area of use "
+            "of the route CRS " +
+                setup.routeLine().crs_name + " (lon -9.00 to 2.01, lat 49.75 to 61.01)");
+}
+
 TEST(BadRouteAndDtm, RasterThatIsNotARaster) {
   const auto f = badInput("dtm_not_a_raster.tif");
   EXPECT_EQ(inputErrorOf([&] { geo::Terrain terrain(f, "EPSG:27700"); }),

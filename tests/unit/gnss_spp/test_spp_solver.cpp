@@ -186,7 +186,6 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
   ASSERT_GE(epoch.sats.size(), 6u);
   epoch.sats[2].signals[0].value += 80.0;
   const SppAiding a = apriori();
-  o.validate = true;
   const SppSolution flagged = SppSolver(o).solve(epoch, nav_, &a);
   EXPECT_EQ(flagged.status, SppStatus::ValidationFailed);
   EXPECT_NE(flagged.reason.find("chi-square"), std::string::npos);
@@ -196,8 +195,11 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
   ASSERT_EQ(s.excluded.size(), 1u);
   EXPECT_EQ(s.excluded[0], epoch.sats[2].sat);
   EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
-  // Off by default: the fault goes into the solution.
-  const SppSolution plain = SppSolver().solve(epoch, nav_, &a);
+  // The default validates (issue 15): flagged as above, not passed on as ok.
+  EXPECT_EQ(SppSolver().solve(epoch, nav_, &a).status, SppStatus::ValidationFailed);
+  // Without validation the fault goes into the solution.
+  o.validate = o.raim_fde = false;
+  const SppSolution plain = SppSolver(o).solve(epoch, nav_, &a);
   EXPECT_TRUE(plain.ok());
   EXPECT_GT((plain.position - truth_.position).norm(), 5.0);
 }

@@ -110,7 +110,9 @@ double meanSppError(const std::filesystem::path& dir) {
   const gnss::NavigationStore nav(
       gnss::readRinexNavigation((dir / TripFiles::kNavigation).string()));
   gnss::RinexObservationReader obs((dir / TripFiles::kObservations).string());
-  const gnss::SppSolver solver;
+  gnss::SppOptions plain;
+  plain.validate = false;
+  const gnss::SppSolver solver(plain);
   gnss::ObservationEpoch e;
   double sum = 0.0;
   int solved = 0;

@@ -5,6 +5,7 @@
 // Axis order is always "GIS order": longitude/easting first, latitude/northing second, in
 // degrees for geographic CRSs and metres otherwise (PROJ's normalisation for visualisation).
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,9 @@ struct CrsInfo {
   std::string horizontal_wkt;            // WKT of that horizontal part
   // WGS84 longitude, latitude (degrees) of the middle of its area of use; (0, 0) if unknown.
   Vec2 area_centre{0.0, 0.0};
+  // Its area of use, WGS84 degrees: west, south, east, north (east < west across the
+  // antimeridian); nullopt if PROJ gives none.
+  std::optional<std::array<double, 4>> area_of_use;
 };
 
 // Throws InputError("CRS '<text>'", ...) when PROJ does not know the CRS. `text` is anything

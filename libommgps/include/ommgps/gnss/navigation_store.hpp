@@ -19,6 +19,11 @@ struct EphemerisSelection {
   bool galileo_prefer_inav = true;     // E1 users take I/NAV clocks before F/NAV [S]
 };
 
+// A closed interval of GPST.
+struct TimeSpan {
+  GpsTime first, last;
+};
+
 class NavigationStore {
  public:
   explicit NavigationStore(EphemerisSelection selection = {});
@@ -35,6 +40,10 @@ class NavigationStore {
   const std::optional<KlobucharParameters>& beidouKlobuchar() const { return beidou_klobuchar_; }
   // GLONASS frequency channel of a slot (from its records), if known.
   std::optional<int> glonassFrequencyNumber(int slot) const;
+
+  // From the earliest toe less the system's maximum age to the latest toe plus it: where a
+  // record of `system` can serve some satellite. nullopt without a record of the system.
+  std::optional<TimeSpan> coverage(System system) const;
 
   std::size_t keplerCount() const;
   std::size_t glonassCount() const;

@@ -28,9 +28,10 @@ const std::vector<std::string>& pseudorangePriority(System sys);
 struct SelectedPseudorange {
   std::string code;  // e.g. "C1C"
   double pseudorange_m = 0.0;
-  std::optional<double> snr_dbhz;  // matching S code (C1C -> S1C), else any S of band 1
-  int lli = 0;                     // code LLI OR matching phase LLI (C1C -> L1C)
-  int ssi = 0;                     // of the code observation (0 if blank)
+  std::optional<double> snr_dbhz;    // matching S code (C1C -> S1C), else any S of band 1
+  int lli = 0;                       // code LLI OR matching phase LLI (C1C -> L1C)
+  int ssi = 0;                       // of the code observation (0 if blank)
+  std::optional<double> doppler_hz;  // matching D code (C1C -> D1C), else any D of the band
 };
 
 // The best pseudorange of a satellite by the priority above; nullopt if it has none.

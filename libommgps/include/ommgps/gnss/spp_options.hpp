@@ -33,12 +33,16 @@ struct SppOptions {
   double pr_min_m = 1.8e7;                           // m, plausible pseudorange, lower bound [R]
   double pr_max_m = 3.0e7;                           // m, upper bound for MEO satellites [R]
   double pr_max_high_orbit_m = 4.4e7;  // m, upper bound for BeiDou/QZSS GEO and IGSO [R]
-  bool validate = false;               // chi-square and GDOP test (7.10) [R]
-  double chi2_alpha = 0.001;           // false-alarm probability of the chi-square test [R]
-  double max_gdop = 30.0;              // GDOP limit of the validation [S]
-  bool raim_fde = false;               // single-satellite exclusion when validation fails [R]
-  int fde_min_satellites = 6;          // satellites needed to try an exclusion (7.10) [S]
-  double sigma_uere_m = 1.0;           // m, UERE used for the aided DOP row [R]
+  bool validate = true;          // chi-square and GDOP test (7.10); a failing epoch says why [R]
+  double chi2_alpha = 0.001;     // false-alarm probability of the chi-square test [R]
+  double max_gdop = 30.0;        // GDOP limit of the validation [S]
+  bool raim_fde = false;         // single-satellite exclusion when validation fails [R]
+  int fde_min_satellites = 6;    // satellites needed to try an exclusion (7.10) [S]
+  double sigma_uere_m = 1.0;     // m, UERE used for the aided DOP row [R]
+  bool doppler_velocity = true;  // velocity and clock drift from D1 (spp_velocity.hpp) [R]
+  // m/s; while a range-rate residual exceeds this, the worst-fitting Doppler (multipath,
+  // a slip) is excluded; with 5 or fewer left there is no velocity [R]
+  double doppler_max_residual_mps = 0.5;
 };
 
 }  // namespace ommgps::gnss

@@ -19,7 +19,7 @@ enum class SppStatus {
   TooFewObservations,  // fewer rows than unknowns
   SingularGeometry,    // normal matrix not positive definite or ill-conditioned
   NotConverged,
-  ValidationFailed,  // chi-square or GDOP test failed (only with SppOptions::validate)
+  ValidationFailed,  // chi-square or GDOP test failed (SppOptions::validate, on by default)
 };
 const char* toString(SppStatus status);
 
@@ -61,8 +61,15 @@ struct SppSolution {
   int iterations = 0;
   std::vector<SppSatellite> satellites;  // used ones
   std::vector<SatId> excluded;           // removed by RAIM-FDE
+  // From the Doppler of the used satellites (gnss/spp_velocity.hpp); NaN without.
+  Vec3 velocity = Vec3::Constant(NAN);  // m/s, ECEF
+  double clock_drift_mps = NAN;         // m/s, receiver clock drift times c
 
   bool ok() const { return status == SppStatus::Ok; }
 };
+
+// The status as output files write it: toString(status), and for a failed validation its
+// test and values, e.g. "validation-failed: chi-square 41.2 > 16.3 (dof 3)" (no commas).
+std::string statusText(const SppSolution& s);
 
 }  // namespace ommgps::gnss

@@ -24,6 +24,9 @@ struct RunParameters {
   // seconds would put an odometer-only epoch between every two GNSS epochs, and no fix
   // would have a previous Raw to be tested against [R].
   double odo_merge_s = 0.5;
+  // m; a route farther than this from the receiver's first fix is a warning naming the
+  // distance (issue 15: a wrong route or observation file otherwise fails in silence) [R]
+  double first_fix_max_route_distance_m = 1000.0;
 };
 
 struct ParameterInfo {

@@ -39,18 +39,22 @@ struct SppRunSummary {
   long epochs = 0;  // epochs solved or not, passed to the callback
   long solved = 0;  // of those, solution.ok()
   bool cancelled = false;
+  // Inputs that fit only in part, e.g. navigation data covering some of the epochs.
+  std::vector<std::string> warnings;
 };
 
 class SppRun {
  public:
   // Reads the navigation files, opens the DTM and the observation header. InputError naming
-  // the file for every unreadable input; InputError when no navigation file is given.
+  // the file for every unreadable input; InputError when no navigation file is given, and
+  // where observations and navigation do not fit together (gnss::CoverageWatch).
   explicit SppRun(const SppRunOptions& options);
   ~SppRun();
   SppRun(const SppRun&) = delete;
   SppRun& operator=(const SppRun&) = delete;
 
-  // Solves the remaining epochs. InputError on a malformed observation line.
+  // Solves the remaining epochs. InputError on a malformed observation line, or when no
+  // epoch lay in the navigation coverage.
   SppRunSummary run(const SppEpochCallback& on_epoch);
 
   // Header, defects and epochs read so far of the observation file.

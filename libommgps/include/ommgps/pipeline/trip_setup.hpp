@@ -42,7 +42,14 @@ class TripSetup {
   const geo::Frames& frames() const { return *frames_; }
   const geo::Terrain* terrain() const { return terrain_.get(); }
   const gnss::NavigationStore* navigation() const { return navigation_.get(); }
+  const std::vector<std::string>& navigationFiles() const { return navigation_files_; }
   const io::RouteLine& routeLine() const { return line_; }
+  // Warnings where the receiver's first fix (ECEF, and en in the route CRS) does not fit
+  // the setup: the route farther than max_route_distance_m, the DTM without a height there
+  // (with its distance to the nearest route vertex the DTM covers), the fix outside the
+  // route CRS's area of use. Each names both sides and the distance.
+  std::vector<std::string> firstFixWarnings(const Vec3& ecef, const Vec2& en,
+                                            double max_route_distance_m) const;
   // What the user should know: CRS picked, geoid used, fallbacks, DTM coverage, nav defects.
   const std::vector<std::string>& notes() const { return notes_; }
 
@@ -52,6 +59,7 @@ class TripSetup {
   std::unique_ptr<geo::Terrain> terrain_;
   std::unique_ptr<geo::Route> centreline_, route_;
   std::unique_ptr<gnss::NavigationStore> navigation_;
+  std::vector<std::string> navigation_files_;
   std::vector<std::string> notes_;
 };
 
