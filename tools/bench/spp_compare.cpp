@@ -102,8 +102,10 @@ std::vector<Fix> readRtklib(const fs::path& pos) {
     std::vector<std::string> f;
     for (std::string item; ss >> item;) f.push_back(item);
     if (f.size() < 5) continue;
-    if (const auto t = parseTime(f[0] + " " + f[1]))
-      out.push_back({*t, vectorAt(f, 2), vectorAt(f, 16)});
+    // rnx2rtkp writes a velocity of exactly 0 where it estimated none (no Doppler).
+    Vec3 v = vectorAt(f, 16);
+    if (v == Vec3::Zero()) v = Vec3::Constant(NAN);
+    if (const auto t = parseTime(f[0] + " " + f[1])) out.push_back({*t, vectorAt(f, 2), v});
   }
   return out;
 }
