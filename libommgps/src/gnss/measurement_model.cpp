@@ -115,9 +115,11 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
     return;
   }
   const double s = std::max(sin_el, 0.05);  // no infinite sigma below the horizon
-  const double var = o_.sigma_a_m * o_.sigma_a_m + std::pow(o_.sigma_b_m / s, 2) +
-                     c.sat.variance_m2 + var_iono + var_tropo +
-                     o_.sigma_codebias_m * o_.sigma_codebias_m;
+  const double elevation_term = o_.weighting == SppWeighting::ElevationLinear
+                                    ? o_.sigma_b_m * o_.sigma_b_m / s
+                                    : std::pow(o_.sigma_b_m / s, 2);
+  const double var = o_.sigma_a_m * o_.sigma_a_m + elevation_term + c.sat.variance_m2 + var_iono +
+                     var_tropo + o_.sigma_codebias_m * o_.sigma_codebias_m;
   u.weight = 1.0 / var;
 }
 

@@ -181,10 +181,11 @@ void addSpp(TableBuilder& t) {
   t.boolean("tropo", "Saastamoinen troposphere", FIELD(engine.spp.use_troposphere));
   t.real("rel_humidity", "", "relative humidity of the standard atmosphere",
          FIELD(engine.spp.atmosphere.relative_humidity), 0.0, 1.0);
-  t.choice<gnss::SppWeighting>(
-      "weights", "pseudorange weights",
-      {{"elevation", gnss::SppWeighting::Elevation}, {"uniform", gnss::SppWeighting::Uniform}},
-      FIELD(engine.spp.weighting));
+  t.choice<gnss::SppWeighting>("weights", "pseudorange weights",
+                               {{"elevation", gnss::SppWeighting::Elevation},
+                                {"elevation-linear", gnss::SppWeighting::ElevationLinear},
+                                {"uniform", gnss::SppWeighting::Uniform}},
+                               FIELD(engine.spp.weighting));
   t.real("sigma_a_m", "m", "code sigma, constant term", FIELD(engine.spp.sigma_a_m), 0.0);
   t.real("sigma_b_m", "m", "code sigma, term divided by sin(elevation)",
          FIELD(engine.spp.sigma_b_m), 0.0);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/spp_correction.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/gnss/spp_validation.hpp"
@@ -202,6 +203,28 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
   const SppSolution plain = SppSolver(o).solve(epoch, nav_, &a);
   EXPECT_TRUE(plain.ok());
   EXPECT_GT((plain.position - truth_.position).norm(), 5.0);
+}
+
+// ALGORITHMS.md 7.7 by hand, without atmosphere (no iono or tropo variance): 1/w =
+// a^2 + (b/sin el)^2 + URA^2 + cb^2, and a^2 + b^2/sin el for the RTKLIB 2.4.2 form; the
+// synthetic records' accuracy 2.0 m is URA index 0, 2.4 m.
+TEST_F(SppSolverTest, ElevationWeightsByHand) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const Geodetic geo = ecefToGeodetic(truth_.position);
+  const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
+  ASSERT_GE(candidates.size(), 5u);
+  for (const SppCandidate& c : candidates) {
+    SppSatellite squared, linear;
+    MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, squared);
+    SppOptions lin = o;
+    lin.weighting = SppWeighting::ElevationLinear;
+    MeasurementModel(lin, nav_).evaluate(c, epochTime(), truth_.position, geo, false, linear);
+    const double s = std::sin(squared.azel.elevation);
+    EXPECT_NEAR(1.0 / squared.weight, 0.09 + 0.09 / (s * s) + 2.4 * 2.4 + 0.09, 1e-12);
+    EXPECT_NEAR(1.0 / linear.weight, 0.09 + 0.09 / s + 2.4 * 2.4 + 0.09, 1e-12);
+  }
 }
 
 TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {

@@ -10,7 +10,10 @@
 
 namespace ommgps::gnss {
 
-enum class SppWeighting { Elevation, Uniform };
+// Elevation: a^2 + (b / sin el)^2 (ALGORITHMS.md 7.7, the default). ElevationLinear:
+// a^2 + b^2 / sin el, RTKLIB 2.4.2's varerr and that of Debian's rnx2rtkp 2.4.3 b34 (with
+// it ommgps spp and rnx2rtkp agree to the millimetre on the static stations, issue 15).
+enum class SppWeighting { Elevation, ElevationLinear, Uniform };
 
 struct SppOptions {
   std::vector<System> systems = {System::Gps};  // systems used; others are ignored [R]
