@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "ommgps/pipeline/trip_batch.hpp"
+#include "progress.hpp"
 #include "trip_options.hpp"
 
 namespace ommgps::cli {
@@ -61,14 +62,18 @@ int runBatch(int argc, char** argv) {
   pipeline::TripBatch batch(batch_options, runParameters(args));
   std::vector<std::string> rows;
   long failed = 0;
-  for (const auto& trip : trips) {
-    const pipeline::TripOutcome outcome = batch.run(trip);
-    if (!outcome.report) {
-      ++failed;
-      std::cerr << "ommgps batch: trip '" << trip.id << "' (line " << trip.line
-                << " of the list): " << outcome.error << "\n";
+  {
+    Progress line(args.has("quiet"));
+    for (const auto& trip : trips) {
+      line.bar(static_cast<long>(rows.size()), static_cast<long>(trips.size()), trip.id);
+      const pipeline::TripOutcome outcome = batch.run(trip);
+      if (!outcome.report) {
+        ++failed;
+        std::cerr << "ommgps batch: trip '" << trip.id << "' (line " << trip.line
+                  << " of the list): " << outcome.error << "\n";
+      }
+      rows.push_back(pipeline::summaryRow(outcome));
     }
-    rows.push_back(pipeline::summaryRow(outcome));
   }
   if (const auto path = args.get("summary")) pipeline::writeSummary(*path, rows);
   if (!args.has("quiet")) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/spp_correction.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
 #include "ommgps/gnss/spp_validation.hpp"
@@ -186,7 +187,6 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
   ASSERT_GE(epoch.sats.size(), 6u);
   epoch.sats[2].signals[0].value += 80.0;
   const SppAiding a = apriori();
-  o.validate = true;
   const SppSolution flagged = SppSolver(o).solve(epoch, nav_, &a);
   EXPECT_EQ(flagged.status, SppStatus::ValidationFailed);
   EXPECT_NE(flagged.reason.find("chi-square"), std::string::npos);
@@ -196,10 +196,35 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
   ASSERT_EQ(s.excluded.size(), 1u);
   EXPECT_EQ(s.excluded[0], epoch.sats[2].sat);
   EXPECT_LT((s.position - truth_.position).norm(), 1e-3);
-  // Off by default: the fault goes into the solution.
-  const SppSolution plain = SppSolver().solve(epoch, nav_, &a);
+  // The default validates (issue 15): flagged as above, not passed on as ok.
+  EXPECT_EQ(SppSolver().solve(epoch, nav_, &a).status, SppStatus::ValidationFailed);
+  // Without validation the fault goes into the solution.
+  o.validate = o.raim_fde = false;
+  const SppSolution plain = SppSolver(o).solve(epoch, nav_, &a);
   EXPECT_TRUE(plain.ok());
   EXPECT_GT((plain.position - truth_.position).norm(), 5.0);
+}
+
+// ALGORITHMS.md 7.7 by hand, without atmosphere (no iono or tropo variance): 1/w =
+// a^2 + (b/sin el)^2 + URA^2 + cb^2, and a^2 + b^2/sin el for the RTKLIB 2.4.2 form; the
+// synthetic records' accuracy 2.0 m is URA index 0, 2.4 m.
+TEST_F(SppSolverTest, ElevationWeightsByHand) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const Geodetic geo = ecefToGeodetic(truth_.position);
+  const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
+  ASSERT_GE(candidates.size(), 5u);
+  for (const SppCandidate& c : candidates) {
+    SppSatellite squared, linear;
+    MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, squared);
+    SppOptions lin = o;
+    lin.weighting = SppWeighting::ElevationLinear;
+    MeasurementModel(lin, nav_).evaluate(c, epochTime(), truth_.position, geo, false, linear);
+    const double s = std::sin(squared.azel.elevation);
+    EXPECT_NEAR(1.0 / squared.weight, 0.09 + 0.09 / (s * s) + 2.4 * 2.4 + 0.09, 1e-12);
+    EXPECT_NEAR(1.0 / linear.weight, 0.09 + 0.09 / s + 2.4 * 2.4 + 0.09, 1e-12);
+  }
 }
 
 TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {

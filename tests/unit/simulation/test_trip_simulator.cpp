@@ -178,7 +178,9 @@ struct WrittenTrip {
 // Mean horizontal error of plain (unaided, unvalidated) SPP over the trip, from the files.
 double meanSppError(const std::filesystem::path& dir) {
   WrittenTrip trip(dir);
-  const gnss::SppSolver solver;
+  gnss::SppOptions plain;
+  plain.validate = false;
+  const gnss::SppSolver solver(plain);
   gnss::ObservationEpoch e;
   Vec3 antenna;
   double sum = 0.0;
