@@ -109,7 +109,7 @@ def test_fleet_writes_what_batch_writes(trips, reference, tmp_path):
     status, stderr, summary_rows = fleet(tmp_path, rows)
     assert status == 0, stderr
     expected_outputs, expected_summary = reference
-    assert len(expected_outputs) == 16 * 4  # positions and three tables beside them
+    assert len(expected_outputs) == 16 * 5  # positions and four tables beside them
     assert outputs(tmp_path) == expected_outputs
     assert len(summary_rows) == 1 + 16 and summary_rows == expected_summary
     assert all(row[1] == "ok" for row in summary_rows[1:])
@@ -162,7 +162,7 @@ def test_a_broken_trip_is_reported_and_the_others_complete(trips, reference, tmp
     assert [r[0] for r in summary_rows[1:] if r[1] != "ok"] == ["broken"]
     expected_outputs, _ = reference
     got = outputs(tmp_path / "fleet")
-    assert len(got) == 15 * 4
+    assert len(got) == 15 * 5
     assert all(expected_outputs[name] == data for name, data in got.items())
 
 

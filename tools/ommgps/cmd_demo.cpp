@@ -82,12 +82,23 @@ int runDemo(int argc, char** argv) {
   run.streams.pulses_per_metre = scenario.odometer.pulses_per_metre;
   run.beacons = (trip / sim::TripFiles::kBeacons).string();
   run.truth = (trip / sim::TripFiles::kTruth).string();
-  run.output = (out / "sample-match.gpkg").string();
-  std::cout << "Matching with OMMGPS:\n";
-  const auto report = runWithProgress(setup, run, params, false);
-  pipeline::writeReportJson((out / "sample-report.json").string(), report, params);
-  std::cout << "\nwrote " << run.output << " (open it in QGIS) and "
-            << (out / "sample-report.json").string() << "\n";
+
+  // Both estimators on the same trip: the paper's loop beside the tight estimator, the
+  // default's outputs as sample-match.gpkg, the other's with its name.
+  std::vector<std::pair<std::string, pipeline::TripRunReport>> reports;
+  for (const auto kind : {engine::EstimatorKind::paper, engine::EstimatorKind::tight}) {
+    io::RunParameters p = params;
+    p.engine.estimator = kind;
+    const std::string name(engine::estimatorName(kind));
+    const bool chosen = kind == params.engine.estimator;
+    run.output = (out / (chosen ? "sample-match.gpkg" : "sample-match-" + name + ".gpkg")).string();
+    std::cout << "Matching with the " << name << " estimator:\n";
+    reports.emplace_back(name, runWithProgress(setup, run, p, false));
+    const fs::path json = out / (chosen ? "sample-report.json" : "sample-report-" + name + ".json");
+    pipeline::writeReportJson(json.string(), reports.back().second, p);
+    std::cout << "wrote " << run.output << " and " << json.string() << "\n\n";
+  }
+  std::cout << pipeline::estimatorComparison(reports);
   return 0;
 }
 

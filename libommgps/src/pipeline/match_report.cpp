@@ -194,4 +194,27 @@ std::string paperTables(const TripRunReport& r) {
   return o.str();
 }
 
+std::string estimatorComparison(
+    const std::vector<std::pair<std::string, TripRunReport>>& named_reports) {
+  std::ostringstream o;
+  o << "Estimators side by side (m; beacons: Table 2's mean / sd / max; truth: every epoch)\n"
+    << "  estimator  track           beacon mean     sd    max   truth mean    p95  within "
+       "bound95\n";
+  for (const auto& [name, r] : named_reports) {
+    for (const auto& [track, e] :
+         {std::pair{"causal", &r.ommgps}, {"post-processed", &r.postprocessed}}) {
+      const auto* b = e->beacons ? &e->beacons->ommgps : nullptr;
+      const auto* t = e->truth ? &*e->truth : nullptr;
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-10s %-15s %11s %6s %6s %12s %6s %8s\n", name.c_str(),
+                    track, fmt(b ? b->mean : NAN).c_str(), fmt(b ? b->sd : NAN).c_str(),
+                    fmt(b ? b->max : NAN).c_str(), fmt(t ? t->total.mean : NAN, "%.2f").c_str(),
+                    fmt(t ? t->p95_total_m : NAN, "%.2f").c_str(),
+                    t && t->bounded ? (fmt(100.0 * t->within_bound95) + " %").c_str() : "-");
+      o << line;
+    }
+  }
+  return o.str();
+}
+
 }  // namespace ommgps::pipeline

@@ -1,1 +1,2 @@
-ommgps_test(test_engine SOURCES test_engine_fix_mode.cpp test_odometer_bridging.cpp LIBS ommgps::engine)
+ommgps_test(test_engine SOURCES test_engine_fix_mode.cpp test_odometer_bridging.cpp test_tight_parts.cpp
+  LIBS ommgps::engine)

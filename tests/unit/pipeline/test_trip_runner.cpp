@@ -160,7 +160,8 @@ class TripRunnerTest : public ::testing::Test {
           {s.time, s.position.point, s.position.s2, PositionSource::odometer});
     };
     r.report = *pipeline::runTrip(*setup_, o, params, [&](long, const engine::EpochSolution& e) {
-      const auto source = e.accepted ? PositionSource::gps_anchored : PositionSource::odometer;
+      const auto source = e.source == engine::PositionSource::gps ? PositionSource::gps_anchored
+                                                                  : PositionSource::odometer;
       if (e.position) r.ommgps.push_back({e.time, e.position->point, e.position->s2, source});
       if (e.raw) r.raw.push_back({e.time, e.raw->en});
       return true;

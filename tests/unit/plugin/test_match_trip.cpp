@@ -188,17 +188,22 @@ TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
   EXPECT_EQ(got, expected);
 }
 
+// A criterion of the paper's loop, and the estimator choice itself, set by their Processing
+// names.
 TEST_F(MatchTripTest, RegistryParameterIsSetThroughItsProcessingName) {
   auto p = rinexParameters();
+  p["ESTIMATOR_ESTIMATOR"] = "paper";
   p["MATCHING_MAX_DISTANCE_ERROR_M"] = 0.5;  // criterion 1 much tighter than the paper's 5 m
   p["SPP_SYSTEMS"] = "G";
   const auto run = runAlgorithm("matchtrip", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  ommgps::io::RunParameters params;
+  ommgps::io::RunParameters paper, params;
   const ommgps::io::ParameterRegistry registry;
+  registry.set(paper, "estimator", "paper");
+  params = paper;
   registry.set(params, "max_distance_error_m", "0.5");
   const Direct direct = runDirectRinex(params);
-  EXPECT_LT(direct.report.epochs.gps, runDirectRinex().report.epochs.gps);
+  EXPECT_LT(direct.report.epochs.gps, runDirectRinex(paper).report.epochs.gps);
   EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), direct.report.epochs.gps);
   expectSamePositions(features(run.outputs["OUTPUT"]), direct);
 }
@@ -348,8 +353,11 @@ void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
 // the route: the beacon errors runTrip's own evaluation gave, but for the route line it
 // takes from the track (chords between epochs instead of the offset route: on this trip one
 // beacon, at a bend, moves by 0.19 m; hence the tolerance kChord).
+// On the paper's loop (its raw fixes are written as it solves them).
 TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
-  const auto match = runAlgorithm("matchtrip", rinexParameters());
+  auto match_parameters = rinexParameters();
+  match_parameters["ESTIMATOR_ESTIMATOR"] = "paper";
+  const auto match = runAlgorithm("matchtrip", match_parameters);
   ASSERT_TRUE(match.ok) << match.errors.toStdString();
   const QVariantMap p{
       {"POSITIONS", match.outputs["OUTPUT"]}, {"RAW_FIXES", match.outputs["RAW_FIXES"]},
@@ -358,7 +366,9 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
   const double kChord = 0.25;  // m
-  expectRunTripsBeaconErrors(run, runDirectRinex().report, kChord, false);
+  ommgps::io::RunParameters paper;
+  ommgps::io::ParameterRegistry().set(paper, "estimator", "paper");
+  expectRunTripsBeaconErrors(run, runDirectRinex(paper).report, kChord, false);
   EXPECT_TRUE(fs::exists(out_ / "report.html"));
 
   auto neither = p;

@@ -516,7 +516,9 @@ TEST_F(PanelRunTest, WithoutBeaconsMatchesTheTripAndShowsItsEpochs) {
   ASSERT_TRUE(runAndWait());
   expectPositionsShown();
   saveScreenshot(*dock_);
-  EXPECT_EQ(dock_->errorPlot()->series().size(), 2);  // no beacon series
+  // The tight estimator's +-bound95_m band, then GPS and odometer epochs: no beacon series.
+  EXPECT_EQ(dock_->errorPlot()->series().size(), 3);
+  EXPECT_EQ(dock_->errorPlot()->series()[0].style, PlotSeries::Style::kBand);
   EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(), "–");
 }
 
@@ -538,10 +540,11 @@ TEST_F(PanelRunTest, WithBeaconsAlsoEvaluatesAndFillsTheTables) {
               1e-9);
   EXPECT_EQ(dock_->accuracyTable()->item(1, 2)->text(),
             QString::number(r.evaluation.value("GPS_ONLY_MEAN_ERROR").toDouble(), 'f', 1));
-  const auto& series = dock_->errorPlot()->series();  // GPS, odometer, OMMGPS, GPS only
-  ASSERT_EQ(series.size(), 4);
-  EXPECT_EQ(series[2].points.size(), r.beacon_accuracy->featureCount());
-  EXPECT_GT(series[3].points.size(), 0);
+  // The bound95_m band, GPS, odometer, OMMGPS, GPS only.
+  const auto& series = dock_->errorPlot()->series();
+  ASSERT_EQ(series.size(), 5);
+  EXPECT_EQ(series[3].points.size(), r.beacon_accuracy->featureCount());
+  EXPECT_GT(series[4].points.size(), 0);
 }
 
 TEST_F(PanelRunTest, CancelStopsTheRunAndSaysSo) {

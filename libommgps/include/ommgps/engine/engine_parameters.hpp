@@ -52,7 +52,9 @@ enum class EstimatorKind {
 };
 
 struct EngineParameters {
-  EstimatorKind estimator = EstimatorKind::paper;
+  // The more accurate on both smartLoc Berlin and the simulated london-canyon trips (README
+  // "The tight estimator"); the paper's loop stays exactly as it was with estimator=paper.
+  EstimatorKind estimator = EstimatorKind::tight;
   TightParameters tight;       // the tight estimator's own numbers; it shares spp, height, route
   gnss::SppOptions spp;        // single point positioning, §7
   HeightAidingParams height;   // §7.8

@@ -3,6 +3,8 @@
 // paper-style tables (Tables 1-3 of Taylor et al. 2006) as text.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ommgps/pipeline/trip_runner.hpp"
 
@@ -17,5 +19,11 @@ void writeReportJson(const std::string& path, const TripRunReport& report,
                      const io::RunParameters& params);
 
 std::string paperTables(const TripRunReport& report);
+
+// Estimators side by side on one trip: Table 2's columns at the beacons (mean, sd, max of
+// the causal and the post-processed track) and the per-epoch truth error (mean, p95, share
+// within bound95_m), a row each.
+std::string estimatorComparison(
+    const std::vector<std::pair<std::string, TripRunReport>>& named_reports);
 
 }  // namespace ommgps::pipeline

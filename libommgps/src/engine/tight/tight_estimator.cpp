@@ -30,6 +30,15 @@ constexpr double kUnknownDriftSigma_mps = 1e3;
 constexpr double kUnknownSpeedSigma_mps = 10.0;
 constexpr double kStepSpeedSigma_mps = 1.0;  // the first speed from an odometer step
 
+// The raw fix whose accuracy the trip estimates is the plain single point solution a
+// receiver would give, not validated: a fix that fails the chi-square test is exactly one
+// whose error the estimator should tell.
+gnss::SppOptions receiverFix(gnss::SppOptions o) {
+  o.validate = false;
+  o.raim_fde = false;
+  return o;
+}
+
 std::vector<gnss::System> clockSystems(const gnss::SppOptions& o) {
   std::vector<gnss::System> out;
   for (const auto s : o.systems) {
@@ -47,7 +56,7 @@ struct TightEstimator::State {
         params(p),
         tp(params.tight),
         curve(c.route, c.frames, c.terrain, p.height.antenna_height_m),
-        solver(p.spp),
+        solver(receiverFix(p.spp)),
         clocks(c.navigation ? clockSystems(p.spp) : std::vector<gnss::System>{}),
         filter(static_cast<int>(clocks.size()), tp),
         sink(std::move(s)),
@@ -314,7 +323,8 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
 EstimateState TightEstimator::State::estimateOf(const Gaussian& g, int nsat_used) const {
   EstimateState e;
   e.sigma_along_m = std::sqrt(g.P(kChainage, kChainage));
-  e.bound95_m = horizontalBound95(e.sigma_along_m, tp.route_sigma_m);
+  // The route line's own error is along it as well as across (ALGORITHMS.md 12).
+  e.bound95_m = horizontalBound95(std::hypot(e.sigma_along_m, tp.route_sigma_m), tp.route_sigma_m);
   e.speed_mps = g.x[kSpeed];
   e.odo_scale = g.x[kScale];
   if (filter.hasClocks()) e.clock_bias_m = g.x[kFirstClock];

@@ -22,14 +22,17 @@ struct TightParameters {
   // this, the variance is multiplied by this / dt, so a 5 Hz receiver does not count one
   // reflection five times a second.
   double pr_correlation_s = 1.0;
-  double doppler_sigma_mps = 0.3;  // m/s, range-rate sigma from D (before C/N0 weighting)
-  double fix_sigma_m = 5.0;        // m, along-route sigma of a GPS-derived fix (--fixes)
+  // m/s, range-rate sigma from D (before C/N0 weighting). Not the receiver's 0.05 m/s: a
+  // reflection off a wall across the street reverses the along-street part of the Doppler,
+  // and at 0.3 m/s such rates pulled smartLoc's speed 10 % low.
+  double doppler_sigma_mps = 1.0;
+  double fix_sigma_m = 5.0;  // m, along-route sigma of a GPS-derived fix (--fixes)
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
   int irls_iterations = 6;
   // Normalised post-fit residual beyond which a measurement is dropped for the epoch
-  // (used = false); Cauchy weights there are already below 0.02.
-  double gate_sigmas = 15.0;
+  // (used = false); the Cauchy weight there is 0.1.
+  double gate_sigmas = 6.0;
 
   // Motion: s_k+1 = s_k + scale * dd + w, sigma(w) = a + b |dd| (with an odometer), else
   // constant speed driven by acceleration noise.

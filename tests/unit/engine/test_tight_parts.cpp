@@ -1,0 +1,186 @@
+// The pieces of the tight estimator against hand computations: the 95 % bound of a 2D
+// Gaussian, the robust update voting down a reflected signal, the chainage search telling
+// apart the two legs of a street passed twice, and the block smoother against a full RTS.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "ommgps/engine/tight/block_smoother.hpp"
+#include "ommgps/engine/tight/chainage_search.hpp"
+#include "ommgps/engine/tight/horizontal_bound.hpp"
+#include "ommgps/engine/tight/route_filter.hpp"
+
+using namespace ommgps;
+using namespace ommgps::engine;
+
+namespace {
+
+// Closed forms: one sigma alone, 1.95996 sigma (the normal 97.5 % point); both equal, the
+// Rayleigh radius sigma sqrt(-2 ln 0.05) = 2.44775 sigma.
+TEST(HorizontalBound95, MatchesTheClosedFormsAtBothEnds) {
+  EXPECT_NEAR(horizontalBound95(3.0, 0.0), 3.0 * 1.959964, 3.0 * 1e-4);
+  EXPECT_NEAR(horizontalBound95(0.0, 2.0), 2.0 * 1.959964, 2.0 * 1e-4);
+  EXPECT_NEAR(horizontalBound95(2.0, 2.0), 2.0 * std::sqrt(-2.0 * std::log(0.05)), 2.0 * 1e-4);
+  EXPECT_EQ(horizontalBound95(0.0, 0.0), 0.0);
+}
+
+// In between, the radius holds 95 % of a 2D Gaussian: a fine polar quadrature of the
+// density over the disk, independent of the bound's own along-track integration.
+TEST(HorizontalBound95, HoldsNinetyFivePercentInBetween) {
+  for (const double q : {0.1, 0.37, 0.5, 0.81}) {
+    const double a = 1.0, c = q, r = horizontalBound95(a, c);
+    double p = 0.0;
+    const int nr = 800, nt = 720;
+    for (int i = 0; i < nr; ++i) {
+      const double rho = (i + 0.5) * r / nr;
+      for (int j = 0; j < nt; ++j) {
+        const double t = (j + 0.5) * 2 * M_PI / nt;
+        const double x = rho * std::cos(t), y = rho * std::sin(t);
+        p += std::exp(-0.5 * (x * x / (a * a) + y * y / (c * c))) * rho;
+      }
+    }
+    p *= (r / nr) * (2 * M_PI / nt) / (2 * M_PI * a * c);
+    EXPECT_NEAR(p, 0.95, 5e-4) << "sigma ratio " << q;
+  }
+}
+
+// Eight ranges z_j = a_j s + c (a chainage and a clock) with a weak prior; one is 60 m long
+// (a reflection). The robust update gives it a weight near 0 and keeps s within 1 m.
+TEST(RouteFilter, VotesDownOneReflectedRange) {
+  TightParameters p;
+  RouteFilter f(1, p);
+  Gaussian g;
+  g.x = Eigen::VectorXd::Zero(f.dimension());
+  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 1e6;
+  g.x[kChainage] = 95.0;  // the truth is 100 m, the clock 37 m
+  f.reset(g);
+  const std::vector<double> a = {-0.9, -0.6, -0.3, 0.1, 0.4, 0.7, 0.95, -0.2};
+  std::vector<double> z;
+  for (double aj : a) z.push_back(aj * 100.0 + 37.0);
+  z[3] += 60.0;
+  // The first iterate's clock is the median residual at the prior, as the estimator profiles
+  // it (RangeMeasurements::withProfiledClocks): here 37 + 100 a - 95 a of the middle ranges.
+  std::vector<double> at_prior;
+  for (std::size_t j = 0; j < a.size(); ++j) at_prior.push_back(z[j] - a[j] * 95.0);
+  std::nth_element(at_prior.begin(), at_prior.begin() + 4, at_prior.end());
+  Eigen::VectorXd start = g.x;
+  start[kFirstClock] = at_prior[4];
+  const UpdateResult r = f.update(
+      [&](const Eigen::VectorXd& x, Linearisation& m) {
+        const int n = static_cast<int>(a.size());
+        m.residual.resize(n);
+        m.sigma = Eigen::VectorXd::Constant(n, 2.0);
+        m.H = Eigen::MatrixXd::Zero(n, x.size());
+        for (int j = 0; j < n; ++j) {
+          m.residual[j] = z[j] - (a[j] * x[kChainage] + x[kFirstClock]);
+          m.H(j, kChainage) = a[j];
+          m.H(j, kFirstClock) = 1.0;
+        }
+      },
+      start);
+  EXPECT_NEAR(f.state().x[kChainage], 100.0, 1.0);
+  EXPECT_NEAR(f.state().x[kFirstClock], 37.0, 1.0);
+  EXPECT_LT(r.weight[3], 0.02);
+  EXPECT_FALSE(r.used[3]);
+  for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
+}
+
+// A street 500 m long passed out (chainage 0-500) and back (500-1000): position s and
+// 1000 - s are the same place. Each epoch's cost cannot tell them apart, but the motion
+// can: the vehicle moves on by 10 m an epoch, which on the wrong leg means going back.
+TEST(ChainageSearch, TellsTheTwoLegsOfAStreetPassedTwiceApartByTheMotion) {
+  ChainageSearch search(0.0, 1000.0, 1.0);
+  const auto place = [](double s) { return s <= 500.0 ? s : 1000.0 - s; };
+  double truth = 120.0;
+  for (int epoch = 0; epoch < 8; ++epoch) {
+    if (epoch > 0) {
+      truth += 10.0;
+      search.move(10.0, 0.5);
+    }
+    search.observe([&](double s) {
+      const double d = place(s) - place(truth);
+      return 0.5 * d * d / (3.0 * 3.0);  // a 3 m sigma fix of the place
+    });
+  }
+  const auto peak = search.peak(search.mode(), 10.0);
+  EXPECT_NEAR(peak.mean, truth, 1.5);
+  EXPECT_GT(peak.mass, 0.99);
+  // One epoch alone leaves both legs equally likely.
+  ChainageSearch once(0.0, 1000.0, 1.0);
+  once.observe([&](double s) { return 0.5 * std::pow((place(s) - place(120.0)) / 3.0, 2); });
+  EXPECT_NEAR(once.peak(120.0, 10.0).mass, 0.5, 0.01);
+}
+
+// A random walk observed directly: with a lag longer than the trip the block smoother is
+// the full RTS smoother, computed here by its textbook recursion over the whole series.
+TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
+  const int n = 40;
+  const double q = 0.3, r = 2.0;
+  std::vector<double> z(n);
+  for (int k = 0; k < n; ++k) z[k] = std::sin(0.3 * k) * 5.0 + (k % 3) * 0.7;
+  std::vector<double> xf(n), pf(n), xp(n), pp(n);
+  double x = z[0], p = r;
+  xf[0] = x;
+  pf[0] = p;
+  for (int k = 1; k < n; ++k) {
+    xp[k] = x;
+    pp[k] = p + q;
+    const double gain = pp[k] / (pp[k] + r);
+    x = xp[k] + gain * (z[k] - xp[k]);
+    p = (1 - gain) * pp[k];
+    xf[k] = x;
+    pf[k] = p;
+  }
+  std::vector<double> xs(n), ps(n);
+  xs[n - 1] = xf[n - 1];
+  ps[n - 1] = pf[n - 1];
+  for (int k = n - 2; k >= 0; --k) {
+    const double g = pf[k] / pp[k + 1];
+    xs[k] = xf[k] + g * (xs[k + 1] - xp[k + 1]);
+    ps[k] = pf[k] + g * g * (ps[k + 1] - pp[k + 1]);
+  }
+  std::vector<double> got_x, got_p;
+  BlockSmoother<int> smoother(1e6, [&](const int&, const Gaussian& s) {
+    got_x.push_back(s.x[0]);
+    got_p.push_back(s.P(0, 0));
+  });
+  const auto gaussian = [](double mean, double var) {
+    return Gaussian{Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var)};
+  };
+  const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
+  smoother.start(t0, gaussian(xf[0], pf[0]), 0);
+  for (int k = 1; k < n; ++k) {
+    smoother.add(t0 + double(k), gaussian(xf[k], pf[k]), gaussian(xp[k], pp[k]),
+                 Eigen::MatrixXd::Identity(1, 1), k);
+  }
+  smoother.flush();
+  ASSERT_EQ(got_x.size(), static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    EXPECT_NEAR(got_x[k], xs[k], 1e-12) << k;
+    EXPECT_NEAR(got_p[k], ps[k], 1e-12) << k;
+  }
+}
+
+// With a short lag every epoch is delivered once, in time order, and only once at least the
+// lag of later epochs has been seen: memory is bounded by the lag, not the trip.
+TEST(BlockSmoother, AShortLagDeliversEveryEpochInOrder) {
+  std::vector<int> order;
+  BlockSmoother<int> smoother(5.0, [&](const int& k, const Gaussian&) { order.push_back(k); });
+  const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
+  const Gaussian g{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1)};
+  smoother.start(t0, g, 0);
+  for (int k = 1; k < 100; ++k) {
+    smoother.add(t0 + double(k), g, g, Eigen::MatrixXd::Identity(1, 1), k);
+    if (!order.empty()) {
+      EXPECT_LE(order.back(), k - 5);  // at least the lag behind
+    }
+  }
+  smoother.flush();
+  ASSERT_EQ(order.size(), 100u);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(order[k], k);
+}
+
+}  // namespace

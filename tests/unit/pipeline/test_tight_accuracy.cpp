@@ -1,0 +1,148 @@
+// From RINEX to the truth, end to end: the tight estimator on the simulated sample canyon
+// trip and on the real smartLoc Berlin drive, each scored over every epoch of its truth.
+// The bounds are the measured figures with a margin: regression guards, not timings.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "ommgps/io/csv_table.hpp"
+#include "ommgps/pipeline/trip_runner.hpp"
+#include "ommgps/simulation/trip_simulator.hpp"
+#include "test_support.hpp"
+
+using namespace ommgps;
+namespace fs = std::filesystem;
+using Files = sim::TripFiles;
+
+namespace {
+
+struct Scores {
+  pipeline::TripRunReport report;
+  double scale_error = 0.0;  // mean |odo_scale - truth| over the trip's second half
+};
+
+io::RunParameters tight(const std::vector<std::string>& assignments = {}) {
+  io::RunParameters p;
+  const io::ParameterRegistry registry;
+  registry.set(p, "estimator", "tight");
+  for (const auto& a : assignments) registry.assign(p, a);
+  return p;
+}
+
+// The sample canyon trip (london-canyon on the bundled route and DTM, seed 1).
+TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
+  const fs::path dir = test::scratchDir("tight-accuracy-canyon");
+  const fs::path data = test::sourceDir() / "data";
+  auto scenario = sim::presetParameters("london-canyon");
+  scenario.seed = 1;
+  sim::simulateTrip(scenario, io::readRouteLine((data / "sample-route.geojson").string(), {}),
+                    (data / "sample-dtm.tif").string(), dir);
+  pipeline::TripSetupOptions so;
+  so.route = (dir / Files::kRoute).string();
+  so.dtm = (dir / Files::kDtm).string();
+  so.navigation = {(dir / Files::kNavigation).string()};
+  const io::RunParameters params = tight();
+  const pipeline::TripSetup setup(so, params.engine.route);
+  pipeline::TripRunOptions o;
+  o.streams.observations = (dir / Files::kObservations).string();
+  o.streams.odometer = (dir / Files::kOdometer).string();
+  o.streams.pulses_per_metre = scenario.odometer.pulses_per_metre;
+  o.truth = (dir / Files::kTruth).string();
+  o.output = (dir / "tight.csv").string();
+  const auto report = *pipeline::runTrip(setup, o, params);
+  const auto& causal = *report.ommgps.truth;
+  const auto& smoothed = *report.postprocessed.truth;
+  // Measured: smoothed 2.14 m mean, causal 2.68 m; 1398 of 1399 epochs.
+  EXPECT_LT(smoothed.total.mean, 2.5);
+  EXPECT_LT(causal.total.mean, 3.0);
+  EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
+  EXPECT_GT(smoothed.within_bound95, 0.70);
+  EXPECT_LE(smoothed.within_bound95, 1.0);
+  ASSERT_TRUE(report.raw_error_estimate);
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 1.0);  // measured 0.52 m
+
+  // The odometer scale against the simulator's own, over the second half (the first is
+  // the run-in): measured 0.28 %.
+  io::CsvTable truth(o.truth), smoothed_rows((dir / "tight-postprocessed.csv").string());
+  std::map<std::string, double> true_scale;
+  const auto ts = truth.require("time", "time"), tk = truth.require("odometer_scale", "scale");
+  while (truth.next()) true_scale[truth.field(ts)] = truth.number(tk);
+  const auto st = smoothed_rows.require("time", "time");
+  const auto sk = smoothed_rows.require("odo_scale", "scale");
+  std::vector<double> errors;
+  while (smoothed_rows.next()) {
+    const auto it = true_scale.find(smoothed_rows.field(st));
+    if (it != true_scale.end()) errors.push_back(std::fabs(smoothed_rows.number(sk) - it->second));
+  }
+  ASSERT_GT(errors.size(), 1000u);
+  double sum = 0.0;
+  for (std::size_t i = errors.size() / 2; i < errors.size(); ++i) sum += errors[i];
+  EXPECT_LT(sum / (errors.size() - errors.size() / 2), 0.005);
+}
+
+// smartLoc Berlin Potsdamer Platz: route = the reference path, no offset, the stand-in DTM
+// from the reference heights, the real wheel odometer (tools/smartloc_convert.py).
+class SmartLocTight : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    OMMGPS_REQUIRE_SHARED("smartloc-berlin-potsdamer-platz/Berlin_Potsdamer_Platz.obs");
+    // ctest runs each case as a process of its own, in parallel: a folder for each.
+    dir_ = test::scratchDir(std::string("tight-accuracy-smartloc-") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const std::string convert =
+        "/usr/bin/python3 " + (test::sourceDir() / "tools" / "smartloc_convert.py").string() + " " +
+        (test::sharedData() / kSet).string() + " " + dir_.string() + " > /dev/null";
+    ASSERT_EQ(std::system(convert.c_str()), 0) << convert;
+  }
+
+  pipeline::TripRunReport run(bool odometer) const {
+    const io::RunParameters params = tight({"offset_m=0", "antenna_height_m=1.5", "systems=G,R"});
+    pipeline::TripSetupOptions so;
+    so.route = (dir_ / "route.geojson").string();
+    so.dtm = (dir_ / "dtm.tif").string();
+    so.frames.geoid = geo::GeoidModel::parse("none");
+    const fs::path data = test::sharedData() / kSet;
+    so.navigation = {(data / "brdc1580.16n").string(), (data / "brdc1580.16g").string()};
+    const pipeline::TripSetup setup(so, params.engine.route);
+    pipeline::TripRunOptions o;
+    o.streams.observations = (data / "Berlin_Potsdamer_Platz.obs").string();
+    if (odometer) o.streams.odometer = (dir_ / "odometer.csv").string();
+    o.truth = (dir_ / "truth.csv").string();
+    return *pipeline::runTrip(setup, o, params);
+  }
+
+  static constexpr const char* kSet = "smartloc-berlin-potsdamer-platz";
+  fs::path dir_;
+};
+
+TEST_F(SmartLocTight, WithTheWheelOdometer) {
+  const auto r = run(true);
+  const auto& smoothed = *r.postprocessed.truth;
+  const auto& causal = *r.ommgps.truth;
+  // Measured: smoothed 1.76 m mean, p95 3.79 m, 1372 of 1373 truth epochs, 98.9 % within
+  // bound95_m; causal 2.24 m; raw-fix error estimate 0.57 m from the true one (median).
+  EXPECT_LT(smoothed.total.mean, 2.5);
+  EXPECT_LT(smoothed.p95_total_m, 6.0);
+  EXPECT_GE(smoothed.matched + smoothed.unmatched, 1370u);
+  EXPECT_GE(smoothed.matched, 0.99 * (smoothed.matched + smoothed.unmatched));
+  EXPECT_LT(causal.total.mean, 4.0);
+  EXPECT_GE(smoothed.within_bound95, 0.90);
+  EXPECT_LE(smoothed.within_bound95, 0.995);
+  ASSERT_TRUE(r.raw_error_estimate);
+  EXPECT_GT(r.raw_error_estimate->n, 1300u);
+  EXPECT_LT(r.raw_error_estimate->median_abs_diff_m, 2.0);
+}
+
+TEST_F(SmartLocTight, WithoutAnOdometer) {
+  const auto r = run(false);
+  // Measured: smoothed 4.60 m mean, causal 4.53 m.
+  EXPECT_LT(r.postprocessed.truth->total.mean, 6.0);
+  EXPECT_LT(r.ommgps.truth->total.mean, 6.0);
+}
+
+}  // namespace
