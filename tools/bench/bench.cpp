@@ -159,8 +159,10 @@ fs::path simulateLongTrip(const Settings& s) {
 struct Row {
   std::string name;
   long epochs = 0;
-  Process parse, spp, match, match_csv, rtk;  // match: GeoPackage output; match_csv: CSV
-  bool has_match = false;
+  // match: GeoPackage output, match_csv: CSV, both with the default (tight) estimator;
+  // paper_csv: CSV with the paper's loop.
+  Process parse, spp, match, match_csv, paper_csv, rtk;
+  bool has_match = false, has_paper = false;
 };
 
 double rate(const Settings& s, long epochs, const Process& p) {
@@ -169,25 +171,31 @@ double rate(const Settings& s, long epochs, const Process& p) {
 }
 
 void printHeader() {
-  std::printf("%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s %7s\n",
-              "case", "epochs", "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "csv/s", "MB",
-              "rnx2rtkp/s", "MB", "spp/rtk", "mat/rtk", "csv/rtk", "MB m/r");
+  std::printf(
+      "%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s %7s "
+      "%7s\n",
+      "case", "epochs", "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "csv/s", "MB", "paper/s",
+      "MB", "rnx2rtkp/s", "MB", "spp/rtk", "mat/rtk", "csv/rtk", "pap/rtk", "MB m/r");
 }
 
 void printRow(const Settings& s, const Row& r) {
   const double rtk = rate(s, r.epochs, r.rtk);
   const double match = r.has_match ? rate(s, r.epochs, r.match) : NAN;
   const double csv = r.has_match ? rate(s, r.epochs, r.match_csv) : NAN;
+  const bool has_paper = r.has_paper;
+  const double paper = has_paper ? rate(s, r.epochs, r.paper_csv) : NAN;
   std::printf(
-      "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %7.2f "
-      "%7.2f %7.2f %7.2f\n",
+      "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f "
+      "%6.1f | %7.2f %7.2f %7.2f %7.2f %7.2f\n",
       r.name.c_str(), r.epochs, rate(s, r.epochs, r.parse), r.parse.peak_mb,
       rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, csv,
-      r.has_match ? r.match_csv.peak_mb : NAN, rtk, r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk,
-      match / rtk, csv / rtk, r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
-  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.match_csv, &r.rtk}) {
+      r.has_match ? r.match_csv.peak_mb : NAN, paper, has_paper ? r.paper_csv.peak_mb : NAN, rtk,
+      r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk, match / rtk, csv / rtk, paper / rtk,
+      r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
+  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.match_csv, &r.paper_csv, &r.rtk}) {
     const bool is_match = p == &r.match || p == &r.match_csv;
-    if (p->exit_code != 0 && (!is_match || r.has_match)) {
+    const bool skipped = (is_match && !r.has_match) || (p == &r.paper_csv && !r.has_paper);
+    if (p->exit_code != 0 && !skipped) {
       std::printf("  ^ a child failed (exit %d): see the logs in the work folder\n", p->exit_code);
     }
   }
@@ -240,13 +248,16 @@ std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& s
           "--quiet"};
 }
 
-// `match` (an `ommgps match` command line without --out) writing a GeoPackage, then CSV.
+// `match` (an `ommgps match` command line without --out) writing a GeoPackage, then CSV,
+// then CSV with the paper's loop.
 void queueMatch(Rounds& rounds, const Settings& s, Row& r, const std::vector<std::string>& match,
                 const fs::path& trip) {
-  r.has_match = true;
-  for (auto [into, out] : {std::pair{&r.match, "match.gpkg"}, {&r.match_csv, "match.csv"}}) {
+  r.has_match = r.has_paper = true;
+  for (auto [into, out] : {std::pair{&r.match, "match.gpkg"}, {&r.match_csv, "match.csv"},
+                           {&r.paper_csv, "match-paper.csv"}}) {
     std::vector<std::string> argv = match;
     argv.insert(argv.end(), {"--out", (trip / out).string()});
+    if (into == &r.paper_csv) argv.insert(argv.end(), {"--param", "estimator=paper"});
     rounds.add(*into, std::move(argv), s.work / (r.name + "." + out + ".log"));
   }
 }

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""The paper's loop and the tight estimator side by side, in one run, scored over every
+epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
+
+  smartLoc Berlin   ../shared/data/smartloc-berlin-potsdamer-platz (tools/smartloc_convert.py:
+                    route = the reference path, no offset, the stand-in DTM, the wheel
+                    odometer; systems G,R, antenna 1.5 m); rnx2rtkp mask 15, broadcast
+                    ionosphere, Saastamoinen, RAIM-FDE on, G+R, scored on the epochs it solves
+  london-canyon     `ommgps simulate` on data/sample-route.geojson, seeds 1-8
+
+Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
+"""
+
+import datetime
+import json
+import math
+import os
+import subprocess
+import sys
+
+from osgeo import osr
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def report_line(name, report):
+    t, p = report.get("truth", {}), report.get("postprocessed", {}).get("truth", {})
+    within = lambda r: r.get("uncertainty", {}).get("within_bound95")
+    fmt = lambda v: "%.3f" % v if isinstance(v, float) else "-"
+    total = report["epochs"]["total"]
+    raw = report.get("raw_error_estimate", {}).get("median_abs_diff_m")
+    return ("  %-22s causal %6.2f / %6.2f m  smoothed %6.2f / %6.2f m  positioned %5.1f %%  "
+            "within bound95 %s / %s  raw-error diff %s m" %
+            (name, t.get("mean", math.nan), t.get("p95", math.nan), p.get("mean", math.nan),
+             p.get("p95", math.nan), 100.0 * p.get("n", t.get("n", 0)) / max(1, total),
+             fmt(within(report)), fmt(within(report.get("postprocessed", {}))), fmt(raw)))
+
+
+def match(exe, out, args):
+    subprocess.run([exe, "match", *args, "--out", out + ".csv", "--report", out + ".json",
+                    "--quiet"], check=True)
+    return json.load(open(out + ".json"))
+
+
+def rnx2rtkp_errors(work, obs, navs, truth_csv):
+    conf = os.path.join(work, "spp.conf")
+    with open(conf, "w") as f:
+        f.write("pos1-posmode=single\npos1-frequency=l1\npos1-elmask=15\npos1-ionoopt=brdc\n"
+                "pos1-tropopt=saas\npos1-navsys=5\npos1-raimfde=on\nout-solformat=xyz\n")
+    pos = os.path.join(work, "rnx2rtkp.pos")
+    subprocess.run(["rnx2rtkp", "-k", conf, "-o", pos, obs, *navs], check=True,
+                   stderr=subprocess.DEVNULL)
+    ecef, utm = osr.SpatialReference(), osr.SpatialReference()
+    ecef.ImportFromEPSG(4978)
+    utm.ImportFromEPSG(32633)
+    for s in (ecef, utm):
+        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    to_utm = osr.CoordinateTransformation(ecef, utm)
+    truth = {}
+    for line in open(truth_csv).readlines()[1:]:
+        t, x, y = line.split(",")[:3]
+        truth[t[11:22]] = (float(x), float(y))
+    errors = []
+    for line in open(pos):
+        if line.startswith("%"):
+            continue
+        p = line.split()
+        key = p[1][:10]
+        near = [k for k in truth if k.startswith(key)]
+        if not near:
+            continue
+        x, y = to_utm.TransformPoint(float(p[2]), float(p[3]), float(p[4]))[:2]
+        tx, ty = truth[near[0]]
+        errors.append(math.hypot(x - tx, y - ty))
+    return errors, len(truth)
+
+
+def smartloc(exe, work, shared):
+    data = os.path.join(shared, "smartloc-berlin-potsdamer-platz")
+    if not os.path.isdir(data):
+        print("smartLoc: %s absent, skipped" % data)
+        return
+    subprocess.run([sys.executable, os.path.join(HERE, "smartloc_convert.py"), data, work],
+                   check=True, stdout=subprocess.DEVNULL)
+    obs = os.path.join(data, "Berlin_Potsdamer_Platz.obs")
+    navs = [os.path.join(data, n) for n in ("brdc1580.16n", "brdc1580.16g")]
+    j = lambda n: os.path.join(work, n)
+    common = ["--route", j("route.geojson"), "--dtm", j("dtm.tif"), "--geoid", "none", "--obs",
+              obs, "--nav", navs[0], "--nav", navs[1], "--truth", j("truth.csv"), "--param",
+              "offset_m=0", "--param", "antenna_height_m=1.5", "--param", "systems=G,R"]
+    odo = ["--odometer", j("odometer.csv")]
+    print("smartLoc Berlin Potsdamer Platz (every truth epoch):")
+    errors, epochs = rnx2rtkp_errors(work, obs, navs, j("truth.csv"))
+    errors.sort()
+    print("  %-22s solves %d of %d epochs (%.1f %%): mean %.2f m, p95 %.2f m on those" %
+          ("rnx2rtkp, RAIM", len(errors), epochs, 100.0 * len(errors) / epochs,
+           sum(errors) / len(errors), errors[int(0.95 * (len(errors) - 1))]))
+    for name, args in (("paper", odo + ["--param", "estimator=paper"]),
+                       ("tight", odo + ["--param", "estimator=tight"]),
+                       ("tight, no odometer", ["--param", "estimator=tight"])):
+        print(report_line(name, match(exe, j(name.replace(", ", "-").replace(" ", "-")), common + args)))
+
+
+def canyon(exe, work):
+    data = os.path.join(ROOT, "data")
+    print("Simulated london-canyon on data/sample-route.geojson (every truth epoch):")
+    for seed in range(1, 9):
+        d = os.path.join(work, "seed%d" % seed)
+        subprocess.run([exe, "simulate", "--route", os.path.join(data, "sample-route.geojson"),
+                        "--dtm", os.path.join(data, "sample-dtm.tif"), "--preset",
+                        "london-canyon", "--seed", str(seed), "--out", d], check=True,
+                       stdout=subprocess.DEVNULL)
+        j = lambda n: os.path.join(d, n)
+        common = ["--route", j("route.gpkg"), "--dtm", j("dtm.tif"), "--obs",
+                  j("observations.rnx"), "--nav", j("navigation.rnx"), "--odometer",
+                  j("odometer.csv"), "--pulses-per-metre", "4", "--truth", j("truth.csv")]
+        for est in ("paper", "tight"):
+            r = match(exe, j(est), common + ["--param", "estimator=" + est])
+            print(report_line("seed %d %s" % (seed, est), r))
+
+
+def main(exe, work, shared=os.path.join(ROOT, "..", "shared", "data")):
+    os.makedirs(work, exist_ok=True)
+    smartloc(exe, os.path.join(work, "smartloc"), shared)
+    canyon(exe, os.path.join(work, "canyon"))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
