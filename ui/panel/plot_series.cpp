@@ -168,20 +168,27 @@ std::optional<PlotSeries> bound95Band(const QgsVectorLayer& positions) {
 
 QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions) {
   const QVector<int> f = requireFields(positions, {"time", "C", "Ct"});
+  // The tight estimator's own scale, where the layer has it (NULL under the paper's loop).
+  const int scale = positions.fields().lookupField(QStringLiteral("odo_scale"));
   PlotSeries c{QObject::tr("C (global factor)"), QColor(200, 40, 40), PlotSeries::Style::kLine};
   PlotSeries ct{QObject::tr("Ct (moving-window factor)"), QColor(240, 150, 30)};
+  PlotSeries estimated{QObject::tr("odometer scale (tight estimator)"), QColor(40, 110, 200),
+                       PlotSeries::Style::kLine};
   double first = std::numeric_limits<double>::infinity();
   forEachFeature(positions, [&](const QgsFeature& feature) {
     const double t = timeSeconds(feature.attribute(f[0]));
     if (std::isfinite(t)) first = std::min(first, t);
     addPoint(c, t, number(feature.attribute(f[1])), feature.id());
     addPoint(ct, t, number(feature.attribute(f[2])), feature.id());
+    if (scale >= 0) addPoint(estimated, t, number(feature.attribute(scale)), feature.id());
   });
-  for (PlotSeries* s : {&c, &ct}) {
+  QVector<PlotSeries> out;
+  for (PlotSeries* s : {&c, &ct, &estimated}) {
     for (PlotPoint& p : s->points) p.x -= first;
     sortByX(*s);
+    if (s != &estimated || !s->points.isEmpty()) out << *s;
   }
-  return {c, ct};
+  return out;
 }
 
 }  // namespace ommgps::plugin

@@ -443,7 +443,12 @@ class PanelRunTest : public PanelTest {
     ASSERT_GE(series.size(), 2);
     EXPECT_GT(series[0].points.size(), summary_.epochs / 2);  // open sky: GPS most of the time
     EXPECT_LE(series[0].points.size(), r.match.value("GPS_EPOCHS").toInt());
-    EXPECT_EQ(dock_->factorPlot()->series().size(), 2);
+    // C and Ct (NULL under the default tight estimator, so without points) and its own
+    // odometer scale.
+    const auto& factors = dock_->factorPlot()->series();
+    ASSERT_EQ(factors.size(), 3);
+    EXPECT_GT(factors[2].points.size(), summary_.epochs / 2);
+    for (const auto& p : factors[2].points) EXPECT_NEAR(p.y, 1.0, 0.05);
   }
 
   std::filesystem::path dir_;
