@@ -6,9 +6,14 @@
 
 namespace ommgps::engine {
 
+namespace {
+// Cells at most: a 4000 km route at 1 m. Longer, the cells grow, so memory stays bounded.
+constexpr double kMaxCells = 4e6;
+}  // namespace
+
 ChainageSearch::ChainageSearch(double s_min, double s_max, double cell)
-    : s_min_(s_min), cell_(cell) {
-  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((s_max - s_min) / cell)));
+    : s_min_(s_min), cell_(std::max(cell, (s_max - s_min) / kMaxCells)) {
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((s_max - s_min) / cell_)));
   p_.assign(n, 1.0 / static_cast<double>(n));
 }
 

@@ -70,7 +70,11 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
   for (const auto& c : sats) {
     gnss::SppSatellite u;
     model_.evaluate(c, epoch.time, reference, geo, true, u);
-    if (u.azel.elevation < mask) continue;
+    // A record that gives no finite state is no measurement (nor is one below the mask).
+    if (!std::isfinite(u.corrected_pseudorange_m) || !c.sat.position.allFinite() ||
+        !(u.azel.elevation >= mask)) {
+      continue;
+    }
     const auto obs = std::find_if(epoch.sats.begin(), epoch.sats.end(),
                                   [&](const auto& o) { return o.sat == c.sat.sat; });
     const auto sel = gnss::selectPseudorange(*obs);
@@ -91,7 +95,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
                   c.sat.variance_m2);
     const auto d = doppler(*obs, sel->code);
     const auto motion = d ? gnss::satelliteMotion(model_.navigation(), c.sat) : std::nullopt;
-    if (motion) {
+    if (motion && std::isfinite(*d) && motion->velocity.allFinite()) {
       r.has_rate = true;
       r.velocity = motion->velocity;
       r.range_rate_mps =

@@ -76,8 +76,14 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     x += info.ldlt().solve(g);
   }
   r.residual = m.residual;
+  const Eigen::MatrixXd P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  if (!x.allFinite() || !P.allFinite()) {  // a degenerate update: keep the prediction
+    r.weight.setZero();
+    r.used.assign(r.used.size(), false);
+    return r;
+  }
   state_.x = x;
-  state_.P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  state_.P = P;
   return r;
 }
 

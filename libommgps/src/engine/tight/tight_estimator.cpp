@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/tight/block_smoother.hpp"
@@ -156,9 +157,14 @@ bool TightEstimator::State::rawFromObservations(const EpochInput& in,
 
 void TightEstimator::State::rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const {
   RawFix raw;
-  raw.en = context.frames.toGrid({fix.lat, fix.lon, 0.0});
+  try {
+    raw.en = context.frames.toGrid({fix.lat, fix.lon, 0.0});
+    raw.ecef = context.frames.toEcef(raw.en, fix.height.value_or(0.0));
+  } catch (const std::domain_error& e) {  // a wild fix, far from the route
+    out.no_raw_reason = std::string("not on the route's grid: ") + e.what();
+    return;
+  }
   raw.h_ellipsoidal = fix.height.value_or(NAN);
-  raw.ecef = context.frames.toEcef(raw.en, fix.height.value_or(0.0));
   raw.nsat = fix.nsat;
   raw.pdop = fix.pdop;
   raw.hdop = fix.hdop;
@@ -185,6 +191,7 @@ TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput&
     m.ranges = !ranges->ranges().empty();
   } else if (in.fix) {
     rawFromFix(*in.fix, out);
+    if (!out.raw) return m;
     geo::ChainageWindow window;
     if (running) {
       const auto& g = filter.state();

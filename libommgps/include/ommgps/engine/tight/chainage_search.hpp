@@ -12,7 +12,8 @@ namespace ommgps::engine {
 
 class ChainageSearch {
  public:
-  // Cells of size cell (m) over [s_min, s_max] (m, 3D chainage), uniform prior.
+  // Cells of size cell (m; larger where the span would need more than 4 million) over
+  // [s_min, s_max] (m, 3D chainage), uniform prior.
   ChainageSearch(double s_min, double s_max, double cell);
 
   // The vehicle moved by ds (m) with a sigma (m): shift and Gaussian blur.
