@@ -48,6 +48,11 @@ else()
 endif()
 
 # Component qgis_plugin: the package is the QGIS plugin folder too. Debian's python3 reaches
-# it through a link from dist-packages (the .deb adds it).
+# it through a link from dist-packages (the .deb adds it). The extension is installed as a
+# target, so that a stripping install (CPack's) strips it like the other binaries.
 install(DIRECTORY ${OMMGPS_PACKAGE_DIR} DESTINATION share/qgis/python/plugins
-        COMPONENT qgis_plugin PATTERN __pycache__ EXCLUDE)
+        COMPONENT qgis_plugin PATTERN __pycache__ EXCLUDE PATTERN "_native*.so" EXCLUDE)
+if(OMMGPS_BUILD_PYTHON)
+  install(TARGETS ommgps_python LIBRARY DESTINATION share/qgis/python/plugins/ommgps
+          COMPONENT qgis_plugin)
+endif()
