@@ -209,9 +209,11 @@ double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const RouteCurv
 
 double RangeMeasurements::searchCost(const RouteCurve& curve, double s) const {
   const RouteCurve::Point p = curve.at(s);
+  // Called for every cell of the search: the buffers keep their storage between calls.
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
   thread_local std::vector<std::pair<double, double>> rates;
-  by_clock.assign(clocks_, {});
+  by_clock.resize(clocks_);
+  for (auto& values : by_clock) values.clear();
   rates.clear();
   const double v = forwardSpeed(ranges_, p);
   for (const auto& r : ranges_) {

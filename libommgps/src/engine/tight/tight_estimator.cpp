@@ -104,7 +104,7 @@ struct TightEstimator::State {
                            EpochSolution& out);
   void rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const;
   void finishRaw(RawFix raw, EpochSolution& out) const;
-  Measured measure(const EpochInput& in, double dt_gnss, EpochSolution& out);
+  Measured measure(const EpochInput& in, double correlation, EpochSolution& out);
   void searchStep(const Measured& m, std::optional<double> dd, double dt, double correlation);
   void start(const ChainageSearch::Peak& peak, std::optional<double> dd, double dt);
   int update(const Measured& m, double correlation, EpochSolution& out);
@@ -171,10 +171,10 @@ void TightEstimator::State::rawFromFix(const gnss::PositionFix& fix, EpochSoluti
   finishRaw(raw, out);
 }
 
-TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput& in, double dt_gnss,
+TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput& in,
+                                                               double correlation,
                                                                EpochSolution& out) {
   Measured m;
-  const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
   if (in.observations) {
     if (!model) throw InputError("engine", "observations were given but no navigation data");
     const auto sats = model->candidates(*in.observations);
@@ -395,7 +395,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
   const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
-  const Measured m = measure(in, dt_gnss, out);
+  const Measured m = measure(in, correlation, out);
   const bool was_running = running;
   if (!running) searchStep(m, dd, dt, correlation);
 
