@@ -18,7 +18,7 @@ import os
 import subprocess
 import sys
 
-from osgeo import osr
+from smartloc_compare import ecef_to_utm33
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -51,12 +51,7 @@ def rnx2rtkp_errors(work, obs, navs, truth_csv):
     pos = os.path.join(work, "rnx2rtkp.pos")
     subprocess.run(["rnx2rtkp", "-k", conf, "-o", pos, obs, *navs], check=True,
                    stderr=subprocess.DEVNULL)
-    ecef, utm = osr.SpatialReference(), osr.SpatialReference()
-    ecef.ImportFromEPSG(4978)
-    utm.ImportFromEPSG(32633)
-    for s in (ecef, utm):
-        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    to_utm = osr.CoordinateTransformation(ecef, utm)
+    to_utm = ecef_to_utm33()
     truth = {}
     for line in open(truth_csv).readlines()[1:]:
         t, x, y = line.split(",")[:3]

@@ -28,6 +28,16 @@ def seconds(hms):
     return int(h) * 3600 + int(m) * 60 + float(s) - T0
 
 
+def ecef_to_utm33():
+    """WGS 84 ECEF to UTM zone 33N (the smartLoc route's CRS), x/y in that order."""
+    ecef, utm = osr.SpatialReference(), osr.SpatialReference()
+    ecef.ImportFromEPSG(4978)
+    utm.ImportFromEPSG(32633)
+    for s in (ecef, utm):
+        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    return osr.CoordinateTransformation(ecef, utm)
+
+
 def main(exe, data, work, *match_options):
     here = os.path.dirname(os.path.abspath(__file__))
     subprocess.run([sys.executable, os.path.join(here, "smartloc_convert.py"), data, work], check=True)
@@ -47,12 +57,7 @@ def main(exe, data, work, *match_options):
 
     gt = [l.split() for l in open(os.path.join(data, "Berlin_Potsdamer_Platz_GT.txt")) if l.startswith("point3")]
     t = np.array([float(r[1]) for r in gt])
-    ecef, utm = osr.SpatialReference(), osr.SpatialReference()
-    ecef.ImportFromEPSG(4978)
-    utm.ImportFromEPSG(32633)
-    for s in (ecef, utm):
-        s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    to_utm = osr.CoordinateTransformation(ecef, utm)
+    to_utm = ecef_to_utm33()
     grid = np.array([to_utm.TransformPoint(*[float(v) for v in r[2:5]])[:2] for r in gt])
     truth = lambda tt: np.array([np.interp(tt, t, grid[:, 0]), np.interp(tt, t, grid[:, 1])])
     err = lambda tt, xy: float(np.hypot(*(np.asarray(xy) - truth(tt))))
