@@ -62,7 +62,7 @@ std::vector<gnss::System> parseSystems(const std::string& name, const std::strin
     const char c = text[i];
     if (c == ',' || c == ' ') continue;
     if (c != 'G' && c != 'R' && c != 'E' && c != 'C' && c != 'J') {
-      refuse(name, text, "a list of systems from G,R,E,C,J such as G,E");
+      refuse(name, text, "auto, or a list of systems from G,R,E,C,J such as G,E");
     }
     out.push_back(static_cast<gnss::System>(c));
   }
@@ -167,11 +167,18 @@ class TableBuilder {
 void addSpp(TableBuilder& t) {
   t.group("spp");
   t.add(
-      "systems", "G,R,E,C,J", "satellite systems used in the solution",
+      "systems", "auto|G,R,E,C,J",
+      "satellite systems used in the solution; auto: G for spp and the paper's loop, every "
+      "system for tight",
       [](RunParameters& p, const std::string& v) {
-        p.engine.spp.systems = parseSystems("systems", v);
+        p.engine.systems_auto = v == "auto";
+        p.engine.spp.systems =
+            p.engine.systems_auto ? gnss::SppOptions{}.systems : parseSystems("systems", v);
       },
-      [](const RunParameters& p) { return gnss::systemsText(p.engine.spp.systems); });
+      [](const RunParameters& p) {
+        return p.engine.systems_auto ? std::string("auto")
+                                     : gnss::systemsText(p.engine.spp.systems);
+      });
   t.real("elevation_mask_deg", "deg", "elevation mask at the a priori position",
          FIELD(engine.spp.elevation_mask_deg), 0.0, 90.0);
   t.integer("max_satellites", "", "keep only the N highest satellites (0: all)",
@@ -417,6 +424,16 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.pr_correlation_s), 0.0);
   t.real("doppler_sigma_mps", "m/s", "range-rate sigma from Doppler",
          FIELD(engine.tight.doppler_sigma_mps), 1e-4);
+  t.boolean("tdcp", "time-differenced carrier phase over continuous arcs",
+            FIELD(engine.tight.tdcp));
+  t.real("tdcp_sigma_m", "m", "sigma of one carrier phase difference, before C/N0 weighting",
+         FIELD(engine.tight.tdcp_sigma_m), 1e-4);
+  t.real("tdcp_path_sigma_mps", "m/s", "motion off the route line, against the carrier steps",
+         FIELD(engine.tight.tdcp_path_sigma_mps), 0.0);
+  t.real("tdcp_max_gap_s", "s", "longest epoch spacing a carrier arc is taken to span",
+         FIELD(engine.tight.tdcp_max_gap_s), 0.0);
+  t.real("tdcp_doppler_gate_m", "m", "a carrier step this far from the Doppler's is not used",
+         FIELD(engine.tight.tdcp_doppler_gate_m), 0.0);
   t.real("fix_sigma_m", "m", "along-route sigma of a GPS-derived fix",
          FIELD(engine.tight.fix_sigma_m), 1e-3);
   t.choice<RobustLoss>("robust_loss", "per-satellite robust weighting",
@@ -444,6 +461,8 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.clock_rw_m), 1e-3);
   t.real("clock_drift_rw_mps", "m/s/sqrt(s)", "receiver clock drift random walk",
          FIELD(engine.tight.clock_drift_rw_mps), 1e-4);
+  t.real("clock_jump_m", "m", "a clock this far from its prediction has jumped: restart it",
+         FIELD(engine.tight.clock_jump_m), 1.0);
   t.real("route_sigma_m", "m", "error of the route line itself (cross-track and along)",
          FIELD(engine.tight.route_sigma_m), 0.0);
   t.real("init_grid_m", "m", "cell of the chainage search", FIELD(engine.tight.init_grid_m), 0.05,

@@ -251,8 +251,9 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   report.notes = setup.notes();
   const TripStreams streams = withParameters(o.streams, params);
   if (streams.odometer.empty() && params.engine.estimator == engine::EstimatorKind::paper) {
-    throw InputError("odometer", "the paper's loop walks the route by the odometer: give an "
-                                 "odometer file, or use estimator=tight, which runs without one");
+    throw InputError("odometer",
+                     "the paper's loop walks the route by the odometer: give an "
+                     "odometer file, or use estimator=tight, which runs without one");
   }
   if (!streams.observations.empty() && !setup.navigation()) {
     throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
@@ -261,7 +262,7 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   std::optional<gnss::CoverageWatch> coverage;
   if (const auto* reader = source.observationReader()) {
     coverage.emplace(*setup.navigation(), reader->header(), streams.observations,
-                     setup.navigationFiles(), params.engine.spp.systems);
+                     setup.navigationFiles(), engine::measurementOptions(params.engine).systems);
   }
   std::unique_ptr<io::MatchOutput> output;
   if (!o.output.empty()) {

@@ -1,13 +1,17 @@
 // The pieces of the tight estimator against hand computations: the 95 % bound of a 2D
-// Gaussian, the robust update voting down a reflected signal, the chainage search telling
-// apart the two legs of a street passed twice, and the block smoother against a full RTS.
+// Gaussian, the two-satellite 1D solve, the robust update voting down a reflected signal, the
+// chainage search telling apart the two legs of a street passed twice, and the block smoother
+// against a full RTS.
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
+#include "ommgps/core/geodesy.hpp"
 #include "ommgps/engine/tight/block_smoother.hpp"
 #include "ommgps/engine/tight/chainage_search.hpp"
 #include "ommgps/engine/tight/horizontal_bound.hpp"
@@ -86,6 +90,74 @@ TEST(RouteFilter, VotesDownOneReflectedRange) {
   EXPECT_LT(r.weight[3], 0.02);
   EXPECT_FALSE(r.used[3]);
   for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
+}
+
+// The 1D solve of Yamamoto, Takasu and Kubo (2018): on a route the position has one unknown,
+// so two satellites give chainage and clock. Pseudoranges from a vehicle at chainage 120 m
+// with a clock of 37 m, the solve started 8 m off: it lands on the truth, with the
+// chainage sigma of the hand formula: differencing the two ranges removes the clock, so
+// sigma_s = sigma sqrt(2) / |a1 - a2|, a_j = -e_j't the 1D geometry of each satellite.
+struct RouteGeometry {
+  std::function<Vec3(double)> at;       // position at chainage s
+  std::function<Vec3(double)> tangent;  // unit tangent at s
+};
+
+void twoSatelliteSolve(const RouteGeometry& route) {
+  constexpr double kTrueS = 120.0, kClock = 37.0, kSigma = 3.0;
+  const Vec3 origin = route.at(kTrueS);
+  const Vec3 up = origin.normalized(), t = route.tangent(kTrueS), side = up.cross(t);
+  // One satellite ahead and low, one behind and high, 20 000 km away.
+  const std::vector<Vec3> sats = {
+      origin + 2e7 * (std::cos(0.7) * (0.9 * t + 0.436 * side).normalized() + std::sin(0.7) * up),
+      origin + 2e7 * (std::cos(1.1) * (-0.6 * t + 0.8 * side) + std::sin(1.1) * up)};
+  std::vector<double> z;
+  for (const Vec3& x : sats) z.push_back((x - origin).norm() + kClock);
+
+  TightParameters p;
+  RouteFilter f(1, p);
+  Gaussian g;
+  g.x = Eigen::VectorXd::Zero(f.dimension());
+  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 1e8;
+  // Started 8 m off, the clock profiled there (the mean residual), as the estimator starts.
+  g.x[kChainage] = kTrueS + 8.0;
+  for (int j = 0; j < 2; ++j)
+    g.x[kFirstClock] += 0.5 * (z[j] - (sats[j] - route.at(g.x[kChainage])).norm());
+  f.reset(g);
+  f.update([&](const Eigen::VectorXd& x, Linearisation& m) {
+    m.residual.resize(2);
+    m.sigma = Eigen::VectorXd::Constant(2, kSigma);
+    m.H = Eigen::MatrixXd::Zero(2, x.size());
+    for (int j = 0; j < 2; ++j) {
+      const Vec3 d = sats[j] - route.at(x[kChainage]);
+      m.residual[j] = z[j] - (d.norm() + x[kFirstClock]);
+      m.H(j, kChainage) = -d.normalized().dot(route.tangent(x[kChainage]));
+      m.H(j, kFirstClock) = 1.0;
+    }
+  });
+  const double a1 = -(sats[0] - origin).normalized().dot(t);
+  const double a2 = -(sats[1] - origin).normalized().dot(t);
+  EXPECT_NEAR(f.state().x[kChainage], kTrueS, 1e-3);
+  EXPECT_NEAR(f.state().x[kFirstClock], kClock, 1e-3);
+  const double hand = kSigma * std::sqrt(2.0) / std::fabs(a1 - a2);
+  EXPECT_NEAR(std::sqrt(f.state().P(kChainage, kChainage)), hand, 1e-3 * hand);
+}
+
+TEST(RouteFilter, SolvesChainageAndClockFromTwoSatellitesOnAStraightRoute) {
+  const Vec3 start(3977505.0, -10935.0, 4969354.0);
+  const Vec3 east = Vec3(-start.y(), start.x(), 0.0).normalized();
+  twoSatelliteSolve(
+      {[=](double s) { return Vec3(start + s * east); }, [=](double) { return east; }});
+}
+
+TEST(RouteFilter, SolvesChainageAndClockFromTwoSatellitesOnACurvedRoute) {
+  // A horizontal circle of 60 m radius: 120 m of it turn the street by 115 degrees.
+  const Vec3 centre(3977505.0, -10935.0, 4969354.0);
+  const Vec3 up = centre.normalized();
+  const Vec3 e1 = Vec3(-centre.y(), centre.x(), 0.0).normalized(), e2 = up.cross(e1);
+  constexpr double r = 60.0;
+  twoSatelliteSolve(
+      {[=](double s) { return Vec3(centre + r * (std::cos(s / r) * e1 + std::sin(s / r) * e2)); },
+       [=](double s) { return Vec3(-std::sin(s / r) * e1 + std::cos(s / r) * e2); }});
 }
 
 // A street 500 m long passed out (chainage 0-500) and back (500-1000): position s and

@@ -34,13 +34,19 @@ io::RunParameters tight(const std::vector<std::string>& assignments = {}) {
   return p;
 }
 
-// The sample canyon trip (london-canyon on the bundled route and DTM, seed 1).
-TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
-  const fs::path dir = test::scratchDir("tight-accuracy-canyon");
+// london-canyon on the bundled route and DTM: its files in dir, and the report of tight.
+struct CanyonRun {
+  sim::ScenarioParameters scenario;
+  pipeline::TripRunOptions options;
+  pipeline::TripRunReport report;
+};
+
+CanyonRun runCanyon(int seed, const fs::path& dir) {
   const fs::path data = test::sourceDir() / "data";
-  auto scenario = sim::presetParameters("london-canyon");
-  scenario.seed = 1;
-  sim::simulateTrip(scenario, io::readRouteLine((data / "sample-route.geojson").string(), {}),
+  CanyonRun run;
+  run.scenario = sim::presetParameters("london-canyon");
+  run.scenario.seed = seed;
+  sim::simulateTrip(run.scenario, io::readRouteLine((data / "sample-route.geojson").string(), {}),
                     (data / "sample-dtm.tif").string(), dir);
   pipeline::TripSetupOptions so;
   so.route = (dir / Files::kRoute).string();
@@ -48,23 +54,33 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   so.navigation = {(dir / Files::kNavigation).string()};
   const io::RunParameters params = tight();
   const pipeline::TripSetup setup(so, params.engine.route);
-  pipeline::TripRunOptions o;
+  pipeline::TripRunOptions& o = run.options;
   o.streams.observations = (dir / Files::kObservations).string();
   o.streams.odometer = (dir / Files::kOdometer).string();
-  o.streams.pulses_per_metre = scenario.odometer.pulses_per_metre;
+  o.streams.pulses_per_metre = run.scenario.odometer.pulses_per_metre;
   o.truth = (dir / Files::kTruth).string();
   o.output = (dir / "tight.csv").string();
-  const auto report = *pipeline::runTrip(setup, o, params);
+  run.report = *pipeline::runTrip(setup, o, params);
+  return run;
+}
+
+// The sample canyon trip (seed 1).
+TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
+  const fs::path dir = test::scratchDir("tight-accuracy-canyon");
+  const CanyonRun run = runCanyon(1, dir);
+  const auto& report = run.report;
+  const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 2.14 m mean, causal 2.68 m; 1398 of 1399 epochs.
-  EXPECT_LT(smoothed.total.mean, 2.5);
-  EXPECT_LT(causal.total.mean, 3.0);
+  // Measured: smoothed 1.13 m mean, causal 1.44 m, every epoch; 100 % and 97.8 % within
+  // bound95_m (the default 2 m route error, which the simulated route has not).
+  EXPECT_LT(smoothed.total.mean, 1.6);
+  EXPECT_LT(causal.total.mean, 2.0);
   EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
-  EXPECT_GT(smoothed.within_bound95, 0.70);
-  EXPECT_LE(smoothed.within_bound95, 1.0);
+  EXPECT_GT(smoothed.within_bound95, 0.90);
+  EXPECT_GT(report.ommgps.truth->within_bound95, 0.90);
   ASSERT_TRUE(report.raw_error_estimate);
-  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 1.0);  // measured 0.52 m
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.34 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
   // the run-in): measured 0.28 %.
@@ -83,6 +99,17 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   double sum = 0.0;
   for (std::size_t i = errors.size() / 2; i < errors.size(); ++i) sum += errors[i];
   EXPECT_LT(sum / (errors.size() - errors.size() / 2), 0.005);
+}
+
+// Seed 7 has a receiver clock jump of 1 ms (299.8 km in every pseudorange and carrier) while
+// the bus waits at a stop: before the clocks were released at a jump, every satellite was
+// voted out for five minutes and the smoothed mean was 3.8 m.
+TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
+  const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
+  // Measured: smoothed 1.35 m, causal 1.37 m.
+  EXPECT_LT(run.report.postprocessed.truth->total.mean, 2.0);
+  EXPECT_LT(run.report.ommgps.truth->total.mean, 2.0);
+  EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
 }
 
 // smartLoc Berlin Potsdamer Platz: route = the reference path, no offset, the stand-in DTM
@@ -124,8 +151,9 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.76 m mean, p95 3.79 m, 1372 of 1373 truth epochs, 98.9 % within
-  // bound95_m; causal 2.24 m; raw-fix error estimate 0.57 m from the true one (median).
+  // Measured: smoothed 1.62 m mean, p95 3.19 m, 1372 of 1373 truth epochs, 98.8 % within
+  // bound95_m (causal 97.1 %); causal 2.31 m; raw-fix error estimate 0.43 m from the true
+  // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
   EXPECT_GE(smoothed.matched + smoothed.unmatched, 1370u);
@@ -133,6 +161,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   EXPECT_LT(causal.total.mean, 4.0);
   EXPECT_GE(smoothed.within_bound95, 0.90);
   EXPECT_LE(smoothed.within_bound95, 0.995);
+  EXPECT_GE(r.ommgps.truth->within_bound95, 0.90);
+  EXPECT_LE(r.ommgps.truth->within_bound95, 0.995);
   ASSERT_TRUE(r.raw_error_estimate);
   EXPECT_GT(r.raw_error_estimate->n, 1300u);
   EXPECT_LT(r.raw_error_estimate->median_abs_diff_m, 2.0);
@@ -140,7 +170,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
-  // Measured: smoothed 4.60 m mean, causal 4.53 m.
+  // Measured: smoothed 4.06 m mean, causal 4.04 m.
   EXPECT_LT(r.postprocessed.truth->total.mean, 6.0);
   EXPECT_LT(r.ommgps.truth->total.mean, 6.0);
 }

@@ -83,6 +83,13 @@ struct EngineParameters {
   // step from the odometer position instead of the previous Ref; 0: always the previous Ref.
   // Longer, and the odometer's own drift would shut out good fixes after an outage [R].
   double odometer_step_memory_m = 100.0;
+  // systems=auto: spp.systems (GPS, as the paper and rnx2rtkp) for the paper's loop, every
+  // system the files carry for tight, whose robust update gains from each satellite more.
+  bool systems_auto = true;
 };
+
+// The single point positioning options the estimator of `p` measures with: spp, with the
+// systems of systems=auto resolved.
+gnss::SppOptions measurementOptions(const EngineParameters& p);
 
 }  // namespace ommgps::engine

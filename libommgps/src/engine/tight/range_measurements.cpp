@@ -1,5 +1,6 @@
 #include "ommgps/engine/tight/range_measurements.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -65,6 +66,10 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
                               const std::vector<gnss::SppCandidate>& sats, const Vec3& reference,
                               double correlation) {
   ranges_.clear();
+  steps_.clear();
+  step_dt_ = epoch.time - carriers_time_;
+  if (!(step_dt_ > 0.0 && step_dt_ <= p_.tdcp_max_gap_s)) carriers_.clear();  // arcs broken
+  std::vector<Carrier> carriers;
   const Geodetic geo = ecefToGeodetic(reference);
   const double mask = model_.options().elevation_mask_deg * kDegToRad;
   for (const auto& c : sats) {
@@ -86,10 +91,11 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     r.pseudorange_m = u.corrected_pseudorange_m;
     r.azel = u.azel;
     const double s = std::max(std::sin(u.azel.elevation), kMinSinElevation);
-    double factor = correlation;
+    double weak = 1.0;  // the C/N0 variance factor
     if (p_.cn0_ref_dbhz > 0.0 && sel->snr_dbhz && *sel->snr_dbhz < p_.cn0_ref_dbhz) {
-      factor *= std::pow(10.0, (p_.cn0_ref_dbhz - *sel->snr_dbhz) / 10.0);
+      weak = std::pow(10.0, (p_.cn0_ref_dbhz - *sel->snr_dbhz) / 10.0);
     }
+    const double factor = weak * correlation;
     r.sigma_m =
         std::sqrt((p_.pr_sigma_m * p_.pr_sigma_m + std::pow(p_.pr_sigma_el_m / s, 2)) * factor +
                   c.sat.variance_m2);
@@ -103,7 +109,45 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
       r.sigma_rate_mps = p_.doppler_sigma_mps * std::sqrt(factor) / s;
     }
     ranges_.push_back(r);
+    if (p_.tdcp) addCarrier(*obs, sel->code, c, u, weak, carriers);
   }
+  carriers_ = std::move(carriers);
+  carriers_time_ = epoch.time;
+}
+
+// The carrier of the pseudorange's signal (C1C -> L1C) as L = lambda phi + c dt_sv + I - T,
+// kept for the next epoch; and its step since the last, where the arc runs on unbroken.
+void RangeMeasurements::addCarrier(const gnss::SatObservation& obs, const std::string& code,
+                                   const gnss::SppCandidate& c, const gnss::SppSatellite& u,
+                                   double weak, std::vector<Carrier>& now) {
+  const std::string phase = "L" + code.substr(1);
+  const auto l = std::find_if(obs.signals.begin(), obs.signals.end(),
+                              [&](const auto& s) { return s.code == phase && s.value != 0.0; });
+  if (l == obs.signals.end() || !std::isfinite(l->value)) return;
+  const double lambda = kSpeedOfLight / gnss::carrierHz(c.sat);
+  const RangeMeasurement& r = ranges_.back();
+  now.push_back({obs.sat, phase,
+                 lambda * l->value + kSpeedOfLight * u.clock_s + u.iono_m - u.tropo_m,
+                 c.sat.position, r.has_rate ? r.range_rate_mps : NAN});
+  if (l->lli & 1) return;  // lost lock: the ambiguity may have changed
+  const auto before = std::find_if(carriers_.begin(), carriers_.end(), [&](const Carrier& k) {
+    return k.sat == obs.sat && k.code == phase;
+  });
+  if (before == carriers_.end()) return;
+  const double step = now.back().carrier_m - before->carrier_m;
+  // A step the Doppler does not confirm is an unflagged slip, or a reflection whose path
+  // changed: in a street canyon both are common, and carrier-smoothed code hides them.
+  const double doppler_step = 0.5 * (now.back().rate_mps + before->rate_mps) * step_dt_;
+  if (std::fabs(step - doppler_step) > p_.tdcp_doppler_gate_m) return;  // kept without Doppler
+  steps_.push_back({static_cast<int>(ranges_.size()) - 1, before->position, step,
+                    p_.tdcp_sigma_m * std::sqrt(weak)});
+}
+
+double RangeMeasurements::stepSigma(const CarrierStep& c, const Vec3& los,
+                                    const RouteCurve::Point& p) const {
+  const double along = los.dot(p.tangent);
+  const double off = p_.tdcp_path_sigma_mps * step_dt_;
+  return std::sqrt(c.sigma_m * c.sigma_m + off * off * std::max(0.0, 1.0 - along * along));
 }
 
 double RangeMeasurements::routeSigma2(const Vec3& los, const RouteCurve::Point& p) const {
@@ -113,7 +157,8 @@ double RangeMeasurements::routeSigma2(const Vec3& los, const RouteCurve::Point& 
 
 void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd& x,
                                   Linearisation& out) const {
-  const int n = static_cast<int>(ranges_.size()), rows = n + rateCount();
+  const int n = static_cast<int>(ranges_.size());
+  const int rows = n + rateCount() + static_cast<int>(steps_.size());
   out.residual.resize(rows);
   out.sigma.resize(rows);
   out.H.setZero(rows, x.size());
@@ -139,11 +184,64 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.H(k, kClockDrift) = 1.0;
     ++k;
   }
+  if (steps_.empty()) return;
+  const int cloned_s = kFirstClock + clocks_, cloned_clock = cloned_s + 1;
+  const RouteCurve::Point q = curve.at(x[cloned_s]);
+  for (const CarrierStep& c : steps_) {
+    Vec3 los, los_before;
+    const double now = gnss::sagnacRange(ranges_[c.range].position, p.ecef, &los);
+    const double before = gnss::sagnacRange(c.previous_position, q.ecef, &los_before);
+    out.residual[k] = c.step_m - (now - before + x[kFirstClock] - x[cloned_clock]);
+    out.sigma[k] = stepSigma(c, los, p);
+    out.H(k, kChainage) = -los.dot(p.tangent);
+    out.H(k, cloned_s) = los_before.dot(q.tangent);
+    out.H(k, kFirstClock) = 1.0;
+    out.H(k, cloned_clock) = -1.0;
+    ++k;
+  }
+}
+
+// The chainage and clock steps (ds, dc) the carrier step rows of m agree on, by a robust fit
+// r = a ds + dc whose Cauchy scale shrinks from a metre to the rows' own sigmas: the
+// prediction may be a metre off, far beyond centimetre sigmas, and a slipped arc is voted out.
+Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) const {
+  const int ns = static_cast<int>(steps_.size());
+  const Eigen::Index first = m.residual.size() - ns;
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  if (ns < 2) return d;
+  std::vector<std::pair<double, double>> offsets;
+  for (int j = 0; j < ns; ++j) offsets.push_back({m.residual[first + j], 1.0});
+  d[1] = weightedMedian(offsets);
+  constexpr double kWidest_m = 1.0;
+  constexpr int kSteps = 12;
+  for (int it = 0; it < kSteps; ++it) {
+    const double widen = kWidest_m * std::pow(0.5, it);
+    Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    for (int j = 0; j < ns; ++j) {
+      const Eigen::Vector2d a(m.H(first + j, kChainage), 1.0);
+      const double r = m.residual[first + j] - a.dot(d);
+      const double scale = p_.robust_c * std::hypot(m.sigma[first + j], widen);
+      const double w = 1.0 / (scale * scale + r * r);
+      N += w * a * a.transpose();
+      b += w * a * m.residual[first + j];
+    }
+    const Eigen::Vector2d next = N.ldlt().solve(b);
+    if (!next.allFinite()) break;
+    d = next;
+  }
+  return d;
 }
 
 Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
                                                       Eigen::VectorXd x) const {
   Linearisation m;
+  if (steps_.size() >= 2) {
+    linearise(curve, x, m);
+    const Eigen::Vector2d d = carrierStepStart(m);
+    x[kChainage] += d[0];
+    x[kFirstClock] += d[1];
+  }
   linearise(curve, x, m);
   std::vector<std::vector<std::pair<double, double>>> by_clock(clocks_);
   std::vector<std::pair<double, double>> rates;
@@ -156,9 +254,12 @@ Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
       ++k;
     }
   }
+  const double first_clock = x[kFirstClock];
   for (int c = 0; c < clocks_; ++c) {
     if (!by_clock[c].empty()) x[kFirstClock + c] += weightedMedian(by_clock[c]);
   }
+  // The cloned clock moves with the first, so the clock step the carriers gave stays.
+  x[kFirstClock + clocks_ + 1] += x[kFirstClock] - first_clock;
   if (!rates.empty()) x[kClockDrift] += weightedMedian(rates);
   return x;
 }

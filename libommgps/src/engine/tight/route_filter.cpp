@@ -6,12 +6,12 @@
 namespace ommgps::engine {
 
 RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
-  const int n = clocks > 0 ? kFirstClock + clocks : kClockDrift;
+  const int n = clocks > 0 ? kFirstClock + clocks + 2 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
 }
 
-Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd) {
+Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool clone) {
   const int n = dimension();
   Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
@@ -32,14 +32,27 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd) {
   Q(kScale, kScale) = p_.scale_rw * p_.scale_rw * dt;
   if (clocks_ > 0) {
     Q(kClockDrift, kClockDrift) = p_.clock_drift_rw_mps * p_.clock_drift_rw_mps * dt;
-    for (int c = kFirstClock; c < n; ++c) {
+    for (int c = kFirstClock; c < clonedChainage(); ++c) {
       F(c, kClockDrift) = dt;
       Q(c, c) = p_.clock_rw_m * p_.clock_rw_m * dt;
+    }
+    if (clone) {
+      F.row(clonedChainage()) = Eigen::RowVectorXd::Unit(n, kChainage);
+      F.row(clonedClock()) = Eigen::RowVectorXd::Unit(n, kFirstClock);
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
   state_.P = F * state_.P * F.transpose() + Q;
   return F;
+}
+
+void RouteFilter::releaseClocks(double sigma_m) {
+  for (int c = kFirstClock; c < dimension(); ++c) {
+    if (c == clonedChainage()) continue;
+    state_.P.row(c).setZero();
+    state_.P.col(c).setZero();
+    state_.P(c, c) = sigma_m * sigma_m;
+  }
 }
 
 double RouteFilter::weight(double u) const {

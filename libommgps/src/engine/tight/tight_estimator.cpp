@@ -56,15 +56,16 @@ struct TightEstimator::State {
       : context(c),
         params(p),
         tp(params.tight),
+        spp(measurementOptions(p)),
         curve(c.route, c.frames, c.terrain, p.height.antenna_height_m),
-        solver(receiverFix(p.spp)),
-        clocks(c.navigation ? clockSystems(p.spp) : std::vector<gnss::System>{}),
+        solver(receiverFix(spp)),
+        clocks(c.navigation ? clockSystems(spp) : std::vector<gnss::System>{}),
         filter(static_cast<int>(clocks.size()), tp),
         sink(std::move(s)),
         smoother(tp.smoother_lag_s,
                  [this](const Payload& e, const Gaussian& g) { smoothed(e, g); }) {
     if (c.navigation) {
-      model.emplace(params.spp, *c.navigation);
+      model.emplace(spp, *c.navigation);
       ranges.emplace(clocks, tp, *model);
     }
   }
@@ -72,6 +73,7 @@ struct TightEstimator::State {
   TripContext context;
   EngineParameters params;
   const TightParameters& tp;
+  gnss::SppOptions spp;  // the systems resolved
   RouteCurve curve;
   gnss::SppSolver solver;
   std::vector<gnss::System> clocks;
@@ -89,7 +91,8 @@ struct TightEstimator::State {
   BlockSmoother<Payload> smoother;
   std::optional<GpsTime> prev_time, prev_gnss_time;
   std::optional<double> prev_odometer;
-  int inconsistent = 0;  // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
+  bool prev_observed = false;  // the last epoch had observations: the clones take its state
+  int inconsistent = 0;        // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
 
   EpochSolution push(const EpochInput& in);
 
@@ -108,6 +111,7 @@ struct TightEstimator::State {
   void searchStep(const Measured& m, std::optional<double> dd, double dt, double correlation);
   void start(const ChainageSearch::Peak& peak, std::optional<double> dd, double dt);
   int update(const Measured& m, double correlation, EpochSolution& out);
+  bool clockJumped(const Eigen::VectorXd& profiled) const;
   void watchConsistency(const UpdateResult& r);
   void reacquire(std::optional<double> dd, double dt, const Measured& m, double correlation);
   void describe(EpochSolution& out, int nsat_used) const;
@@ -132,17 +136,17 @@ bool TightEstimator::State::rawFromObservations(const EpochInput& in,
                                                 EpochSolution& out) {
   gnss::SppAiding aid;
   if (running) aid.apriori_ecef = curve.at(filter.state().x[kChainage]).ecef;
-  const auto spp = solver.solve(in.time, sats, *context.navigation, &aid);
-  if (!spp.ok()) {
-    out.no_raw_reason = std::string(gnss::toString(spp.status)) + ": " + spp.reason;
+  const auto fix = solver.solve(in.time, sats, *context.navigation, &aid);
+  if (!fix.ok()) {
+    out.no_raw_reason = std::string(gnss::toString(fix.status)) + ": " + fix.reason;
     return false;
   }
   RawFix raw;
-  raw.ecef = spp.position;
-  raw.nsat = spp.nsat;
-  raw.pdop = spp.dop.pdop;
-  raw.hdop = spp.dop.hdop;
-  for (const auto& s : spp.satellites) raw.satellites.push_back(s.sat);
+  raw.ecef = fix.position;
+  raw.nsat = fix.nsat;
+  raw.pdop = fix.dop.pdop;
+  raw.hdop = fix.dop.hdop;
+  for (const auto& s : fix.satellites) raw.satellites.push_back(s.sat);
   try {
     const geo::GridPoint grid = context.frames.fromEcef(raw.ecef);
     raw.en = grid.en;
@@ -248,6 +252,7 @@ void TightEstimator::State::start(const ChainageSearch::Peak& peak, std::optiona
     for (int c = kFirstClock; c < n; ++c) g.P(c, c) = kUnknownClockSigma_m * kUnknownClockSigma_m;
   }
   filter.reset(g);
+  if (ranges) ranges->dropCarrierSteps();  // the clones are not yet the previous epoch's
   running = true;
   search.reset();
   inconsistent = 0;
@@ -267,6 +272,7 @@ int TightEstimator::State::update(const Measured& m, double correlation, EpochSo
   }
   if (!m.ranges) return 0;
   const auto start_x = ranges->withProfiledClocks(curve, filter.state().x);
+  if (clockJumped(start_x)) filter.releaseClocks(kUnknownClockSigma_m);
   const UpdateResult r = filter.update(
       [&](const Eigen::VectorXd& x, Linearisation& l) { ranges->linearise(curve, x, l); }, start_x);
   int used = 0;
@@ -285,6 +291,16 @@ int TightEstimator::State::update(const Measured& m, double correlation, EpochSo
   }
   watchConsistency(r);
   return used;
+}
+
+// A receiver clock jump: a profiled clock far from its prediction, in metres and sigmas.
+bool TightEstimator::State::clockJumped(const Eigen::VectorXd& profiled) const {
+  const Gaussian& g = filter.state();
+  for (int c = kFirstClock; c < kFirstClock + filter.clocks(); ++c) {
+    const double jump = std::fabs(profiled[c] - g.x[c]);
+    if (jump > tp.clock_jump_m && jump > tp.gate_sigmas * std::sqrt(g.P(c, c))) return true;
+  }
+  return false;
 }
 
 // Lost: for reacquire_after_epochs GNSS epochs in a row, fewer than two of four or more
@@ -321,6 +337,7 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
     moved.P.col(kChainage).setZero();
     moved.P(kChainage, kChainage) = std::max(peak.sigma * peak.sigma, 1.0);
     filter.reset(moved);
+    ranges->dropCarrierSteps();
     smoother.flush();
   }
   search.reset();
@@ -389,7 +406,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   Eigen::MatrixXd F;
   Gaussian predicted;
   if (running) {
-    F = filter.predict(dt, dd);
+    F = filter.predict(dt, dd, prev_observed);
     predicted = filter.state();
   }
   const bool gnss_epoch = in.observations || in.fix;
@@ -400,6 +417,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (!running) searchStep(m, dd, dt, correlation);
 
   prev_time = in.time;
+  prev_observed = in.observations != nullptr;
   if (gnss_epoch) prev_gnss_time = in.time;
   prev_odometer = in.odometer_m;
   if (!running) {

@@ -11,7 +11,9 @@
 // state; P_post = (P_pred^-1 + H' W H)^-1 with the final weights.
 //
 // State: chainage s (m, 3D, along the route), speed ds/dt (m/s), odometer scale factor;
-// with GNSS also the receiver clock drift (m/s) and one clock bias per system (m).
+// with GNSS also the receiver clock drift (m/s), one clock bias per system (m), and clones
+// of the chainage and of the first clock at the last GNSS epoch (stochastic cloning), which
+// time-differenced carrier phases relate to the present ones.
 
 #include <Eigen/Core>
 #include <functional>
@@ -50,12 +52,21 @@ class RouteFilter {
 
   int dimension() const { return static_cast<int>(state_.x.size()); }
   bool hasClocks() const { return clocks_ > 0; }
+  int clocks() const { return clocks_; }
+  // Indices of the clones (with clocks only).
+  int clonedChainage() const { return kFirstClock + clocks_; }
+  int clonedClock() const { return kFirstClock + clocks_ + 1; }
   const Gaussian& state() const { return state_; }
   void reset(const Gaussian& g) { state_ = g; }
 
-  // Advances by dt (s, > 0) with an odometer step dd (m), or at constant speed without one.
-  // Returns the transition matrix F it applied.
-  Eigen::MatrixXd predict(double dt, std::optional<double> dd);
+  // Advances by dt (s, > 0) with an odometer step dd (m), or at constant speed without one;
+  // clone: the epoch left was a GNSS epoch, whose chainage and clock the clones take (else
+  // they keep theirs). Returns the transition matrix F it applied.
+  Eigen::MatrixXd predict(double dt, std::optional<double> dd, bool clone = false);
+
+  // Forgets the clock biases (and the cloned clock): each becomes sigma_m about its value,
+  // uncorrelated. After a receiver clock jump the prediction says nothing of them.
+  void releaseClocks(double sigma_m);
 
   // Robust update from the model; start: the first iterate (nullopt: the prediction).
   UpdateResult update(const MeasurementModelFn& model,

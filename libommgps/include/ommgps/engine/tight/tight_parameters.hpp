@@ -26,6 +26,21 @@ struct TightParameters {
   // reflection off a wall across the street reverses the along-street part of the Doppler,
   // and at 0.3 m/s such rates pulled smartLoc's speed 10 % low.
   double doppler_sigma_mps = 1.0;
+  // Time-differenced carrier phase over continuous arcs (no loss of lock), between
+  // consecutive GNSS epochs: a chainage step good to centimetres where the signal is direct.
+  bool tdcp = true;
+  // m, one carrier step's sigma before C/N0 weighting. Not the receiver's millimetres: in a
+  // street a reflected signal's path length changes from epoch to epoch, and the Doppler of
+  // the same loop follows it. At 0.1 m and less smartLoc's no-odometer run diverged; 0.5 m
+  // was best there and cost the simulator 0.2 m.
+  double tdcp_sigma_m = 0.5;
+  // m/s: the vehicle's motion off the route line (lane changes, the line's own shape), which
+  // a step along the line cannot tell; times the epoch spacing, across the line of sight.
+  double tdcp_path_sigma_mps = 0.3;
+  double tdcp_max_gap_s = 10.0;  // s, longer between epochs and the arcs are taken as broken
+  // m: a carrier step further than this from the Doppler's (the mean range rate times the
+  // spacing) is a slip or a reflection's path change, and is not used.
+  double tdcp_doppler_gate_m = 0.3;
   double fix_sigma_m = 5.0;  // m, along-route sigma of a GPS-derived fix (--fixes)
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
@@ -45,6 +60,10 @@ struct TightParameters {
   // Receiver clock: bias a random walk around the drift, drift a random walk.
   double clock_rw_m = 30.0;         // m per sqrt(s): nearly free, so a clock jump is no outlier
   double clock_drift_rw_mps = 1.0;  // m/s per sqrt(s)
+  // m: a clock the epoch's pseudoranges put this far (and beyond gate_sigmas of its sigma)
+  // from its prediction has jumped, as receivers that keep their clock within 1 ms do
+  // (299.8 km): the clocks restart unknown instead of the whole epoch being voted out.
+  double clock_jump_m = 100.0;
 
   double route_sigma_m = 2.0;  // m, error of the route line (cross-track and along) [D]
 
