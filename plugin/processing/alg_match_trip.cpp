@@ -82,6 +82,7 @@ struct PreparedTrip {
 struct TripSinks {
   std::vector<EpochTableSink> epochs;  // in the order of kEpochTables
   std::unique_ptr<RowSink> postprocessed;
+  std::unique_ptr<RowSink> satellites;  // a table without geometry, where asked for
 };
 
 // Processing algorithm "Match trip to route (OMMGPS)": a whole trip through libommgps's
@@ -219,6 +220,14 @@ void MatchTrip::addOutputParameters() {
                     QStringLiteral("POSTPROCESSED"), QObject::tr("Post-processed positions"),
                     QgsProcessing::TypeVectorPoint, QVariant(), true, false),
                 QObject::tr("The forward-backward positions (with POSTPROCESS)."));
+  // Not created unless asked for: a model saved before it existed gets no new layer.
+  addDocumented(new QgsProcessingParameterFeatureSink(
+                    QStringLiteral("SATELLITES"), QObject::tr("Satellite residuals"),
+                    QgsProcessing::TypeVector, QVariant(), true, false),
+                QObject::tr("A table without geometry, ommgps match's satellites table: one "
+                            "row per satellite and epoch (time, sat, elevation_deg, "
+                            "azimuth_deg, residual_m, weight, used). The tight estimator "
+                            "fills it; the paper's loop writes no rows."));
   addDocumented(new QgsProcessingParameterFeatureSink(
                     QStringLiteral("BEACONS_OUTPUT"), QObject::tr("Accuracy at the beacons"),
                     QgsProcessing::TypeVectorPoint, QVariant(), true, false),
@@ -301,10 +310,12 @@ PreparedTrip MatchTrip::prepare(const QVariantMap& parameters, QgsProcessingCont
 
 TripSinks MatchTrip::createSinks(const QVariantMap& parameters, QgsProcessingContext& context,
                                  const PreparedTrip& trip) const {
-  const auto sink = [&](const QString& name, const std::vector<io::FieldDef>& fields) {
-    return rowSink(
-        createSink(parameters, name, context, qgsFields(fields), QgsWkbTypes::PointZ, trip.crs),
-        fields, trip.crs);
+  const auto sink = [&](const QString& name, const std::vector<io::FieldDef>& fields,
+                        io::GeometryType geometry = io::GeometryType::kPoint25D) {
+    const QgsWkbTypes::Type type =
+        geometry == io::GeometryType::kNone ? QgsWkbTypes::NoGeometry : QgsWkbTypes::PointZ;
+    return rowSink(createSink(parameters, name, context, qgsFields(fields), type, trip.crs), fields,
+                   trip.crs, geometry);
   };
   TripSinks sinks;
   sinks.epochs.reserve(std::size(kEpochTables));
@@ -314,6 +325,10 @@ TripSinks MatchTrip::createSinks(const QVariantMap& parameters, QgsProcessingCon
   }
   if (trip.options.postprocess && isRequested(parameters.value(QStringLiteral("POSTPROCESSED")))) {
     sinks.postprocessed = sink(QStringLiteral("POSTPROCESSED"), io::postprocessedFields());
+  }
+  if (isRequested(parameters.value(QStringLiteral("SATELLITES")))) {
+    sinks.satellites =
+        sink(QStringLiteral("SATELLITES"), io::satelliteFields(), io::GeometryType::kNone);
   }
   return sinks;
 }
@@ -336,6 +351,10 @@ pipeline::TripRunReport MatchTrip::stream(PreparedTrip& trip, TripSinks& sinks,
   const auto on_epoch = [&](long, const engine::EpochSolution& e) {
     if (progress.canceled()) return false;
     positions.add(e);
+    if (sinks.satellites) {
+      for (const auto& s : e.satellites)
+        sinks.satellites->add(io::satelliteRow(e.time, s), std::nullopt);
+    }
     return true;
   };
   std::optional<pipeline::TripRunReport> report =
@@ -359,7 +378,7 @@ void MatchTrip::addBeacons(const QVariantMap& parameters, QgsProcessingContext& 
   const std::unique_ptr<RowSink> table =
       rowSink(createSink(parameters, QStringLiteral("BEACONS_OUTPUT"), context,
                          qgsFields(io::beaconFields()), QgsWkbTypes::Point, trip.crs),
-              io::beaconFields(), trip.crs, false);
+              io::beaconFields(), trip.crs, io::GeometryType::kPoint);
   for (size_t i = 0; i < beacons->beacons.size() && i < report.beacons.size(); ++i) {
     const Vec2& b = report.beacons[i].truth;
     table->add(io::beaconRow(beacons->beacons[i], report.beacons[i]), Vec3(b.x(), b.y(), 0.0));
@@ -384,6 +403,7 @@ QVariantMap MatchTrip::run(const QVariantMap& parameters, QgsProcessingContext& 
   }
   if (sinks.postprocessed)
     results.insert(QStringLiteral("POSTPROCESSED"), sinks.postprocessed->finish());
+  if (sinks.satellites) results.insert(QStringLiteral("SATELLITES"), sinks.satellites->finish());
   addBeacons(parameters, context, trip, report, progress, results);
   if (isRequested(parameters.value(QStringLiteral("REPORT")))) {
     const QString path = parameterAsFileOutput(parameters, QStringLiteral("REPORT"), context);

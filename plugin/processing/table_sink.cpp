@@ -18,7 +18,7 @@ class QgisRowSink : public RowSink {
  public:
   QgisRowSink(OutputSink sink, bool z) : sink_(std::move(sink)), feature_(sink_.fields()), z_(z) {}
   void add(const std::vector<io::FieldValue>& row, const std::optional<Vec3>& p) override {
-    QgsGeometry geometry;
+    QgsGeometry geometry;  // none for a row without a point, or in a table without geometry
     if (p)
       geometry =
           QgsGeometry(z_ ? new QgsPoint(p->x(), p->y(), p->z()) : new QgsPoint(p->x(), p->y()));
@@ -39,12 +39,12 @@ class QgisRowSink : public RowSink {
 class GeoPackageRowSink : public RowSink {
  public:
   GeoPackageRowSink(OutputSink sink, const QString& file, const std::vector<io::FieldDef>& fields,
-                    const QgsCoordinateReferenceSystem& crs)
+                    const QgsCoordinateReferenceSystem& crs, io::GeometryType geometry)
       : sink_(std::move(sink)),
         writer_(file.toStdString(),
                 (crs.authid().isEmpty() ? crs.toWkt() : crs.authid()).toStdString()),
-        layer_(writer_.addLayer(QFileInfo(file).completeBaseName().toStdString(),
-                                io::GeometryType::kPoint25D, fields)) {}
+        layer_(
+            writer_.addLayer(QFileInfo(file).completeBaseName().toStdString(), geometry, fields)) {}
   void add(const std::vector<io::FieldValue>& row, const std::optional<Vec3>& p) override {
     if (p) {
       writer_.addPoint(layer_, *p, row);
@@ -67,13 +67,13 @@ class GeoPackageRowSink : public RowSink {
 }  // namespace
 
 std::unique_ptr<RowSink> rowSink(OutputSink sink, const std::vector<io::FieldDef>& fields,
-                                 const QgsCoordinateReferenceSystem& crs, bool pointZ) {
+                                 const QgsCoordinateReferenceSystem& crs,
+                                 io::GeometryType geometry) {
   const QString file = OutputSink::localFile(sink.destination());
-  if (pointZ && file == sink.destination() &&
-      file.endsWith(QLatin1String(".gpkg"), Qt::CaseInsensitive)) {
-    return std::make_unique<GeoPackageRowSink>(std::move(sink), file, fields, crs);
+  if (file == sink.destination() && file.endsWith(QLatin1String(".gpkg"), Qt::CaseInsensitive)) {
+    return std::make_unique<GeoPackageRowSink>(std::move(sink), file, fields, crs, geometry);
   }
-  return std::make_unique<QgisRowSink>(std::move(sink), pointZ);
+  return std::make_unique<QgisRowSink>(std::move(sink), geometry == io::GeometryType::kPoint25D);
 }
 
 void EpochTableSink::add(const engine::EpochSolution& epoch) {

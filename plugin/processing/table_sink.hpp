@@ -33,9 +33,11 @@ class RowSink {
 // GeoPackage file, QGIS's sink only registers the destination and the rows go through the
 // writer of `ommgps match` (io::VectorWriter: straight through SQLite, the R-tree packed once,
 // renamed into place at finish()), three times faster than OGR's row path; other
-// destinations (memory layers, other formats) are QGIS's. pointZ: the points have heights.
+// destinations (memory layers, other formats) are QGIS's. geometry: the sink's (kPoint25D:
+// points with heights, kPoint: without, kNone: a table without geometry).
 std::unique_ptr<RowSink> rowSink(OutputSink sink, const std::vector<io::FieldDef>& fields,
-                                 const QgsCoordinateReferenceSystem& crs, bool pointZ = true);
+                                 const QgsCoordinateReferenceSystem& crs,
+                                 io::GeometryType geometry = io::GeometryType::kPoint25D);
 
 // A table with a row per epoch (or per epoch that has one): its columns, which epochs have a
 // row, and the row's point (nullopt: a row without geometry).

@@ -5,6 +5,8 @@
 // run on the dialog's worker thread (QgsProcessingAlgRunnerTask).
 
 // libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
+#include "ommgps/io/csv_table.hpp"
+#include "ommgps/io/match_output.hpp"
 #include "ommgps/pipeline/match_report.hpp"
 #include "ommgps/pipeline/spp_run.hpp"
 #include "ommgps/pipeline/trip_runner.hpp"
@@ -14,7 +16,9 @@
 #include <qgsapplication.h>
 #include <qgspoint.h>
 #include <qgsprocessingalgrunnertask.h>
+#include <qgsprocessingparameters.h>
 #include <qgsprocessingregistry.h>
+#include <qgsprocessingutils.h>
 #include <qgsproject.h>
 #include <qgsproviderregistry.h>
 #include <qgstaskmanager.h>
@@ -23,6 +27,8 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <cstdio>
+#include <cstdlib>
 
 #include "../../test_support.hpp"
 #include "processing_harness.hpp"
@@ -158,6 +164,7 @@ TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
     EXPECT_EQ(raw[k++].attribute("accepted").toInt(), int(e.accepted));
   }
   EXPECT_EQ(static_cast<long>(features(run.outputs["POSTPROCESSED"]).size()), direct.postprocessed);
+  EXPECT_FALSE(run.outputs.contains("SATELLITES"));  // optional, and not asked for
 
   const auto& beacons = *direct.report.ommgps.beacons;
   const auto plugin_beacons = features(run.outputs["BEACONS_OUTPUT"]);
@@ -206,6 +213,79 @@ TEST_F(MatchTripTest, RegistryParameterIsSetThroughItsProcessingName) {
   EXPECT_LT(direct.report.epochs.gps, runDirectRinex(paper).report.epochs.gps);
   EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), direct.report.epochs.gps);
   expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+}
+
+// A value of a plugin table as ommgps match writes it into a CSV: NULL empty, a real as
+// %.10g (io::writeDecimal10), an integer or text as is.
+std::string cliText(const QVariant& value, ommgps::io::FieldType type) {
+  if (value.isNull()) return {};
+  if (type == ommgps::io::FieldType::kReal) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", value.toDouble());
+    return text;
+  }
+  return value.toString().toStdString();
+}
+
+// The rows of a satellites output against ommgps match's <stem>-satellites.csv: the same
+// rows in the same order, every value as the command line prints it, and no geometry.
+void expectCommandLinesSatellites(const std::vector<QgsFeature>& got, const fs::path& csv,
+                                  long epochs) {
+  ommgps::io::CsvTable cli(csv.string());
+  const auto& fields = ommgps::io::satelliteFields();
+  ASSERT_EQ(cli.header().size(), fields.size());
+  size_t rows = 0, used = 0;
+  for (; cli.next(); ++rows) {
+    ASSERT_LT(rows, got.size());
+    const QgsFeature& f = got[rows];
+    EXPECT_FALSE(f.hasGeometry()) << rows;
+    for (size_t c = 0; c < fields.size(); ++c) {
+      ASSERT_EQ(cli.header()[c], fields[c].name);
+      EXPECT_EQ(cliText(f.attribute(QString::fromStdString(fields[c].name)), fields[c].type),
+                cli.field(c))
+          << "row " << rows << " " << fields[c].name;
+    }
+    used += f.attribute("used").toInt();
+  }
+  EXPECT_EQ(rows, got.size());
+  // Several satellites an epoch (the tight estimator solves with two), most of them used.
+  EXPECT_GT(rows, static_cast<size_t>(2 * epochs));
+  EXPECT_GT(used, rows / 2);
+}
+
+// SATELLITES, asked for, is ommgps match's satellites table on the same files, into a
+// GeoPackage (libommgps's writer) and into a temporary layer (QGIS's sink).
+TEST_F(MatchTripTest, SatellitesAreTheCommandLinesSatellitesTable) {
+  const auto quoted = [](const fs::path& f) { return " '" + f.string() + "'"; };
+  const std::string command =
+      std::string(OMMGPS_CLI) + " match --route" + quoted(kRoute) + " --dtm" +
+      quoted(*trip_ / Files::kDtm) + " --obs" + quoted(*trip_ / Files::kObservations) + " --nav" +
+      quoted(*trip_ / Files::kNavigation) + " --odometer" + quoted(*trip_ / Files::kOdometer) +
+      " --pulses-per-metre 4 --beacons" + quoted(*trip_ / Files::kBeacons) + " --out" +
+      quoted(out_ / "cli.csv") + " --quiet";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const fs::path csv = out_ / "cli-satellites.csv";
+
+  auto p = rinexParameters();
+  p["SATELLITES"] = out("satellites.gpkg");
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const long epochs = run.outputs["TOTAL_EPOCHS"].toLongLong();
+  expectCommandLinesSatellites(features(run.outputs["SATELLITES"]), csv, epochs);
+
+  p["SATELLITES"] = QgsProcessing::TEMPORARY_OUTPUT;
+  QgsProcessingContext context;
+  context.setProject(QgsProject::instance());
+  const auto temporary = runAlgorithm("matchtrip", p, context, nullptr);
+  ASSERT_TRUE(temporary.ok) << temporary.errors.toStdString();
+  auto* layer = qobject_cast<QgsVectorLayer*>(
+      QgsProcessingUtils::mapLayerFromString(temporary.outputs["SATELLITES"].toString(), context));
+  ASSERT_NE(layer, nullptr);
+  EXPECT_EQ(layer->wkbType(), QgsWkbTypes::NoGeometry);
+  std::vector<QgsFeature> rows;
+  QgsFeatureIterator it = layer->getFeatures();
+  for (QgsFeature f; it.nextFeature(f);) rows.push_back(f);
+  expectCommandLinesSatellites(rows, csv, epochs);
 }
 
 TEST_F(MatchTripTest, BadRegistryValueNamesTheProcessingParameter) {
@@ -486,9 +566,16 @@ TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
   EXPECT_TRUE(a->parameterDefinition("ODOMETER_K")->flags() &
               QgsProcessingParameterDefinition::FlagAdvanced);
   for (const char* output : {"OUTPUT", "RAW_FIXES", "TOTAL_EPOCHS", "GPS_EPOCHS", "ODOMETER_EPOCHS",
-                             "NONE_EPOCHS", "MEAN_ERROR", "REPORT"}) {
+                             "NONE_EPOCHS", "MEAN_ERROR", "REPORT", "SATELLITES"}) {
     EXPECT_NE(a->outputDefinition(output), nullptr) << output;
   }
+  // A table, off unless asked for: existing models and the panel get no new layer.
+  const auto* satellites =
+      dynamic_cast<const QgsProcessingParameterFeatureSink*>(a->parameterDefinition("SATELLITES"));
+  ASSERT_NE(satellites, nullptr);
+  EXPECT_EQ(satellites->dataType(), QgsProcessing::TypeVector);
+  EXPECT_TRUE(satellites->flags() & QgsProcessingParameterDefinition::FlagOptional);
+  EXPECT_FALSE(satellites->createByDefault());
 }
 
 }  // namespace

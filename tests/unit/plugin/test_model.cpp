@@ -42,7 +42,8 @@ QgsProcessingModelChildAlgorithm child(const QString& id, const QString& algorit
   return c;
 }
 
-// route (model input) -> Simulate trip (seed 3, into `folder`) -> Match trip -> positions.
+// route (model input) -> Simulate trip (seed 3, into `folder`) -> Match trip -> positions
+// and the satellites table (an optional output, asked for by the model).
 std::unique_ptr<QgsProcessingModelAlgorithm> simulateThenMatch(const QString& folder) {
   auto model = std::make_unique<QgsProcessingModelAlgorithm>("simulate and match", "tests");
   model->addModelParameter(new QgsProcessingParameterVectorLayer("route", "Route"),
@@ -65,7 +66,10 @@ std::unique_ptr<QgsProcessingModelAlgorithm> simulateThenMatch(const QString& fo
   QgsProcessingModelOutput positions("positions");
   positions.setChildId("match");
   positions.setChildOutputName("OUTPUT");
-  match.setModelOutputs({{"positions", positions}});
+  QgsProcessingModelOutput satellites("satellites");
+  satellites.setChildId("match");
+  satellites.setChildOutputName("SATELLITES");
+  match.setModelOutputs({{"positions", positions}, {"satellites", satellites}});
   model->addChildAlgorithm(match);
   model->updateDestinationParameters();
   return model;
@@ -97,7 +101,8 @@ TEST(ProcessingModel, SimulateTripFeedsMatchTripAsRunningThemByHand) {
                     {"ODOMETER", sim.outputs["ODOMETER"]},
                     {"PULSES_PER_METRE", 4.0},
                     {"OUTPUT", path("hand.gpkg")},
-                    {"RAW_FIXES", QStringLiteral("TEMPORARY_OUTPUT")}});
+                    {"RAW_FIXES", QStringLiteral("TEMPORARY_OUTPUT")},
+                    {"SATELLITES", path("hand_satellites.gpkg")}});
   ASSERT_TRUE(hand.ok) << hand.errors.toStdString();
 
   const auto model = simulateThenMatch(path("model"));
@@ -107,13 +112,20 @@ TEST(ProcessingModel, SimulateTripFeedsMatchTripAsRunningThemByHand) {
   context.setProject(QgsProject::instance());
   ommgps::test::RecordingFeedback feedback;
   bool ok = false;
-  const QVariantMap out = model->run({{"route", kRoute}, {"match:positions", path("model.gpkg")}},
+  const QVariantMap out = model->run({{"route", kRoute},
+                                      {"match:positions", path("model.gpkg")},
+                                      {"match:satellites", path("model_satellites.gpkg")}},
                                      context, &feedback, &ok);
   ASSERT_TRUE(ok) << feedback.errors.toStdString();
 
   const auto by_hand = sources(hand.outputs["OUTPUT"]);
   ASSERT_EQ(by_hand.at("gps"), hand.outputs["GPS_EPOCHS"].toLongLong());
   EXPECT_EQ(sources(out.value("match:positions")), by_hand);
+  const auto hand_satellites = ommgps::test::openOutput(hand.outputs["SATELLITES"]);
+  const auto model_satellites = ommgps::test::openOutput(out.value("match:satellites"));
+  ASSERT_TRUE(hand_satellites && model_satellites);
+  EXPECT_GT(hand_satellites->featureCount(), 0);
+  EXPECT_EQ(model_satellites->featureCount(), hand_satellites->featureCount());
 }
 
 }  // namespace
