@@ -27,8 +27,12 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <optional>
+#include <utility>
 
 #include "../../test_support.hpp"
 #include "processing_harness.hpp"
@@ -376,15 +380,18 @@ TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
 }
 
 // The beacons and statistics of an "Evaluate accuracy at beacons" run against runTrip's own
-// beacon evaluation, to `tolerance` metres; on_route: the truth points too (x, y, chainage)
-// and the along- and cross-track errors, which the track line moves at bends.
+// beacon evaluation: beacon i's errors to tolerance[i] metres, the statistics to twice the
+// largest (a range moves with both its ends); on_route: the truth points too (x, y,
+// chainage) and the along- and cross-track errors, which the track line moves at bends.
 void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
-                                const ommgps::pipeline::TripRunReport& direct, double tolerance,
-                                bool on_route) {
+                                const ommgps::pipeline::TripRunReport& direct,
+                                const std::vector<double>& tolerances, bool on_route) {
   const auto& expected = *direct.ommgps.beacons;
   const auto got = features(run.outputs["OUTPUT"]);
   ASSERT_EQ(got.size(), expected.beacons.size());
   ASSERT_EQ(direct.beacons.size(), expected.beacons.size());
+  ASSERT_EQ(tolerances.size(), expected.beacons.size());
+  const double tolerance = 2.0 * *std::max_element(tolerances.begin(), tolerances.end());
   for (size_t i = 0; i < got.size(); ++i) {
     const auto& b = expected.beacons[i];
     const auto& truth = direct.beacons[i];
@@ -400,7 +407,7 @@ void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
     }
     for (const auto& [field, value] : fields) {
       if (std::isfinite(value)) {
-        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, tolerance) << field << " " << i;
+        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, tolerances[i]) << field << " " << i;
       } else {
         EXPECT_TRUE(got[i].attribute(field).isNull()) << field << " " << i;
       }
@@ -429,15 +436,44 @@ void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
   }
 }
 
+// Whether the track line runs on R at chainage s: the two positioned epochs whose chainages
+// bracket s (the pair nearest in time to t) have no vertex of R between them, so that the
+// chord joining them is R itself.
+bool trackOnRoute(const std::vector<QgsFeature>& positions, const ommgps::geo::Route& route,
+                  double s, const ommgps::GpsTime& t) {
+  const QgsFeature* before = nullptr;
+  std::optional<std::pair<double, double>> chord;  // the bracketing chainages
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const QgsFeature& f : positions) {
+    if (!f.hasGeometry() || f.geometry().isEmpty()) continue;
+    if (before) {
+      const double a = before->attribute("chainage").toDouble();
+      const double b = f.attribute("chainage").toDouble();
+      const auto at = ommgps::GpsTime::parseIso(f.attribute("time").toString().toStdString());
+      const double dt = std::fabs(*at - t);
+      if (std::min(a, b) <= s && s <= std::max(a, b) && dt < nearest) {
+        nearest = dt;
+        chord = std::minmax(a, b);
+      }
+    }
+    before = &f;
+  }
+  if (!chord) return false;
+  for (std::size_t v = 0; v < route.vertices().size(); ++v) {
+    const double vertex = route.chainage2d(v);
+    if (chord->first < vertex && vertex < chord->second) return false;
+  }
+  return true;
+}
+
 // "Evaluate accuracy at beacons" on the positions and raw fixes Match trip wrote, without
-// the route: the beacon errors runTrip's own evaluation gave, but for the route line it
-// takes from the track (chords between epochs instead of the offset route: on this trip one
-// beacon, at a bend, moves by 0.19 m; hence the tolerance kChord).
-// On the paper's loop (its raw fixes are written as it solves them).
+// the route: the route line is then the track (chords between epochs), which is R except
+// where a chord cuts a bend. Every beacon whose foot point lies on a stretch where the track
+// runs on R has runTrip's truth point and errors; at a bend the truth point is on the chord,
+// off R (0.70 m at B08 of this trip, where the epochs at 3007.3 and 3016.8 m straddle the
+// corner), and by the triangle inequality each error moves by at most as much.
 TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
-  auto match_parameters = rinexParameters();
-  match_parameters["ESTIMATOR_ESTIMATOR"] = "paper";
-  const auto match = runAlgorithm("matchtrip", match_parameters);
+  const auto match = runAlgorithm("matchtrip", rinexParameters());
   ASSERT_TRUE(match.ok) << match.errors.toStdString();
   const QVariantMap p{
       {"POSITIONS", match.outputs["OUTPUT"]}, {"RAW_FIXES", match.outputs["RAW_FIXES"]},
@@ -445,10 +481,28 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
       {"STATISTICS", out("statistics.gpkg")}, {"OUTPUT_HTML", out("report.html")}};
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  const double kChord = 0.25;  // m
-  ommgps::io::RunParameters paper;
-  ommgps::io::ParameterRegistry().set(paper, "estimator", "paper");
-  expectRunTripsBeaconErrors(run, runDirectRinex(paper).report, kChord, false);
+  const Direct direct = runDirectRinex();
+  ommgps::pipeline::TripSetupOptions so;
+  so.route = kRoute.string();
+  const ommgps::pipeline::TripSetup setup(so, ommgps::io::RunParameters().engine.route);
+  const auto positions = features(match.outputs["OUTPUT"]);
+  const auto got = features(run.outputs["OUTPUT"]);
+  ASSERT_EQ(got.size(), direct.report.beacons.size());
+  std::vector<double> tolerances;
+  int at_bends = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const auto& truth = direct.report.beacons[i];
+    const QgsPointXY b = got[i].geometry().asPoint();
+    const double shift = std::hypot(b.x() - truth.truth.x(), b.y() - truth.truth.y());
+    if (trackOnRoute(positions, setup.route(), truth.chainage_m, truth.t)) {
+      EXPECT_LT(shift, 1e-6) << truth.id;
+    } else {
+      ++at_bends;
+    }
+    tolerances.push_back(std::max(shift, 1e-9));
+  }
+  EXPECT_EQ(at_bends, 1);
+  expectRunTripsBeaconErrors(run, direct.report, tolerances, false);
   EXPECT_TRUE(fs::exists(out_ / "report.html"));
 
   auto neither = p;
@@ -472,7 +526,8 @@ TEST_F(MatchTripTest, EvaluateBeaconsWithTheRouteIsRunTripsEvaluation) {
                       {"STATISTICS", out("statistics.gpkg")}};
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  expectRunTripsBeaconErrors(run, runDirectRinex().report, 1e-9, true);
+  const auto report = runDirectRinex().report;
+  expectRunTripsBeaconErrors(run, report, std::vector<double>(report.beacons.size(), 1e-9), true);
 
   // A route in another CRS than the positions is not the one Match trip was given.
   auto other_crs = p;
