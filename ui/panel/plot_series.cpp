@@ -186,7 +186,7 @@ QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions) {
   for (PlotSeries* s : {&c, &ct, &estimated}) {
     for (PlotPoint& p : s->points) p.x -= first;
     sortByX(*s);
-    if (s != &estimated || !s->points.isEmpty()) out << *s;
+    if (!s->points.isEmpty()) out << *s;
   }
   return out;
 }

@@ -57,7 +57,9 @@ QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,
 std::optional<PlotSeries> bound95Band(const QgsVectorLayer& positions);
 
 // The odometer correction factors, C (global) and Ct (moving window; ALGORITHMS.md §4.1),
-// against seconds since the first epoch.
+// and the tight estimator's odometer scale (odo_scale), against seconds since the first
+// epoch: only those with values, so the legend names only what is drawn (the paper's loop
+// leaves odo_scale NULL, the tight estimator C and Ct).
 QVector<PlotSeries> correctionFactorOverTime(const QgsVectorLayer& positions);
 
 // A time attribute (QDateTime, ISO 8601 text or seconds) in seconds; NaN if it is none.

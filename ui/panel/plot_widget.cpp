@@ -35,6 +35,20 @@ void drawMarker(QPainter& painter, const QPointF& p, PlotSeries::Style style) {
   }
 }
 
+// How many of the series' drawn points (a band's two edges) fall inside `box`.
+int pointsInside(const QRectF& box, const PlotFrame& f, const QVector<PlotSeries>& series) {
+  int n = 0;
+  for (const PlotSeries& s : series) {
+    const bool band = s.style == PlotSeries::Style::kBand;
+    for (const PlotPoint& p : s.points) {
+      if (!std::isfinite(p.y)) continue;
+      n += box.contains(f.toPixel(p.x, p.y));
+      if (band) n += box.contains(f.toPixel(p.x, -p.y));
+    }
+  }
+  return n;
+}
+
 }  // namespace
 
 QVector<QPolygonF> bandPolygons(const PlotFrame& f, const QVector<PlotPoint>& points) {
@@ -196,13 +210,32 @@ void PlotWidget::drawSeries(QPainter& painter, const PlotFrame& f, const PlotSer
   for (const QPointF& p : distinctPixels(pixels)) drawMarker(painter, p, s.style);
 }
 
-void PlotWidget::drawLegend(QPainter& painter, const PlotFrame& f) const {
-  const QFontMetrics metrics = painter.fontMetrics();
+// Of the plot area's four corners, the one whose box hides the fewest points; the top right
+// where several tie (a line across the plot would otherwise vanish under the legend).
+QRectF PlotWidget::legendBox(const PlotFrame& f) const {
+  if (series_.isEmpty()) return {};
+  const QFontMetrics metrics = fontMetrics();
   int widest = 0;
   for (const PlotSeries& s : series_) widest = std::max(widest, metrics.horizontalAdvance(s.label));
+  const QSizeF size(widest + 26, (metrics.height() + 2) * series_.size() + 4);
+  const QRectF& a = f.area();
+  const double left = a.left() + 4, right = a.right() - 4 - size.width();
+  const double top = a.top() + 4, bottom = a.bottom() - 4 - size.height();
+  QRectF best;
+  int fewest = std::numeric_limits<int>::max();
+  for (const QPointF& corner :
+       {QPointF(right, top), QPointF(left, top), QPointF(right, bottom), QPointF(left, bottom)}) {
+    const QRectF box(corner, size);
+    const int n = pointsInside(box, f, series_);
+    if (n < fewest) best = box, fewest = n;
+  }
+  return best;
+}
+
+void PlotWidget::drawLegend(QPainter& painter, const PlotFrame& f) const {
+  const QFontMetrics metrics = painter.fontMetrics();
   const double row = metrics.height() + 2;
-  const QRectF box(f.area().right() - widest - 30, f.area().top() + 4, widest + 26,
-                   row * series_.size() + 4);
+  const QRectF box = legendBox(f);
   if (series_.isEmpty()) return;
   painter.setPen(palette().color(QPalette::Mid));
   QColor fill = palette().color(QPalette::Base);

@@ -1,7 +1,7 @@
 #pragma once
 // A small scatter/line plot drawn with QPainter (the panel has no charting dependency):
-// axes with nice ticks, axis labels, a legend, and points that answer clicks with the
-// feature id of their epoch.
+// axes with nice ticks, axis labels, a legend in the corner where it hides the least data,
+// and points that answer clicks with the feature id of their epoch.
 
 #include <QWidget>
 #include <optional>
@@ -29,6 +29,8 @@ class PlotWidget : public QWidget {
   QPointF pixelOf(const PlotPoint& point) const;
   // The point drawn nearest to `pixel`, if one is within the pick radius.
   std::optional<PlotPoint> pointAt(const QPointF& pixel) const;
+  // Where the legend is drawn in the widget's current size (empty without series).
+  QRectF legendRect() const { return legendBox(frame()); }
 
   QSize sizeHint() const override { return {360, 220}; }
   QSize minimumSizeHint() const override { return {220, 200}; }
@@ -45,6 +47,7 @@ class PlotWidget : public QWidget {
   void drawAxes(QPainter& painter, const PlotFrame& f) const;
   void drawSeries(QPainter& painter, const PlotFrame& f, const PlotSeries& s) const;
   void drawLegend(QPainter& painter, const PlotFrame& f) const;
+  QRectF legendBox(const PlotFrame& f) const;
 
   QString x_label_, y_label_;
   QVector<PlotSeries> series_;

@@ -293,6 +293,25 @@ TEST_F(PanelTest, TheErrorPlotDrawsTheBandBeneathThePointsAndScalesToIt) {
       << "the band's edge is not a point to pick";
 }
 
+// A line from one corner of the plot to the other leaves two corners free: the legend takes
+// the top right unless the line runs through it, and never hides a point.
+TEST_F(PanelTest, TheLegendTakesACornerTheDataLeaveFree) {
+  for (const bool rising : {true, false}) {
+    PlotWidget plot;
+    plot.resize(400, 250);
+    PlotSeries line(QStringLiteral("odometer scale"), Qt::blue);
+    for (int i = 0; i <= 100; ++i)
+      line.points.push_back({i * 1.0, rising ? i * 0.1 : 10 - i * 0.1});
+    plot.setSeries({line});
+    const QRectF legend = plot.legendRect();
+    const QPointF middle = plot.pixelOf({50.0, 5.0, FID_NULL});
+    EXPECT_EQ(legend.center().x() < middle.x(), rising);  // left of the middle if rising
+    EXPECT_LT(legend.center().y(), middle.y());           // at the top either way
+    for (const PlotPoint& p : line.points) EXPECT_FALSE(legend.contains(plot.pixelOf(p))) << p.x;
+  }
+  EXPECT_TRUE(PlotWidget().legendRect().isEmpty());  // no series, no legend
+}
+
 TEST_F(PanelTest, ALayerWithoutTheFieldsIsNamedNotPlotted) {
   QgsVectorLayer* wrong = memoryLayer("Point?crs=EPSG:27700&field=time:string", "not positions");
   try {
@@ -443,12 +462,13 @@ class PanelRunTest : public PanelTest {
     ASSERT_GE(series.size(), 2);
     EXPECT_GT(series[0].points.size(), summary_.epochs / 2);  // open sky: GPS most of the time
     EXPECT_LE(series[0].points.size(), r.match.value("GPS_EPOCHS").toInt());
-    // C and Ct (NULL under the default tight estimator, so without points) and its own
-    // odometer scale.
+    // The default tight estimator's odometer scale, alone: C and Ct are NULL under it, so
+    // the legend does not name them.
     const auto& factors = dock_->factorPlot()->series();
-    ASSERT_EQ(factors.size(), 3);
-    EXPECT_GT(factors[2].points.size(), summary_.epochs / 2);
-    for (const auto& p : factors[2].points) EXPECT_NEAR(p.y, 1.0, 0.05);
+    ASSERT_EQ(factors.size(), 1);
+    EXPECT_EQ(factors[0].label.toStdString(), "odometer scale (tight estimator)");
+    EXPECT_GT(factors[0].points.size(), summary_.epochs / 2);
+    for (const auto& p : factors[0].points) EXPECT_NEAR(p.y, 1.0, 0.05);
   }
 
   std::filesystem::path dir_;
