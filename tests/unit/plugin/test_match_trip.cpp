@@ -5,6 +5,8 @@
 // run on the dialog's worker thread (QgsProcessingAlgRunnerTask).
 
 // libommgps first: Qt's `signals` macro would rewrite a gnss member of that name.
+#include "ommgps/io/csv_table.hpp"
+#include "ommgps/io/match_output.hpp"
 #include "ommgps/pipeline/match_report.hpp"
 #include "ommgps/pipeline/spp_run.hpp"
 #include "ommgps/pipeline/trip_runner.hpp"
@@ -14,7 +16,9 @@
 #include <qgsapplication.h>
 #include <qgspoint.h>
 #include <qgsprocessingalgrunnertask.h>
+#include <qgsprocessingparameters.h>
 #include <qgsprocessingregistry.h>
+#include <qgsprocessingutils.h>
 #include <qgsproject.h>
 #include <qgsproviderregistry.h>
 #include <qgstaskmanager.h>
@@ -23,6 +27,12 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <utility>
 
 #include "../../test_support.hpp"
 #include "processing_harness.hpp"
@@ -158,6 +168,7 @@ TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
     EXPECT_EQ(raw[k++].attribute("accepted").toInt(), int(e.accepted));
   }
   EXPECT_EQ(static_cast<long>(features(run.outputs["POSTPROCESSED"]).size()), direct.postprocessed);
+  EXPECT_FALSE(run.outputs.contains("SATELLITES"));  // optional, and not asked for
 
   const auto& beacons = *direct.report.ommgps.beacons;
   const auto plugin_beacons = features(run.outputs["BEACONS_OUTPUT"]);
@@ -206,6 +217,79 @@ TEST_F(MatchTripTest, RegistryParameterIsSetThroughItsProcessingName) {
   EXPECT_LT(direct.report.epochs.gps, runDirectRinex(paper).report.epochs.gps);
   EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), direct.report.epochs.gps);
   expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+}
+
+// A value of a plugin table as ommgps match writes it into a CSV: NULL empty, a real as
+// %.10g (io::writeDecimal10), an integer or text as is.
+std::string cliText(const QVariant& value, ommgps::io::FieldType type) {
+  if (value.isNull()) return {};
+  if (type == ommgps::io::FieldType::kReal) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", value.toDouble());
+    return text;
+  }
+  return value.toString().toStdString();
+}
+
+// The rows of a satellites output against ommgps match's <stem>-satellites.csv: the same
+// rows in the same order, every value as the command line prints it, and no geometry.
+void expectCommandLinesSatellites(const std::vector<QgsFeature>& got, const fs::path& csv,
+                                  long epochs) {
+  ommgps::io::CsvTable cli(csv.string());
+  const auto& fields = ommgps::io::satelliteFields();
+  ASSERT_EQ(cli.header().size(), fields.size());
+  size_t rows = 0, used = 0;
+  for (; cli.next(); ++rows) {
+    ASSERT_LT(rows, got.size());
+    const QgsFeature& f = got[rows];
+    EXPECT_FALSE(f.hasGeometry()) << rows;
+    for (size_t c = 0; c < fields.size(); ++c) {
+      ASSERT_EQ(cli.header()[c], fields[c].name);
+      EXPECT_EQ(cliText(f.attribute(QString::fromStdString(fields[c].name)), fields[c].type),
+                cli.field(c))
+          << "row " << rows << " " << fields[c].name;
+    }
+    used += f.attribute("used").toInt();
+  }
+  EXPECT_EQ(rows, got.size());
+  // Several satellites an epoch (the tight estimator solves with two), most of them used.
+  EXPECT_GT(rows, static_cast<size_t>(2 * epochs));
+  EXPECT_GT(used, rows / 2);
+}
+
+// SATELLITES, asked for, is ommgps match's satellites table on the same files, into a
+// GeoPackage (libommgps's writer) and into a temporary layer (QGIS's sink).
+TEST_F(MatchTripTest, SatellitesAreTheCommandLinesSatellitesTable) {
+  const auto quoted = [](const fs::path& f) { return " '" + f.string() + "'"; };
+  const std::string command =
+      std::string(OMMGPS_CLI) + " match --route" + quoted(kRoute) + " --dtm" +
+      quoted(*trip_ / Files::kDtm) + " --obs" + quoted(*trip_ / Files::kObservations) + " --nav" +
+      quoted(*trip_ / Files::kNavigation) + " --odometer" + quoted(*trip_ / Files::kOdometer) +
+      " --pulses-per-metre 4 --beacons" + quoted(*trip_ / Files::kBeacons) + " --out" +
+      quoted(out_ / "cli.csv") + " --quiet";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const fs::path csv = out_ / "cli-satellites.csv";
+
+  auto p = rinexParameters();
+  p["SATELLITES"] = out("satellites.gpkg");
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const long epochs = run.outputs["TOTAL_EPOCHS"].toLongLong();
+  expectCommandLinesSatellites(features(run.outputs["SATELLITES"]), csv, epochs);
+
+  p["SATELLITES"] = QgsProcessing::TEMPORARY_OUTPUT;
+  QgsProcessingContext context;
+  context.setProject(QgsProject::instance());
+  const auto temporary = runAlgorithm("matchtrip", p, context, nullptr);
+  ASSERT_TRUE(temporary.ok) << temporary.errors.toStdString();
+  auto* layer = qobject_cast<QgsVectorLayer*>(
+      QgsProcessingUtils::mapLayerFromString(temporary.outputs["SATELLITES"].toString(), context));
+  ASSERT_NE(layer, nullptr);
+  EXPECT_EQ(layer->wkbType(), QgsWkbTypes::NoGeometry);
+  std::vector<QgsFeature> rows;
+  QgsFeatureIterator it = layer->getFeatures();
+  for (QgsFeature f; it.nextFeature(f);) rows.push_back(f);
+  expectCommandLinesSatellites(rows, csv, epochs);
 }
 
 TEST_F(MatchTripTest, BadRegistryValueNamesTheProcessingParameter) {
@@ -296,15 +380,18 @@ TEST_F(MatchTripTest, RunsOnTheDialogsWorkerThread) {
 }
 
 // The beacons and statistics of an "Evaluate accuracy at beacons" run against runTrip's own
-// beacon evaluation, to `tolerance` metres; on_route: the truth points too (x, y, chainage)
-// and the along- and cross-track errors, which the track line moves at bends.
+// beacon evaluation: beacon i's errors to tolerance[i] metres, the statistics to twice the
+// largest (a range moves with both its ends); on_route: the truth points too (x, y,
+// chainage) and the along- and cross-track errors, which the track line moves at bends.
 void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
-                                const ommgps::pipeline::TripRunReport& direct, double tolerance,
-                                bool on_route) {
+                                const ommgps::pipeline::TripRunReport& direct,
+                                const std::vector<double>& tolerances, bool on_route) {
   const auto& expected = *direct.ommgps.beacons;
   const auto got = features(run.outputs["OUTPUT"]);
   ASSERT_EQ(got.size(), expected.beacons.size());
   ASSERT_EQ(direct.beacons.size(), expected.beacons.size());
+  ASSERT_EQ(tolerances.size(), expected.beacons.size());
+  const double tolerance = 2.0 * *std::max_element(tolerances.begin(), tolerances.end());
   for (size_t i = 0; i < got.size(); ++i) {
     const auto& b = expected.beacons[i];
     const auto& truth = direct.beacons[i];
@@ -320,7 +407,7 @@ void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
     }
     for (const auto& [field, value] : fields) {
       if (std::isfinite(value)) {
-        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, tolerance) << field << " " << i;
+        EXPECT_NEAR(got[i].attribute(field).toDouble(), value, tolerances[i]) << field << " " << i;
       } else {
         EXPECT_TRUE(got[i].attribute(field).isNull()) << field << " " << i;
       }
@@ -349,15 +436,44 @@ void expectRunTripsBeaconErrors(const ommgps::test::RunResult& run,
   }
 }
 
+// Whether the track line runs on R at chainage s: the two positioned epochs whose chainages
+// bracket s (the pair nearest in time to t) have no vertex of R between them, so that the
+// chord joining them is R itself.
+bool trackOnRoute(const std::vector<QgsFeature>& positions, const ommgps::geo::Route& route,
+                  double s, const ommgps::GpsTime& t) {
+  const QgsFeature* before = nullptr;
+  std::optional<std::pair<double, double>> chord;  // the bracketing chainages
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const QgsFeature& f : positions) {
+    if (!f.hasGeometry() || f.geometry().isEmpty()) continue;
+    if (before) {
+      const double a = before->attribute("chainage").toDouble();
+      const double b = f.attribute("chainage").toDouble();
+      const auto at = ommgps::GpsTime::parseIso(f.attribute("time").toString().toStdString());
+      const double dt = std::fabs(*at - t);
+      if (std::min(a, b) <= s && s <= std::max(a, b) && dt < nearest) {
+        nearest = dt;
+        chord = std::minmax(a, b);
+      }
+    }
+    before = &f;
+  }
+  if (!chord) return false;
+  for (std::size_t v = 0; v < route.vertices().size(); ++v) {
+    const double vertex = route.chainage2d(v);
+    if (chord->first < vertex && vertex < chord->second) return false;
+  }
+  return true;
+}
+
 // "Evaluate accuracy at beacons" on the positions and raw fixes Match trip wrote, without
-// the route: the beacon errors runTrip's own evaluation gave, but for the route line it
-// takes from the track (chords between epochs instead of the offset route: on this trip one
-// beacon, at a bend, moves by 0.19 m; hence the tolerance kChord).
-// On the paper's loop (its raw fixes are written as it solves them).
+// the route: the route line is then the track (chords between epochs), which is R except
+// where a chord cuts a bend. Every beacon whose foot point lies on a stretch where the track
+// runs on R has runTrip's truth point and errors; at a bend the truth point is on the chord,
+// off R (0.70 m at B08 of this trip, where the epochs at 3007.3 and 3016.8 m straddle the
+// corner), and by the triangle inequality each error moves by at most as much.
 TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
-  auto match_parameters = rinexParameters();
-  match_parameters["ESTIMATOR_ESTIMATOR"] = "paper";
-  const auto match = runAlgorithm("matchtrip", match_parameters);
+  const auto match = runAlgorithm("matchtrip", rinexParameters());
   ASSERT_TRUE(match.ok) << match.errors.toStdString();
   const QVariantMap p{
       {"POSITIONS", match.outputs["OUTPUT"]}, {"RAW_FIXES", match.outputs["RAW_FIXES"]},
@@ -365,10 +481,28 @@ TEST_F(MatchTripTest, EvaluateBeaconsOnTheMatchedTripGivesRunTripsErrors) {
       {"STATISTICS", out("statistics.gpkg")}, {"OUTPUT_HTML", out("report.html")}};
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  const double kChord = 0.25;  // m
-  ommgps::io::RunParameters paper;
-  ommgps::io::ParameterRegistry().set(paper, "estimator", "paper");
-  expectRunTripsBeaconErrors(run, runDirectRinex(paper).report, kChord, false);
+  const Direct direct = runDirectRinex();
+  ommgps::pipeline::TripSetupOptions so;
+  so.route = kRoute.string();
+  const ommgps::pipeline::TripSetup setup(so, ommgps::io::RunParameters().engine.route);
+  const auto positions = features(match.outputs["OUTPUT"]);
+  const auto got = features(run.outputs["OUTPUT"]);
+  ASSERT_EQ(got.size(), direct.report.beacons.size());
+  std::vector<double> tolerances;
+  int at_bends = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const auto& truth = direct.report.beacons[i];
+    const QgsPointXY b = got[i].geometry().asPoint();
+    const double shift = std::hypot(b.x() - truth.truth.x(), b.y() - truth.truth.y());
+    if (trackOnRoute(positions, setup.route(), truth.chainage_m, truth.t)) {
+      EXPECT_LT(shift, 1e-6) << truth.id;
+    } else {
+      ++at_bends;
+    }
+    tolerances.push_back(std::max(shift, 1e-9));
+  }
+  EXPECT_EQ(at_bends, 1);
+  expectRunTripsBeaconErrors(run, direct.report, tolerances, false);
   EXPECT_TRUE(fs::exists(out_ / "report.html"));
 
   auto neither = p;
@@ -392,7 +526,8 @@ TEST_F(MatchTripTest, EvaluateBeaconsWithTheRouteIsRunTripsEvaluation) {
                       {"STATISTICS", out("statistics.gpkg")}};
   const auto run = runAlgorithm("evaluatebeacons", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  expectRunTripsBeaconErrors(run, runDirectRinex().report, 1e-9, true);
+  const auto report = runDirectRinex().report;
+  expectRunTripsBeaconErrors(run, report, std::vector<double>(report.beacons.size(), 1e-9), true);
 
   // A route in another CRS than the positions is not the one Match trip was given.
   auto other_crs = p;
@@ -486,9 +621,16 @@ TEST(MatchTripDefinition, EveryRegistryParameterIsAProcessingParameter) {
   EXPECT_TRUE(a->parameterDefinition("ODOMETER_K")->flags() &
               QgsProcessingParameterDefinition::FlagAdvanced);
   for (const char* output : {"OUTPUT", "RAW_FIXES", "TOTAL_EPOCHS", "GPS_EPOCHS", "ODOMETER_EPOCHS",
-                             "NONE_EPOCHS", "MEAN_ERROR", "REPORT"}) {
+                             "NONE_EPOCHS", "MEAN_ERROR", "REPORT", "SATELLITES"}) {
     EXPECT_NE(a->outputDefinition(output), nullptr) << output;
   }
+  // A table, off unless asked for: existing models and the panel get no new layer.
+  const auto* satellites =
+      dynamic_cast<const QgsProcessingParameterFeatureSink*>(a->parameterDefinition("SATELLITES"));
+  ASSERT_NE(satellites, nullptr);
+  EXPECT_EQ(satellites->dataType(), QgsProcessing::TypeVector);
+  EXPECT_TRUE(satellites->flags() & QgsProcessingParameterDefinition::FlagOptional);
+  EXPECT_FALSE(satellites->createByDefault());
 }
 
 }  // namespace
