@@ -63,7 +63,9 @@ def test_geodataframes_are_in_the_route_crs_with_the_position_as_geometry(sample
     import geopandas
     import pyproj
 
-    result = ommgps.match(**trip_files(sample_trip))
+    # GPS alone, so that the first epochs wait for the start and the NULL geometries are
+    # exercised: with all three of the trip's systems tight is placed from the first epoch.
+    result = ommgps.match(**trip_files(sample_trip), params={"systems": "G"})
     positions = result.positions
     assert isinstance(positions, geopandas.GeoDataFrame)
     assert positions.crs.to_epsg() == 27700  # the sample route's CRS (OSGB36 / BNG)

@@ -167,7 +167,7 @@ class TableBuilder {
 void addSpp(TableBuilder& t) {
   t.group("spp");
   t.add(
-      "systems", "auto|G,R,E,C,J",
+      "systems", "G,R,E,C,J",
       "satellite systems used in the solution; auto: G for spp and the paper's loop, every "
       "system for tight",
       [](RunParameters& p, const std::string& v) {

@@ -147,11 +147,17 @@ void expectSamePositions(const std::vector<QgsFeature>& plugin, const Direct& di
 }
 
 TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
-  const auto run = runAlgorithm("matchtrip", rinexParameters());
+  // GPS alone: with all three of the trip's systems every epoch uses GNSS, and the trip is
+  // to exercise both sources.
+  auto p = rinexParameters();
+  p["SPP_SYSTEMS"] = "G";
+  const auto run = runAlgorithm("matchtrip", p);
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
-  const Direct direct = runDirectRinex();
+  ommgps::io::RunParameters params;
+  ommgps::io::ParameterRegistry().set(params, "systems", "G");
+  const Direct direct = runDirectRinex(params);
   const auto& c = direct.report.epochs;
-  ASSERT_GT(c.gps, 0);  // the trip exercises both sources
+  ASSERT_GT(c.gps, 0);
   ASSERT_GT(c.odometer, 0);
   EXPECT_EQ(run.outputs["TOTAL_EPOCHS"].toLongLong(), c.total);
   EXPECT_EQ(run.outputs["GPS_EPOCHS"].toLongLong(), c.gps);
