@@ -11,12 +11,15 @@ epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
 Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
 """
 
+import csv
 import datetime
 import json
 import math
 import os
 import subprocess
 import sys
+
+import numpy as np
 
 from smartloc_compare import ecef_to_utm33
 
@@ -35,6 +38,30 @@ def report_line(name, report):
             (name, t.get("mean", math.nan), t.get("p95", math.nan), p.get("mean", math.nan),
              p.get("p95", math.nan), 100.0 * p.get("n", t.get("n", 0)) / max(1, total),
              fmt(within(report)), fmt(within(report.get("postprocessed", {}))), fmt(raw)))
+
+
+def mean_along_error(route_geojson, truth_csv, positions_csv):
+    """Mean |along-track error| of a positions table against the truth, along the tangent of
+    the given route at the truth's foot point (snapped within 50 m of the last one)."""
+    line = np.array(json.load(open(route_geojson))["features"][0]["geometry"]["coordinates"])
+    seg = line[1:] - line[:-1]
+    length = np.linalg.norm(seg, axis=1)
+    start = np.concatenate([[0.0], np.cumsum(length)])
+    truth = {r["time"]: np.array([float(r["x"]), float(r["y"])])
+             for r in csv.DictReader(open(truth_csv))}
+    s_last, errors = 0.0, []
+    for row in csv.DictReader(open(positions_csv)):
+        t = truth.get(row["time"])
+        if t is None or not row["x"]:
+            continue
+        near = np.flatnonzero((start[1:] >= s_last - 50.0) & (start[:-1] <= s_last + 50.0))
+        u = np.clip(np.einsum("ij,ij->i", t - line[near], seg[near]) / length[near] ** 2, 0, 1)
+        d = np.linalg.norm(line[near] + u[:, None] * seg[near] - t, axis=1)
+        k = np.argmin(d)
+        s_last = start[near[k]] + u[k] * length[near[k]]
+        tangent = seg[near[k]] / length[near[k]]
+        errors.append(abs((np.array([float(row["x"]), float(row["y"])]) - t) @ tangent))
+    return sum(errors) / len(errors)
 
 
 def match(exe, out, args):
@@ -95,6 +122,13 @@ def smartloc(exe, work, shared):
                        ("tight", odo + ["--param", "estimator=tight"]),
                        ("tight, no odometer", ["--param", "estimator=tight"])):
         print(report_line(name, match(exe, j(name.replace(", ", "-").replace(" ", "-")), common + args)))
+    # The same with the route moved 2 m left and simplified by 2 m (issue 14's map error);
+    # the along-track error against the original route's tangent, smoothed, beside the unmoved.
+    moved = [a if a != j("route.geojson") else j("route-moved.geojson") for a in common]
+    print(report_line("tight, moved route", match(exe, j("tight-moved"), moved + odo)))
+    print("  %-22s mean |along| smoothed: %.2f m on the route, %.2f m on the moved route" %
+          ("", mean_along_error(j("route.geojson"), j("truth.csv"), j("tight-postprocessed.csv")),
+           mean_along_error(j("route.geojson"), j("truth.csv"), j("tight-moved-postprocessed.csv"))))
 
 
 def canyon(exe, work):

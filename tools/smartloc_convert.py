@@ -6,6 +6,8 @@ here) has a car's u-blox RINEX, its wheel speed and a NovAtel reference trajecto
 needs a route, a DTM, an odometer, beacons and a truth, which this script derives:
 
   route.geojson  the reference trajectory itself as the route line (EPSG:32633), no offset
+  route-moved.geojson  the same line moved 2 m to the left of travel and simplified by
+                 Douglas-Peucker with a 2 m tolerance: a map that is off, as real ones are
   dtm.tif        a stand-in DTM gridded from the reference's ellipsoidal heights (no real
                  DTM covers the site): use it with --geoid none and antenna_height_m=0
   odometer.csv   time,distance_m: the wheel speed integrated over time (trapezoids)
@@ -23,7 +25,7 @@ import os
 import sys
 
 import numpy as np
-from osgeo import gdal, osr
+from osgeo import gdal, ogr, osr
 from scipy.spatial import cKDTree
 
 T0_WEEK, T0_TOW = 1900, 126641.7
@@ -31,6 +33,8 @@ CRS_EPSG = 32633  # WGS 84 / UTM zone 33N (Berlin)
 BEACONS = 13
 DTM_CELL_M = 2.0
 DTM_MARGIN_M = 150.0
+MOVED_LEFT_M = 2.0
+SIMPLIFY_M = 2.0
 
 
 def iso_gps(t_rel):
@@ -71,6 +75,27 @@ def ecef_to_grid(xyz):
     return np.array(out)
 
 
+def route_geojson(coordinates):
+    return {"type": "FeatureCollection",
+            "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::%d" % CRS_EPSG}},
+            "features": [{"type": "Feature", "properties": {"name": "smartLoc Berlin"},
+                          "geometry": {"type": "LineString",
+                                       "coordinates": [[round(x, 3), round(y, 3)]
+                                                       for x, y in coordinates]}}]}
+
+
+def moved_and_simplified(xy, left_m, tolerance_m):
+    """Each vertex moved left_m along the left normal of its mean direction of travel, then
+    the line simplified by Douglas-Peucker (OGR's Simplify)."""
+    ahead = np.gradient(xy, axis=0)
+    ahead /= np.linalg.norm(ahead, axis=1)[:, None]
+    moved = xy + left_m * np.column_stack([-ahead[:, 1], ahead[:, 0]])
+    line = ogr.Geometry(ogr.wkbLineString)
+    for x, y in moved:
+        line.AddPoint_2D(float(x), float(y))
+    return line.Simplify(tolerance_m).GetPoints()
+
+
 def write_csv(path, header, rows):
     with open(path, "w") as f:
         f.write(header + "\n")
@@ -89,14 +114,10 @@ def main(dataset, out):
     for i in range(1, len(grid)):
         if np.hypot(*(grid[i, :2] - grid[keep[-1], :2])) >= 2.0:
             keep.append(i)
-    route = {"type": "FeatureCollection",
-             "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::%d" % CRS_EPSG}},
-             "features": [{"type": "Feature", "properties": {"name": "smartLoc Berlin"},
-                           "geometry": {"type": "LineString",
-                                        "coordinates": [[round(grid[i, 0], 3), round(grid[i, 1], 3)]
-                                                        for i in keep]}}]}
     with open(os.path.join(out, "route.geojson"), "w") as f:
-        json.dump(route, f)
+        json.dump(route_geojson(grid[keep, :2]), f)
+    with open(os.path.join(out, "route-moved.geojson"), "w") as f:
+        json.dump(route_geojson(moved_and_simplified(grid[keep, :2], MOVED_LEFT_M, SIMPLIFY_M)), f)
 
     # Stand-in DTM: each node takes the height of the nearest reference point.
     lo, hi = grid[:, :2].min(0) - DTM_MARGIN_M, grid[:, :2].max(0) + DTM_MARGIN_M

@@ -72,7 +72,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 1.13 m mean, causal 1.44 m, every epoch; 100 % and 97.8 % within
+  // Measured: smoothed 1.07 m mean, causal 1.40 m, every epoch; 100 % and 98.6 % within
   // bound95_m (the default 2 m route error, which the simulated route has not).
   EXPECT_LT(smoothed.total.mean, 1.6);
   EXPECT_LT(causal.total.mean, 2.0);
@@ -80,7 +80,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   EXPECT_GT(smoothed.within_bound95, 0.90);
   EXPECT_GT(report.ommgps.truth->within_bound95, 0.90);
   ASSERT_TRUE(report.raw_error_estimate);
-  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.34 m
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.30 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
   // the run-in): measured 0.28 %.
@@ -106,7 +106,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 1.35 m, causal 1.37 m.
+  // Measured: smoothed 1.38 m, causal 1.37 m.
   EXPECT_LT(run.report.postprocessed.truth->total.mean, 2.0);
   EXPECT_LT(run.report.ommgps.truth->total.mean, 2.0);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
@@ -151,8 +151,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.62 m mean, p95 3.19 m, 1372 of 1373 truth epochs, 98.8 % within
-  // bound95_m (causal 97.1 %); causal 2.31 m; raw-fix error estimate 0.43 m from the true
+  // Measured: smoothed 1.61 m mean, p95 3.27 m, 1372 of 1373 truth epochs, 98.8 % within
+  // bound95_m (causal 96.5 %); causal 2.26 m; raw-fix error estimate 0.42 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
@@ -170,7 +170,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
-  // Measured: smoothed 4.06 m mean, causal 4.04 m.
+  // Measured: smoothed 4.06 m mean, causal 4.16 m.
   EXPECT_LT(r.postprocessed.truth->total.mean, 6.0);
   EXPECT_LT(r.ommgps.truth->total.mean, 6.0);
 }
