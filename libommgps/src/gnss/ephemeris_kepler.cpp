@@ -1,6 +1,9 @@
 #include "ommgps/gnss/ephemeris_kepler.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "ommgps/gnss/satellite_position.hpp"
 
 namespace ommgps::gnss {
 namespace {
@@ -91,6 +94,44 @@ double keplerClockPolynomial(const KeplerEphemeris& eph, const GpsTime& t) {
 
 bool isGalileoInav(const KeplerEphemeris& eph) {
   return (eph.data_sources & (0x1 | 0x4 | 0x200)) != 0;
+}
+
+namespace {
+
+constexpr int kGalileoE1bFlags = 0x007;    // E1-B DVS and HS
+constexpr int kGalileoE5aFlags = 0x038;    // E5a DVS and HS
+constexpr double kGalileoMinSisaM = 0.01;  // m, the SISA index's resolution: 0 is no sigma
+constexpr double kGalileoMaxSisaM = 6.0;   // m, index 125; 126-254 spare, 255 NAPA
+
+// "E1-B signal in test (HS 3), data not valid (DVS)" from one signal's three flags.
+std::string galileoSignalText(const char* signal, int dvs, int hs) {
+  static const char* const kHs[] = {"OK", "out of service", "extended operations mode", "in test"};
+  std::string out;
+  if (hs != 0)
+    out = std::string(signal) + " signal " + kHs[hs] + " (HS " + std::to_string(hs) + ")";
+  if (dvs != 0) out += (out.empty() ? std::string(signal) + " " : ", ") + "data not valid (DVS)";
+  return out;
+}
+
+}  // namespace
+
+int signalHealth(const KeplerEphemeris& eph) {
+  if (eph.sat.system != System::Galileo) return eph.health;
+  return eph.health & (isGalileoInav(eph) ? kGalileoE1bFlags : kGalileoE5aFlags);
+}
+
+std::string signalHealthText(const KeplerEphemeris& eph) {
+  const int h = signalHealth(eph);
+  if (h == 0) return "";
+  if (eph.sat.system != System::Galileo) return "SV health " + std::to_string(h);
+  return isGalileoInav(eph) ? galileoSignalText("E1-B", h & 1, (h >> 1) & 3)
+                            : galileoSignalText("E5a", (h >> 3) & 1, (h >> 4) & 3);
+}
+
+double broadcastSigma(const KeplerEphemeris& eph) {
+  if (eph.accuracy < 0.0) return 0.0;
+  if (eph.sat.system != System::Galileo) return nominalUra(eph.accuracy);
+  return eph.accuracy <= kGalileoMaxSisaM ? std::max(eph.accuracy, kGalileoMinSisaM) : 0.0;
 }
 
 double singleFrequencyGroupDelay(const KeplerEphemeris& eph) {

@@ -91,7 +91,7 @@ const KeplerEphemeris* NavigationStore::kepler(const SatId& sat, const GpsTime& 
   const auto it = kepler_.find(sat);
   if (it == kepler_.end()) return nullptr;
   const auto healthy = [&](const KeplerEphemeris& e) {
-    return !selection_.require_healthy || e.health == 0;
+    return !selection_.require_healthy || signalHealth(e) == 0;
   };
   if (sat.system == System::Galileo && selection_.galileo_prefer_inav) {
     const auto inav = [&](const KeplerEphemeris& e) { return healthy(e) && isGalileoInav(e); };
@@ -112,6 +112,24 @@ std::optional<int> NavigationStore::glonassFrequencyNumber(int slot) const {
   const auto it = glonass_.find(SatId{System::Glonass, slot});
   if (it == glonass_.end() || it->second.empty()) return std::nullopt;
   return it->second.front().frequency_number;
+}
+
+std::vector<std::string> NavigationStore::unhealthy(System system) const {
+  std::vector<std::string> out;
+  if (!selection_.require_healthy) return out;
+  for (const auto& [sat, list] : kepler_) {
+    if (sat.system != system || list.empty()) continue;
+    const auto healthy = [](const KeplerEphemeris& e) { return signalHealth(e) == 0; };
+    if (std::any_of(list.begin(), list.end(), healthy)) continue;
+    out.push_back(sat.str() + " (" + signalHealthText(list.front()) + ")");
+  }
+  for (const auto& [sat, list] : glonass_) {
+    if (sat.system != system || list.empty()) continue;
+    const auto healthy = [](const GlonassEphemeris& g) { return g.health == 0; };
+    if (std::any_of(list.begin(), list.end(), healthy)) continue;
+    out.push_back(sat.str() + " (health " + std::to_string(list.front().health) + ")");
+  }
+  return out;
 }
 
 std::size_t NavigationStore::keplerCount() const {

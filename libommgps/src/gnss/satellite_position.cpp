@@ -29,9 +29,10 @@ std::optional<GpsTime> transmissionTime(const GpsTime& signal_time, ClockFn cloc
 std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
                                                   const GpsTime& signal_time,
                                                   const SatelliteModel& model) {
-  // 0 m (old RINEX 2 files) is covered by index 0; negative (Galileo NAPA) is unknown.
-  const double sigma =
-      eph.accuracy >= 0.0 ? nominalUra(eph.accuracy) : model.unknown_accuracy_sigma_m;
+  // 0 m (old RINEX 2 files) is covered by URA index 0; negative (Galileo NAPA) and a SISA
+  // beyond the index table are unknown.
+  const double broadcast = broadcastSigma(eph);
+  const double sigma = broadcast > 0.0 ? broadcast : model.unknown_accuracy_sigma_m;
   if (sigma <= 0.0) return std::nullopt;
   SatelliteAtTransmission s;
   s.sat = eph.sat;

@@ -129,6 +129,14 @@ SppRunSummary SppRun::run(const SppEpochCallback& on_epoch) {
     }
   }
   if (const std::string w = impl_->coverage.finish(); !w.empty()) summary.warnings.push_back(w);
+  for (gnss::System system : impl_->options.spp.systems) {
+    const std::vector<std::string> sats = impl_->nav.unhealthy(system);
+    if (sats.empty()) continue;
+    std::string list;
+    for (const auto& s : sats) list += (list.empty() ? "" : ", ") + s;
+    summary.warnings.push_back("the navigation data marks every record of " + list +
+                               " unhealthy for the signal used: not used");
+  }
   return summary;
 }
 

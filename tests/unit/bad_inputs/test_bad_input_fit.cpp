@@ -66,5 +66,17 @@ TEST(BadInputFit, NavigationOfNoneOfTheSystemsRequested) {
                 ": holds no navigation record of the systems requested (E) for " + o.observations);
 }
 
+TEST(BadInputFit, SatellitesUnhealthyInEveryRecordAreAWarningSayingWhy) {
+  auto o = sppOn("obs_galileo_gps_r305.rnx");  // E01 observed at 05:00
+  o.navigation = {badInput("nav_e01_unhealthy_2020_06_25.rnx")};
+  o.spp.systems = {gnss::System::Galileo};
+  const pipeline::SppRunSummary s = pipeline::SppRun(o).run({});
+  EXPECT_EQ(s.solved, 0);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0],
+            "the navigation data marks every record of E01 (E1-B signal in test (HS 3)) "
+            "unhealthy for the signal used: not used");
+}
+
 }  // namespace
 }  // namespace ommgps::test

@@ -61,6 +61,30 @@ TEST(Kepler, RelativisticClockTermAndGroupDelays) {
   EXPECT_EQ(singleFrequencyGroupDelay(e), -7e-9);
 }
 
+// OS SIS ICD 5.1.11: SISA is the sigma of the signal-in-space error itself, coded in
+// steps of 1 cm to 0.5 m, 2 cm to 1 m, 4 cm to 2 m and 16 cm to 6 m, 255 = NAPA (RINEX
+// writes the value in metres, -1 for NAPA). GPS URA indexes its nominal value instead
+// (IS-GPS-200 20.3.3.3.1.3: 2.0 m is index 0, 2.4 m).
+TEST(BroadcastAccuracy, GalileoSisaIsTheSigmaAndGpsUraItsIndexValue) {
+  KeplerEphemeris e;
+  e.sat = {System::Galileo, 1};
+  e.accuracy = 3.12;  // every ESBC 2020-177 record: index 107 = 2 m + 7 x 0.16 m
+  EXPECT_EQ(broadcastSigma(e), 3.12);
+  e.accuracy = 0.0;  // index 0: no error beyond the 1 cm resolution
+  EXPECT_EQ(broadcastSigma(e), 0.01);
+  e.accuracy = 6.0;  // index 125, the last one defined
+  EXPECT_EQ(broadcastSigma(e), 6.0);
+  e.accuracy = 6.16;  // spare indexes 126-254: no sigma
+  EXPECT_EQ(broadcastSigma(e), 0.0);
+  e.accuracy = -1.0;  // NAPA
+  EXPECT_EQ(broadcastSigma(e), 0.0);
+  e.sat.system = System::Gps;
+  e.accuracy = 2.0;
+  EXPECT_EQ(broadcastSigma(e), 2.4);
+  e.accuracy = 3.12;
+  EXPECT_EQ(broadcastSigma(e), 3.4);
+}
+
 TEST(Glonass, ReturnsTheBroadcastStateAtTbAndIntegratesReversibly) {
   GlonassEphemeris g;
   g.sat = {System::Glonass, 1};

@@ -1,8 +1,9 @@
 // Ephemeris selection rules (ALGORITHMS.md 7.2): health, age, closest toe, later on a tie,
-// IODE/IODC consistency, Galileo I/NAV before F/NAV.
+// IODE/IODC consistency, Galileo I/NAV before F/NAV and the health of the signal used.
 
 #include <gtest/gtest.h>
 
+#include "ommgps/gnss/ephemeris_kepler.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 
 namespace ommgps::gnss {
@@ -55,6 +56,42 @@ TEST(NavigationStore, GalileoPrefersInavAndHasItsOwnAge) {
   EphemerisSelection fnav_ok;
   fnav_ok.galileo_prefer_inav = false;
   EXPECT_EQ(NavigationStore(d, fnav_ok).kepler({System::Galileo, 5}, kT0 + 600.0)->iode, 2);
+}
+
+// Galileo SV health as RINEX 3.05 writes the OS SIS ICD's signal health (HS) and data
+// validity (DVS) status: bit 0 E1-B DVS, bits 1-2 E1-B HS, bit 3 E5a DVS, bits 4-5 E5a
+// HS, bit 6 E5b DVS, bits 7-8 E5b HS. An E1 user of an I/NAV record needs E1-B's flags
+// clear; an F/NAV record speaks only for E5a.
+TEST(NavigationStore, GalileoHealthIsThatOfTheSignalOfTheRecord) {
+  NavigationData d;
+  d.kepler = {record(System::Galileo, 0.0, 1), record(System::Galileo, 0.0, 2)};
+  d.kepler[0].data_sources = 0x205;  // I/NAV E1-B and E5b
+  d.kepler[1].data_sources = 0x102;  // F/NAV
+  d.kepler[0].health = 0x180;        // E5b HS 3 (in test): E1-B is fine
+  d.kepler[1].health = 0x010;        // E5a HS 1 (out of service)
+  const NavigationStore nav(d);
+  EXPECT_EQ(nav.kepler({System::Galileo, 5}, kT0)->iode, 1);
+  EXPECT_TRUE(nav.unhealthy(System::Galileo).empty());
+  // ESBC 2020-177's E14, the eccentric-orbit satellite under test: 390 = 0x186 in its
+  // I/NAV records (E1-B and E5b HS 3) and 48 = 0x030 in its F/NAV ones (E5a HS 3).
+  d.kepler[0].health = 390;
+  d.kepler[1].health = 48;
+  const NavigationStore e14(d);
+  EXPECT_EQ(e14.kepler({System::Galileo, 5}, kT0), nullptr);
+  EXPECT_EQ(signalHealthText(d.kepler[0]), "E1-B signal in test (HS 3)");
+  EXPECT_EQ(signalHealthText(d.kepler[1]), "E5a signal in test (HS 3)");
+  ASSERT_EQ(e14.unhealthy(System::Galileo).size(), 1u);
+  EXPECT_EQ(e14.unhealthy(System::Galileo)[0], "E05 (E1-B signal in test (HS 3))");
+  d.kepler[0].health = 0x001;  // E1-B data validity status: working without guarantee
+  EXPECT_EQ(signalHealthText(d.kepler[0]), "E1-B data not valid (DVS)");
+  d.kepler[0].health = 0x003;
+  EXPECT_EQ(signalHealthText(d.kepler[0]),
+            "E1-B signal out of service (HS 1), data not valid (DVS)");
+  // GPS: the whole 6-bit word counts (IS-GPS-200 20.3.3.3.1.4).
+  KeplerEphemeris g = record(System::Gps, 0.0);
+  g.health = 0x20;
+  EXPECT_EQ(signalHealth(g), 0x20);
+  EXPECT_EQ(signalHealthText(g), "SV health 32");
 }
 
 TEST(NavigationStore, GlonassHalfHourAndMergedFiles) {

@@ -4,6 +4,7 @@
 // frame rotation). ALGORITHMS.md 7.2 [S].
 
 #include <optional>
+#include <string>
 
 #include "ommgps/gnss/ephemeris.hpp"
 #include "ommgps/gnss/ephemeris_state.hpp"
@@ -33,5 +34,20 @@ double singleFrequencyGroupDelay(const KeplerEphemeris& eph);
 
 // True where the Galileo record carries an I/NAV clock (RINEX data-source bits 0, 2, 9).
 bool isGalileoInav(const KeplerEphemeris& eph);
+
+// The SV health bits that concern a single-frequency user of the first civil signal. GPS,
+// QZSS, BeiDou: the whole word. Galileo (RINEX 3.05 SV health: bit 0 E1-B DVS, bits 1-2
+// E1-B HS, bit 3 E5a DVS, 4-5 E5a HS, 6 E5b DVS, 7-8 E5b HS): an I/NAV record's E1-B
+// flags, the signal measured; an F/NAV record carries only E5a's, the other signal of the
+// clock it gives the E1 user. Non-zero: the record is not used.
+int signalHealth(const KeplerEphemeris& eph);
+
+// Why signalHealth() rejects the record, e.g. "E1-B signal in test (HS 3)"; "" if it does not.
+std::string signalHealthText(const KeplerEphemeris& eph);
+
+// The broadcast orbit and clock sigma of the record (m): Galileo's SISA is that sigma
+// itself (OS SIS ICD 5.1.11), the others' URA the nominal value of its index. 0 where the
+// record gives none (a negative value: Galileo NAPA, "no accuracy prediction available").
+double broadcastSigma(const KeplerEphemeris& eph);
 
 }  // namespace ommgps::gnss

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ommgps/gnss/ephemeris.hpp"
@@ -44,6 +45,10 @@ class NavigationStore {
   // From the earliest toe less the system's maximum age to the latest toe plus it: where a
   // record of `system` can serve some satellite. nullopt without a record of the system.
   std::optional<TimeSpan> coverage(System system) const;
+
+  // The satellites of `system` none of whose records may be used for their signal health
+  // (require_healthy), as "E14 (E1-B signal in test (HS 3))"; empty when there are none.
+  std::vector<std::string> unhealthy(System system) const;
 
   std::size_t keplerCount() const;
   std::size_t glonassCount() const;
