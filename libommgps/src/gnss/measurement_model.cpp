@@ -82,6 +82,20 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
   return out;
 }
 
+std::optional<double> MeasurementModel::ionosphere(const SatelliteAtTransmission& sat,
+                                                   const Geodetic& geo, const AzEl& azel,
+                                                   const GpsTime& t) const {
+  // BeiDou's own parameters describe its own model on B1I; without them the GPS set,
+  // scaled to the carrier, serves every system (as RTKLIB 2.4.3 does).
+  if (sat.sat.system == System::Beidou && nav_.beidouKlobuchar()) {
+    return beidouKlobucharDelay(*nav_.beidouKlobuchar(), geo, azel, t);
+  }
+  const auto& k = nav_.klobuchar();
+  if (!k) return std::nullopt;
+  const double scale = kGpsL1Hz / carrierHz(sat);
+  return klobucharDelay(*k, geo, azel, t) * scale * scale;
+}
+
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
                                 const Geodetic& geo, bool atmosphere, SppSatellite& u) const {
   u.sat = c.sat.sat;
@@ -93,10 +107,8 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
   double var_iono = 0.0;
   u.iono_m = 0.0;
   if (models && o_.use_ionosphere) {
-    const auto& k = nav_.klobuchar();
-    if (k) {
-      const double scale = kGpsL1Hz / carrierHz(c.sat);
-      u.iono_m = klobucharDelay(*k, geo, u.azel, t) * scale * scale;
+    if (const auto iono = ionosphere(c.sat, geo, u.azel, t)) {
+      u.iono_m = *iono;
       var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
     } else {
       var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;

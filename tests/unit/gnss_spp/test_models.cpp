@@ -176,6 +176,30 @@ TEST(Klobuchar, HandCalculatedDaytimeValue) {
   EXPECT_NEAR(delay, kSpeedOfLight * 1.84884e-8, 0.002);
 }
 
+// BeiDou's own Klobuchar (BDS-SIS-ICD-B1I 3.0 5.2.4.7) with the BDSA/BDSB parameters of
+// nav_d_exponents_r304.rnx: Wuhan 30.5N 114.3E, az 45 deg, el 40 deg, BDT 06:00:00
+// (GPST tow 4 d 6 h 14 s). By hand: psi = pi/2 - E - asin(6378/6753 cos E) = 0.0637979;
+// phi_M = asin(sin phi cos psi + cos phi sin psi cos A) = 0.1836030 sc; lambda_M =
+// lambda + asin(sin psi sin A / cos phi_M) = 0.6521279 sc; t = 21600 + 43200 lambda_M =
+// 49771.93 s; A2 = sum alpha_n |phi_M|^n = 6.64088e-9 s; A4 = sum beta_n |phi_M|^n =
+// 81120.3 s; Iz = 5e-9 + A2 cos(2 pi (t - 50400)/A4) = 1.163303e-8 s; slant factor
+// 1/sqrt(1 - (6378/6753 cos E)^2) = 1.448606; delay 1.685167e-8 s = 5.05200 m on B1I.
+TEST(Klobuchar, BeidouHandCalculatedValueAndNight) {
+  const KlobucharParameters bds{{1.1176e-08, 2.9802e-08, -4.1723e-07, 6.5565e-07},
+                                {1.4131e+05, -5.2429e+05, 1.3107e+06, -1.3107e+06}};
+  const Geodetic rx{30.5 * kDegToRad, 114.3 * kDegToRad, 30.0};
+  const AzEl ae{45.0 * kDegToRad, 40.0 * kDegToRad};
+  const GpsTime t = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 6 * 3600.0 + 14.0);
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, t), 5.05200, 1e-4);
+  // 12 h later the pierce point is at local 01:49, |t - 50400| > A4/4: the night's 5 ns.
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, t + 43200.0), kSpeedOfLight * 5e-9 * 1.448606,
+              1e-4);
+  // On the morning slope the day runs in BDT: BDT 00:50:00 (t = 31171.93 s, Iz =
+  // 5.540519e-9 s) gives 2.40614 m; had GPST's 00:50:14 been taken, 2.40926 m.
+  const GpsTime morning = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 50 * 60.0 + 14.0);
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, morning), 2.40614, 1e-4);
+}
+
 TEST(AtmosphereModels, AgreeWithRtklib) {
   const rtk::Library lib;
   if (!lib.ok()) GTEST_SKIP() << "librtklib unusable (" << lib.why() << ")";

@@ -227,6 +227,31 @@ TEST_F(SppSolverTest, ElevationWeightsByHand) {
   }
 }
 
+// BeiDou takes its own Klobuchar set where the navigation header has one (BDSA/BDSB),
+// else the GPS set scaled from L1 to B1I by (1575.42 / 1561.098)^2 = 1.0184328.
+TEST(MeasurementModelIonosphere, BeidouOwnParametersElseGpsScaled) {
+  NavigationData d;
+  d.klobuchar = test::berlinKlobuchar();
+  const KlobucharParameters bds{{1.1176e-08, 2.9802e-08, -4.1723e-07, 6.5565e-07},
+                                {1.4131e+05, -5.2429e+05, 1.3107e+06, -1.3107e+06}};
+  const Geodetic rx{30.5 * kDegToRad, 114.3 * kDegToRad, 30.0};
+  const AzEl ae{45.0 * kDegToRad, 40.0 * kDegToRad};
+  const GpsTime t = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 6 * 3600.0 + 14.0);
+  SatelliteAtTransmission c01;
+  c01.sat = {System::Beidou, 1};
+  const SppOptions o;
+  const double gps_l1 = klobucharDelay(*d.klobuchar, rx, ae, t);
+  EXPECT_NEAR(*MeasurementModel(o, NavigationStore(d)).ionosphere(c01, rx, ae, t),
+              gps_l1 * 1.0184328, 1e-6);
+  d.beidou_klobuchar = bds;
+  const NavigationStore with_bds(d);
+  EXPECT_NEAR(*MeasurementModel(o, with_bds).ionosphere(c01, rx, ae, t), 5.05200, 1e-4);
+  SatelliteAtTransmission g01;
+  g01.sat = {System::Gps, 1};
+  EXPECT_EQ(*MeasurementModel(o, with_bds).ionosphere(g01, rx, ae, t), gps_l1);
+  EXPECT_FALSE(MeasurementModel(o, NavigationStore()).ionosphere(c01, rx, ae, t));
+}
+
 TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {
   SppOptions o;
   o.use_ionosphere = o.use_troposphere = false;

@@ -53,6 +53,12 @@ class MeasurementModel {
   void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
                 bool atmosphere, SppSatellite& u) const;
 
+  // Slant ionospheric delay (m) on the satellite's band-1 carrier: BeiDou's own Klobuchar
+  // set where the navigation header gives one, else the GPS set scaled by (f_L1 / f)^2.
+  // nullopt without any parameters.
+  std::optional<double> ionosphere(const SatelliteAtTransmission& sat, const Geodetic& geo,
+                                   const AzEl& azel, const GpsTime& t) const;
+
   const SppOptions& options() const { return o_; }
   const NavigationStore& navigation() const { return nav_; }
 
