@@ -77,7 +77,7 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
     const auto sat =
         satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);
-    if (sat) out.push_back({*sat, sig->pseudorange_m});
+    if (sat) out.push_back({*sat, sig->pseudorange_m, sig->snr_dbhz.value_or(0.0)});
   }
   return out;
 }
@@ -94,6 +94,11 @@ std::optional<double> MeasurementModel::ionosphere(const SatelliteAtTransmission
   if (!k) return std::nullopt;
   const double scale = kGpsL1Hz / carrierHz(sat);
   return klobucharDelay(*k, geo, azel, t) * scale * scale;
+}
+
+double MeasurementModel::cn0Factor(double snr_dbhz) const {
+  if (o_.cn0_ref_dbhz <= 0.0 || snr_dbhz <= 0.0 || snr_dbhz >= o_.cn0_ref_dbhz) return 1.0;
+  return std::pow(10.0, (o_.cn0_ref_dbhz - snr_dbhz) / 10.0);
 }
 
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
@@ -130,7 +135,10 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
   const double elevation_term = o_.weighting == SppWeighting::ElevationLinear
                                     ? o_.sigma_b_m * o_.sigma_b_m / s
                                     : std::pow(o_.sigma_b_m / s, 2);
-  const double var = o_.sigma_a_m * o_.sigma_a_m + elevation_term + c.sat.variance_m2 + var_iono +
+  const double system = c.sat.sat.system == System::Glonass ? o_.glonass_code_factor : 1.0;
+  const double code =
+      (o_.sigma_a_m * o_.sigma_a_m + elevation_term) * system * system * cn0Factor(c.snr_dbhz);
+  const double var = code + o_.broadcast_variance_factor * c.sat.variance_m2 + var_iono +
                      var_tropo + o_.sigma_codebias_m * o_.sigma_codebias_m;
   u.weight = 1.0 / var;
 }

@@ -208,6 +208,21 @@ void addSppDoppler(TableBuilder& t) {
          FIELD(engine.spp.doppler_max_residual_mps), 0.0);
 }
 
+// Issue 15: the weights and per-system corrections of the single point positioning.
+void addSppWeights(TableBuilder& t) {
+  t.group("spp");
+  t.real("broadcast_variance_factor", "",
+         "the broadcast URA/SISA variance enters the weight times this",
+         FIELD(engine.spp.broadcast_variance_factor), 0.0);
+  t.real("cn0_ref_dbhz", "dB-Hz",
+         "below this C/N0 the code variance grows by 10^(dC/N0/10) (0: off)",
+         FIELD(engine.spp.cn0_ref_dbhz), 0.0, 100.0);
+  t.real("glonass_code_factor", "", "GLONASS code sigma (a and elevation terms) times this",
+         FIELD(engine.spp.glonass_code_factor), 0.0);
+  t.real("iono_sigma_factor", "", "broadcast ionosphere sigma as a fraction of the delay",
+         FIELD(engine.spp.iono_sigma_factor), 0.0);
+}
+
 // Issue 15: inputs that do not fit together.
 void addInputFit(TableBuilder& t) {
   t.group("route");
@@ -472,6 +487,7 @@ ParameterRegistry::ParameterRegistry() {
   TableBuilder t(infos_, bindings_);
   addSpp(t);
   addSppDoppler(t);
+  addSppWeights(t);
   addInputFit(t);
   addHeight(t);
   addRoute(t);

@@ -211,6 +211,7 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
 TEST_F(SppSolverTest, ElevationWeightsByHand) {
   SppOptions o;
   o.use_ionosphere = o.use_troposphere = false;
+  o.weighting = SppWeighting::Elevation;
   const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
   const Geodetic geo = ecefToGeodetic(truth_.position);
   const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
@@ -224,6 +225,32 @@ TEST_F(SppSolverTest, ElevationWeightsByHand) {
     const double s = std::sin(squared.azel.elevation);
     EXPECT_NEAR(1.0 / squared.weight, 0.09 + 0.09 / (s * s) + 2.4 * 2.4 + 0.09, 1e-12);
     EXPECT_NEAR(1.0 / linear.weight, 0.09 + 0.09 / s + 2.4 * 2.4 + 0.09, 1e-12);
+  }
+}
+
+// The default form (a^2 + b^2 / sin el): the URA term scaled by broadcast_variance_factor,
+// the code terms by the C/N0 factor 10^((ref - C/N0)/10) below cn0_ref_dbhz (35 dB-Hz
+// against 45 is a factor 10) and, for GLONASS, by glonass_code_factor^2 = 2.25.
+TEST_F(SppSolverTest, BroadcastVarianceFactorCn0AndGlonassWeightsByHand) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  o.broadcast_variance_factor = 0.5;
+  o.cn0_ref_dbhz = 45.0;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const Geodetic geo = ecefToGeodetic(truth_.position);
+  for (SppCandidate c : MeasurementModel(o, nav_).candidates(epoch)) {
+    SppSatellite u;
+    for (const double cn0 : {0.0, 50.0, 35.0}) {  // none in the file, strong, weak
+      c.snr_dbhz = cn0;
+      MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, u);
+      const double s = std::sin(u.azel.elevation), factor = cn0 == 35.0 ? 10.0 : 1.0;
+      EXPECT_NEAR(1.0 / u.weight, (0.09 + 0.09 / s) * factor + 0.5 * 2.4 * 2.4 + 0.09, 1e-12);
+    }
+    c.sat.sat.system = System::Glonass;  // the same state, weighed as GLONASS
+    c.snr_dbhz = 0.0;
+    MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, u);
+    const double s = std::sin(u.azel.elevation);
+    EXPECT_NEAR(1.0 / u.weight, (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09, 1e-12);
   }
 }
 

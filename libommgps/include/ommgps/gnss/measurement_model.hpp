@@ -22,6 +22,7 @@ namespace ommgps::gnss {
 struct SppCandidate {
   SatelliteAtTransmission sat;
   double pseudorange_m = 0.0;
+  double snr_dbhz = 0.0;  // C/N0 of the selected signal's band, 0 where the file has none
 };
 
 // The satellite's motion at transmission, for range-rate (Doppler) rows: velocity in the
@@ -63,6 +64,9 @@ class MeasurementModel {
   const NavigationStore& navigation() const { return nav_; }
 
  private:
+  // The code-noise variance multiplier of a C/N0 (SppOptions::cn0_ref_dbhz).
+  double cn0Factor(double snr_dbhz) const;
+
   const SppOptions& o_;
   const NavigationStore& nav_;
 };

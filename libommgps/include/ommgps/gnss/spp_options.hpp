@@ -10,9 +10,13 @@
 
 namespace ommgps::gnss {
 
-// Elevation: a^2 + (b / sin el)^2 (ALGORITHMS.md 7.7, the default). ElevationLinear:
-// a^2 + b^2 / sin el, RTKLIB 2.4.2's varerr and that of Debian's rnx2rtkp 2.4.3 b34 (with
-// it ommgps spp and rnx2rtkp agree to the millimetre on the static stations, issue 15).
+// ElevationLinear (the default): a^2 + b^2 / sin el, RTKLIB 2.4.2's varerr and that of
+// Debian's rnx2rtkp 2.4.3 b34. Elevation: a^2 + (b / sin el)^2, ALGORITHMS.md 7.7's form.
+// Over the static stations together (issue 15) the linear form is the better: with it
+// ommgps spp and rnx2rtkp agree to the millimetre on GPS, while the squared one is 0.1 to
+// 0.8 % worse on the GPS p95 of every station. No choice of a, b, URA factor or C/N0
+// reference beats rnx2rtkp on all of them: the errors left are the broadcast orbits',
+// clocks' and ionosphere's, hours long, not noise that weights could average out.
 enum class SppWeighting { Elevation, ElevationLinear, Uniform };
 
 struct SppOptions {
@@ -26,15 +30,25 @@ struct SppOptions {
   double tropo_sigma_m = 0.3;        // m, sigma_T = this / (sin el + 0.1) (RTKLIB) [S]
   StandardAtmosphere atmosphere;     // relative humidity 0.7 [S]
   SatelliteModel satellite;          // TGD, relativity, GLONASS sigma [S]
-  SppWeighting weighting = SppWeighting::Elevation;  // 7.7 [S]
-  double sigma_a_m = 0.3;                            // m, elevation-independent code sigma [S]
-  double sigma_b_m = 0.3;                            // m, code sigma term divided by sin(el) [S]
-  double sigma_codebias_m = 0.3;                     // m, code bias sigma [S]
-  int max_iterations = 10;                           // least-squares iterations [S]
-  double convergence_m = 1e-4;                       // m, stop when the update norm is below [S]
-  double max_condition = 1e12;                       // normal matrix condition number limit [S]
-  double pr_min_m = 1.8e7;                           // m, plausible pseudorange, lower bound [R]
-  double pr_max_m = 3.0e7;                           // m, upper bound for MEO satellites [R]
+  SppWeighting weighting = SppWeighting::ElevationLinear;  // 7.7 [R]
+  double sigma_a_m = 0.3;         // m, elevation-independent code sigma [S]
+  double sigma_b_m = 0.3;         // m, code sigma term divided by sin(el) [S]
+  double sigma_codebias_m = 0.3;  // m, code bias sigma [S]
+  // The broadcast URA/SISA variance enters the weight times this: the URA bounds the
+  // orbit and clock error conservatively, and at full size it flattens the elevation
+  // weighting (issue 15) [R]
+  double broadcast_variance_factor = 1.0;
+  // dB-Hz; below it the code variance (a^2 + elevation term) grows by 10^((ref - C/N0)/10)
+  // (the tight estimator's cn0_ref_dbhz form); 0 = no C/N0 weighting [R]
+  double cn0_ref_dbhz = 0.0;
+  // GLONASS code sigma (a and elevation terms) times this: its FDMA code is the noisier
+  // (RTKLIB's EFACT_GLO) [S]
+  double glonass_code_factor = 1.5;
+  int max_iterations = 10;             // least-squares iterations [S]
+  double convergence_m = 1e-4;         // m, stop when the update norm is below [S]
+  double max_condition = 1e12;         // normal matrix condition number limit [S]
+  double pr_min_m = 1.8e7;             // m, plausible pseudorange, lower bound [R]
+  double pr_max_m = 3.0e7;             // m, upper bound for MEO satellites [R]
   double pr_max_high_orbit_m = 4.4e7;  // m, upper bound for BeiDou/QZSS GEO and IGSO [R]
   bool validate = true;          // chi-square and GDOP test (7.10); a failing epoch says why [R]
   double chi2_alpha = 0.001;     // false-alarm probability of the chi-square test [R]
