@@ -3,14 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "ommgps/gnss/ephemeris_glonass.hpp"
 #include "ommgps/gnss/ephemeris_kepler.hpp"
 #include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/saastamoinen.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_dop.hpp"
 #include "rtklib_abi.hpp"
 #include "synthetic_sky.hpp"
+#include "test_support.hpp"
 
 namespace ommgps::gnss {
 namespace {
@@ -83,6 +87,37 @@ TEST(BroadcastAccuracy, GalileoSisaIsTheSigmaAndGpsUraItsIndexValue) {
   EXPECT_EQ(broadcastSigma(e), 2.4);
   e.accuracy = 3.12;
   EXPECT_EQ(broadcastSigma(e), 3.4);
+}
+
+// BeiDou GEO records (BDS-SIS-ICD-B1I 5.2.4.12, the -5 deg tilted frame) of ESBC's
+// mixed navigation file must put each satellite at its published orbital slot (C01 140
+// E, C02 80 E, C03 110.5 E, C04 160 E, C05 58.75 E), on the equator within the few degrees
+// of inclination BeiDou GEOs keep, at the geostationary radius 42164 km, and keep it there
+// over +-1 h: no more than the north-south swing of a 3 deg inclination moves them,
+// 42164 km x 0.0524 x 7.29e-5 /s x 3600 s = 580 km (a MEO satellite flies 13000 km).
+TEST(BeidouGeo, EsbcRecordsHoldTheirOrbitalSlots) {
+  OMMGPS_REQUIRE_SHARED("static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx");
+  const NavigationData nav = readRinexNavigation(
+      (ommgps::test::sharedData() / "static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx")
+          .string());
+  const std::map<int, double> slot_deg = {
+      {1, 140.0}, {2, 80.0}, {3, 110.5}, {4, 160.0}, {5, 58.75}};
+  int records = 0;
+  for (const auto& e : nav.kepler) {
+    if (!isBeidouGeo(e.sat) || !slot_deg.count(e.sat.prn)) continue;
+    const auto at_toe = keplerState(e, e.toe);
+    ASSERT_TRUE(at_toe);
+    for (double dt : {-3600.0, 0.0, 3600.0}) {
+      const Vec3 x = keplerState(e, e.toe + dt)->position;
+      const Geodetic g = ecefToGeodetic(x);
+      EXPECT_NEAR(x.norm(), 42164e3, 50e3) << e.sat.str();
+      EXPECT_NEAR(g.lat * kRadToDeg, 0.0, 3.0) << e.sat.str();
+      EXPECT_NEAR(g.lon * kRadToDeg, slot_deg.at(e.sat.prn), 1.0) << e.sat.str();
+      EXPECT_LT((x - at_toe->position).norm(), 580e3) << e.sat.str();
+    }
+    ++records;
+  }
+  EXPECT_GT(records, 10);
 }
 
 TEST(Glonass, ReturnsTheBroadcastStateAtTbAndIntegratesReversibly) {
