@@ -114,7 +114,12 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
   if (models && o_.use_ionosphere) {
     if (const auto iono = ionosphere(c.sat, geo, u.azel, t)) {
       u.iono_m = *iono;
-      var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
+      // The factor is a fraction of the delay on GPS L1 (RTKLIB's ERR_BRDCI), whatever the
+      // carrier: of the carrier's own delay it would put BeiDou's variance 3.6 % and
+      // GLONASS's 7 % off (measured: 1 mm worse on ESBC's BeiDou p95, 2 cm on smartLoc's
+      // G,R p95).
+      const double l1_delay = u.iono_m * std::pow(carrierHz(c.sat) / kGpsL1Hz, 2);
+      var_iono = std::pow(o_.iono_sigma_factor * l1_delay, 2);
     } else {
       var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;
     }

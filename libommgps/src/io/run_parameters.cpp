@@ -219,7 +219,7 @@ void addSppWeights(TableBuilder& t) {
          FIELD(engine.spp.cn0_ref_dbhz), 0.0, 100.0);
   t.real("glonass_code_factor", "", "GLONASS code sigma (a and elevation terms) times this",
          FIELD(engine.spp.glonass_code_factor), 0.0);
-  t.real("iono_sigma_factor", "", "broadcast ionosphere sigma as a fraction of the delay",
+  t.real("iono_sigma_factor", "", "broadcast ionosphere sigma as a fraction of its delay on GPS L1",
          FIELD(engine.spp.iono_sigma_factor), 0.0);
 }
 

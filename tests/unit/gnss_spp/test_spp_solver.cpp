@@ -251,6 +251,16 @@ TEST_F(SppSolverTest, BroadcastVarianceFactorCn0AndGlonassWeightsByHand) {
     MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, u);
     const double s = std::sin(u.azel.elevation);
     EXPECT_NEAR(1.0 / u.weight, (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09, 1e-12);
+    // With the ionosphere, sigma_I = 0.5 x its delay on L1: the channel-0 G1 delay times
+    // (1602 / 1575.42)^2 = 1.03402804.
+    SppOptions iono = o;
+    iono.use_ionosphere = true;
+    MeasurementModel(iono, nav_).evaluate(c, epochTime(), truth_.position, geo, true, u);
+    ASSERT_GT(u.iono_m, 1.0);
+    EXPECT_NEAR(
+        1.0 / u.weight,
+        (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09 + std::pow(0.5 * u.iono_m * 1.03402804, 2),
+        1e-6);
   }
 }
 

@@ -25,7 +25,7 @@ struct SppOptions {
   int max_satellites = 0;                       // keep the N highest after the mask; 0 = all [R]
   bool use_ionosphere = true;                   // Klobuchar from the navigation header [S]
   double iono_absent_sigma_m = 5.0;  // m, I = 0 with this sigma where no Klobuchar set [R]
-  double iono_sigma_factor = 0.5;    // sigma_I = factor * I (RTKLIB ERR_BRDCI) [S]
+  double iono_sigma_factor = 0.5;    // sigma_I = factor * I on GPS L1 (RTKLIB ERR_BRDCI) [S]
   bool use_troposphere = true;       // Saastamoinen, standard atmosphere [S]
   double tropo_sigma_m = 0.3;        // m, sigma_T = this / (sin el + 0.1) (RTKLIB) [S]
   StandardAtmosphere atmosphere;     // relative humidity 0.7 [S]
