@@ -73,7 +73,7 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
       continue;
     }
     if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
-    const auto sig = selectPseudorange(obs);
+    const auto sig = selectPseudorange(obs, o_.precision_code_first);
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
     const auto sat =
         satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);

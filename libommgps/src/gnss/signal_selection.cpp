@@ -23,9 +23,11 @@ const Signal* companion(const SatObservation& sat, const std::string& code, char
 
 }  // namespace
 
-const std::vector<std::string>& pseudorangePriority(System sys) {
+const std::vector<std::string>& pseudorangePriority(System sys, bool precision_first) {
   static const std::vector<std::string> gps{"C1C", "C1W", "C1X", "C1P", "C1L", "C1S"};
+  static const std::vector<std::string> gps_p{"C1W", "C1C", "C1X", "C1P", "C1L", "C1S"};
   static const std::vector<std::string> glonass{"C1C", "C1P"};
+  static const std::vector<std::string> glonass_p{"C1P", "C1C"};
   static const std::vector<std::string> galileo{"C1C", "C1X", "C1B"};
   static const std::vector<std::string> beidou{"C2I", "C2X", "C1P", "C1X", "C1D"};
   static const std::vector<std::string> qzss{"C1C", "C1X", "C1L", "C1S"};
@@ -33,9 +35,9 @@ const std::vector<std::string>& pseudorangePriority(System sys) {
   static const std::vector<std::string> navic{"C5A", "C5X"};
   switch (sys) {
     case System::Gps:
-      return gps;
+      return precision_first ? gps_p : gps;
     case System::Glonass:
-      return glonass;
+      return precision_first ? glonass_p : glonass;
     case System::Galileo:
       return galileo;
     case System::Beidou:
@@ -50,8 +52,9 @@ const std::vector<std::string>& pseudorangePriority(System sys) {
   return gps;
 }
 
-std::optional<SelectedPseudorange> selectPseudorange(const SatObservation& sat) {
-  for (const std::string& code : pseudorangePriority(sat.sat.system)) {
+std::optional<SelectedPseudorange> selectPseudorange(const SatObservation& sat,
+                                                     bool precision_first) {
+  for (const std::string& code : pseudorangePriority(sat.sat.system, precision_first)) {
     const Signal* pr = findSignal(sat, code.c_str());
     if (pr == nullptr || pr->value == 0.0) continue;
     SelectedPseudorange out;

@@ -23,7 +23,7 @@ struct RateRow {
 
 std::optional<RateRow> rateRow(const SatObservation& obs, const SppSatellite& used, const Vec3& rx,
                                const GpsTime& t, const NavigationStore& nav, const SppOptions& o) {
-  const auto sig = selectPseudorange(obs);
+  const auto sig = selectPseudorange(obs, o.precision_code_first);
   if (!sig || !sig->doppler_hz) return std::nullopt;
   const auto sat = satelliteAtTransmission(nav, obs.sat, t, sig->pseudorange_m, o.satellite);
   if (!sat) return std::nullopt;

@@ -219,6 +219,9 @@ void addSppWeights(TableBuilder& t) {
          FIELD(engine.spp.cn0_ref_dbhz), 0.0, 100.0);
   t.real("glonass_code_factor", "", "GLONASS code sigma (a and elevation terms) times this",
          FIELD(engine.spp.glonass_code_factor), 0.0);
+  t.boolean("precision_code_first",
+            "GPS C1W and GLONASS C1P before C/A where tracked (the broadcast clocks are P's)",
+            FIELD(engine.spp.precision_code_first));
   t.real("iono_sigma_factor", "", "broadcast ionosphere sigma as a fraction of its delay on GPS L1",
          FIELD(engine.spp.iono_sigma_factor), 0.0);
 }

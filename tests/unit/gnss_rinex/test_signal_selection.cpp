@@ -92,6 +92,21 @@ TEST(SignalSelection, GpsPrefersCaCodeThenP1) {
   EXPECT_FALSE(selectPseudorange(sat(System::Gps, {sig("C2W", 2.1e7), sig("C5Q", 2.1e7)})));
 }
 
+// precision_first: GPS P(Y) (C1W) and GLONASS P (C1P), whose codes the broadcast clocks
+// refer to, before C/A; C/A where a receiver tracks no P, and no other system changes.
+TEST(SignalSelection, PrecisionFirstTakesTheCodeOfTheBroadcastClock) {
+  const SatObservation gps = sat(System::Gps, {sig("C1C", 2.0e7), sig("C1W", 2.0e7 + 1.0)});
+  EXPECT_EQ(selectPseudorange(gps, true)->code, "C1W");
+  EXPECT_DOUBLE_EQ(selectPseudorange(gps, true)->pseudorange_m, 2.0e7 + 1.0);
+  EXPECT_EQ(selectPseudorange(gps, false)->code, "C1C");
+  EXPECT_EQ(selectPseudorange(sat(System::Gps, {sig("C1C", 2.0e7)}), true)->code, "C1C");
+  const SatObservation glo = sat(System::Glonass, {sig("C1C", 2.2e7), sig("C1P", 2.2e7 + 2.0)});
+  EXPECT_EQ(selectPseudorange(glo, true)->code, "C1P");
+  EXPECT_EQ(selectPseudorange(glo, false)->code, "C1C");
+  for (System s : {System::Galileo, System::Beidou, System::Qzss, System::Sbas, System::Navic})
+    EXPECT_EQ(pseudorangePriority(s, true), pseudorangePriority(s, false));
+}
+
 TEST(SignalSelection, OtherSystemsFollowTheirLists) {
   const auto bds = selectPseudorange(sat(System::Beidou, {sig("C7I", 3.9e7), sig("C2I", 4.0e7)}));
   EXPECT_EQ(bds->code, "C2I");

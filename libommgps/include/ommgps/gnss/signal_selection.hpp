@@ -13,6 +13,14 @@
 //
 // These are the L1-band signals whose broadcast clocks and group delays the single-
 // frequency SPP of ALGORITHMS.md section 7 assumes; no other band is used.
+//
+// precision_first (SppOptions::precision_code_first, on by default, issue 15) puts GPS's
+// C1W and GLONASS's C1P first where a receiver tracks them. The GPS LNAV clock and its
+// TGD are those of the P(Y) code (IS-GPS-200 20.3.3.3.3.2); a C/A pseudorange carries on
+// top the satellite's P1-C1 code bias, up to +-0.3 m, constant for hours, which only the
+// CNAV ISC or an external DCB file would remove. On ESBC 2020-177 (a geodetic receiver
+// with C1W) the GPS horizontal p50 falls from 0.728 m to 0.532 m (rnx2rtkp, on C1C: 0.728
+// m); G1 P before C/A moves GLONASS's from 1.697 m to 1.620 m.
 
 #include <optional>
 #include <string>
@@ -23,7 +31,7 @@
 namespace ommgps::gnss {
 
 // The priority list above for one system.
-const std::vector<std::string>& pseudorangePriority(System sys);
+const std::vector<std::string>& pseudorangePriority(System sys, bool precision_first = false);
 
 struct SelectedPseudorange {
   std::string code;  // e.g. "C1C"
@@ -35,6 +43,7 @@ struct SelectedPseudorange {
 };
 
 // The best pseudorange of a satellite by the priority above; nullopt if it has none.
-std::optional<SelectedPseudorange> selectPseudorange(const SatObservation& sat);
+std::optional<SelectedPseudorange> selectPseudorange(const SatObservation& sat,
+                                                     bool precision_first = false);
 
 }  // namespace ommgps::gnss

@@ -30,6 +30,9 @@ struct SppOptions {
   double tropo_sigma_m = 0.3;        // m, sigma_T = this / (sin el + 0.1) (RTKLIB) [S]
   StandardAtmosphere atmosphere;     // relative humidity 0.7 [S]
   SatelliteModel satellite;          // TGD, relativity, GLONASS sigma [S]
+  // GPS C1W and GLONASS C1P before C/A where tracked: the broadcast clocks and TGD are
+  // the P code's (gnss/signal_selection.hpp) [R]
+  bool precision_code_first = true;
   SppWeighting weighting = SppWeighting::ElevationLinear;  // 7.7 [R]
   double sigma_a_m = 0.3;         // m, elevation-independent code sigma [S]
   double sigma_b_m = 0.3;         // m, code sigma term divided by sin(el) [S]

@@ -77,7 +77,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     }
     const auto obs = std::find_if(epoch.sats.begin(), epoch.sats.end(),
                                   [&](const auto& o) { return o.sat == c.sat.sat; });
-    const auto sel = gnss::selectPseudorange(*obs);
+    const auto sel = gnss::selectPseudorange(*obs, model_.options().precision_code_first);
     RangeMeasurement r;
     r.sat = c.sat.sat;
     r.clock = clock_of_system_[static_cast<unsigned char>(gnss::clockSystem(r.sat.system))];
