@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <utility>
 
 #include "ommgps/core/input_error.hpp"
@@ -149,6 +150,11 @@ class TableBuilder {
 
   void add(const char* name, const char* unit, const char* meaning, Setter set, Getter get) {
     static const RunParameters kDefaults;
+    // Lookups take the first entry of a name: a second one would be unreachable, or would
+    // shadow a parameter added later in the table (a programming error, not an input one).
+    for (const auto& i : infos_) {
+      if (i.name == name) throw std::logic_error(std::string("parameter '") + name + "' twice");
+    }
     infos_.push_back({name, group_, unit, get(kDefaults), meaning});
     bindings_.push_back({std::move(set), std::move(get)});
   }
@@ -214,7 +220,7 @@ void addSppWeights(TableBuilder& t) {
   t.real("broadcast_variance_factor", "",
          "the broadcast URA/SISA variance enters the weight times this",
          FIELD(engine.spp.broadcast_variance_factor), 0.0);
-  t.real("cn0_ref_dbhz", "dB-Hz",
+  t.real("spp_cn0_ref_dbhz", "dB-Hz",
          "below this C/N0 the code variance grows by 10^(dC/N0/10) (0: off)",
          FIELD(engine.spp.cn0_ref_dbhz), 0.0, 100.0);
   t.real("glonass_code_factor", "", "GLONASS code sigma (a and elevation terms) times this",
