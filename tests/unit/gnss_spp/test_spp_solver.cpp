@@ -257,10 +257,10 @@ TEST_F(SppSolverTest, BroadcastVarianceFactorCn0AndGlonassWeightsByHand) {
     iono.use_ionosphere = true;
     MeasurementModel(iono, nav_).evaluate(c, epochTime(), truth_.position, geo, true, u);
     ASSERT_GT(u.iono_m, 1.0);
-    EXPECT_NEAR(
-        1.0 / u.weight,
-        (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09 + std::pow(0.5 * u.iono_m * 1.03402804, 2),
-        1e-6);
+    EXPECT_NEAR(1.0 / u.weight,
+                (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09 +
+                    std::pow(0.5 * u.iono_m * 1.03402804, 2),
+                1e-6);
   }
 }
 
