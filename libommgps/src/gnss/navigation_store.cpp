@@ -121,7 +121,10 @@ std::vector<std::string> NavigationStore::unhealthy(System system) const {
     if (sat.system != system || list.empty()) continue;
     const auto healthy = [](const KeplerEphemeris& e) { return signalHealth(e) == 0; };
     if (std::any_of(list.begin(), list.end(), healthy)) continue;
-    out.push_back(sat.str() + " (" + signalHealthText(list.front()) + ")");
+    // Galileo: say what the I/NAV records, those of the E1 signal used, report.
+    const auto inav = std::find_if(list.begin(), list.end(), isGalileoInav);
+    out.push_back(sat.str() + " (" + signalHealthText(inav != list.end() ? *inav : list.front()) +
+                  ")");
   }
   for (const auto& [sat, list] : glonass_) {
     if (sat.system != system || list.empty()) continue;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "ommgps/gnss/ephemeris_kepler.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 
@@ -76,16 +78,17 @@ TEST(NavigationStore, GalileoHealthIsThatOfTheSignalOfTheRecord) {
   // I/NAV records (E1-B and E5b HS 3) and 48 = 0x030 in its F/NAV ones (E5a HS 3).
   d.kepler[0].health = 390;
   d.kepler[1].health = 48;
+  std::swap(d.kepler[0], d.kepler[1]);  // the F/NAV record first: the I/NAV one is reported
   const NavigationStore e14(d);
   EXPECT_EQ(e14.kepler({System::Galileo, 5}, kT0), nullptr);
-  EXPECT_EQ(signalHealthText(d.kepler[0]), "E1-B signal in test (HS 3)");
-  EXPECT_EQ(signalHealthText(d.kepler[1]), "E5a signal in test (HS 3)");
+  EXPECT_EQ(signalHealthText(d.kepler[1]), "E1-B signal in test (HS 3)");
+  EXPECT_EQ(signalHealthText(d.kepler[0]), "E5a signal in test (HS 3)");
   ASSERT_EQ(e14.unhealthy(System::Galileo).size(), 1u);
   EXPECT_EQ(e14.unhealthy(System::Galileo)[0], "E05 (E1-B signal in test (HS 3))");
-  d.kepler[0].health = 0x001;  // E1-B data validity status: working without guarantee
-  EXPECT_EQ(signalHealthText(d.kepler[0]), "E1-B data not valid (DVS)");
-  d.kepler[0].health = 0x003;
-  EXPECT_EQ(signalHealthText(d.kepler[0]),
+  d.kepler[1].health = 0x001;  // E1-B data validity status: working without guarantee
+  EXPECT_EQ(signalHealthText(d.kepler[1]), "E1-B data not valid (DVS)");
+  d.kepler[1].health = 0x003;
+  EXPECT_EQ(signalHealthText(d.kepler[1]),
             "E1-B signal out of service (HS 1), data not valid (DVS)");
   // GPS: the whole 6-bit word counts (IS-GPS-200 20.3.3.3.1.4).
   KeplerEphemeris g = record(System::Gps, 0.0);
