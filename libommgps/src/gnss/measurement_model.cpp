@@ -73,13 +73,32 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
       continue;
     }
     if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
-    const auto sig = selectPseudorange(obs);
+    const auto sig = selectPseudorange(obs, o_.precision_code_first);
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
     const auto sat =
         satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);
-    if (sat) out.push_back({*sat, sig->pseudorange_m});
+    if (sat) out.push_back({*sat, sig->pseudorange_m, sig->snr_dbhz.value_or(0.0)});
   }
   return out;
+}
+
+std::optional<double> MeasurementModel::ionosphere(const SatelliteAtTransmission& sat,
+                                                   const Geodetic& geo, const AzEl& azel,
+                                                   const GpsTime& t) const {
+  // BeiDou's own parameters describe its own model on B1I; without them the GPS set,
+  // scaled to the carrier, serves every system (as RTKLIB 2.4.3 does).
+  if (sat.sat.system == System::Beidou && nav_.beidouKlobuchar()) {
+    return beidouKlobucharDelay(*nav_.beidouKlobuchar(), geo, azel, t);
+  }
+  const auto& k = nav_.klobuchar();
+  if (!k) return std::nullopt;
+  const double scale = kGpsL1Hz / carrierHz(sat);
+  return klobucharDelay(*k, geo, azel, t) * scale * scale;
+}
+
+double MeasurementModel::cn0Factor(double snr_dbhz) const {
+  if (o_.cn0_ref_dbhz <= 0.0 || snr_dbhz <= 0.0 || snr_dbhz >= o_.cn0_ref_dbhz) return 1.0;
+  return std::pow(10.0, (o_.cn0_ref_dbhz - snr_dbhz) / 10.0);
 }
 
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
@@ -93,11 +112,14 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
   double var_iono = 0.0;
   u.iono_m = 0.0;
   if (models && o_.use_ionosphere) {
-    const auto& k = nav_.klobuchar();
-    if (k) {
-      const double scale = kGpsL1Hz / carrierHz(c.sat);
-      u.iono_m = klobucharDelay(*k, geo, u.azel, t) * scale * scale;
-      var_iono = std::pow(o_.iono_sigma_factor * u.iono_m, 2);
+    if (const auto iono = ionosphere(c.sat, geo, u.azel, t)) {
+      u.iono_m = *iono;
+      // The factor is a fraction of the delay on GPS L1 (RTKLIB's ERR_BRDCI), whatever the
+      // carrier: of the carrier's own delay it would put BeiDou's variance 3.6 % and
+      // GLONASS's 7 % off (measured: 1 mm worse on ESBC's BeiDou p95, 2 cm on smartLoc's
+      // G,R p95).
+      const double l1_delay = u.iono_m * std::pow(carrierHz(c.sat) / kGpsL1Hz, 2);
+      var_iono = std::pow(o_.iono_sigma_factor * l1_delay, 2);
     } else {
       var_iono = o_.iono_absent_sigma_m * o_.iono_absent_sigma_m;
     }
@@ -118,7 +140,10 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
   const double elevation_term = o_.weighting == SppWeighting::ElevationLinear
                                     ? o_.sigma_b_m * o_.sigma_b_m / s
                                     : std::pow(o_.sigma_b_m / s, 2);
-  const double var = o_.sigma_a_m * o_.sigma_a_m + elevation_term + c.sat.variance_m2 + var_iono +
+  const double system = c.sat.sat.system == System::Glonass ? o_.glonass_code_factor : 1.0;
+  const double code =
+      (o_.sigma_a_m * o_.sigma_a_m + elevation_term) * system * system * cn0Factor(c.snr_dbhz);
+  const double var = code + o_.broadcast_variance_factor * c.sat.variance_m2 + var_iono +
                      var_tropo + o_.sigma_codebias_m * o_.sigma_codebias_m;
   u.weight = 1.0 / var;
 }

@@ -3,14 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "ommgps/gnss/ephemeris_glonass.hpp"
 #include "ommgps/gnss/ephemeris_kepler.hpp"
 #include "ommgps/gnss/klobuchar.hpp"
+#include "ommgps/gnss/rinex_navigation_reader.hpp"
 #include "ommgps/gnss/saastamoinen.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_dop.hpp"
 #include "rtklib_abi.hpp"
 #include "synthetic_sky.hpp"
+#include "test_support.hpp"
 
 namespace ommgps::gnss {
 namespace {
@@ -59,6 +63,61 @@ TEST(Kepler, RelativisticClockTermAndGroupDelays) {
   EXPECT_EQ(singleFrequencyGroupDelay(e), 3e-9);
   e.data_sources = 0x102;  // F/NAV: BGD(E1,E5a)
   EXPECT_EQ(singleFrequencyGroupDelay(e), -7e-9);
+}
+
+// OS SIS ICD 5.1.11: SISA is the sigma of the signal-in-space error itself, coded in
+// steps of 1 cm to 0.5 m, 2 cm to 1 m, 4 cm to 2 m and 16 cm to 6 m, 255 = NAPA (RINEX
+// writes the value in metres, -1 for NAPA). GPS URA indexes its nominal value instead
+// (IS-GPS-200 20.3.3.3.1.3: 2.0 m is index 0, 2.4 m).
+TEST(BroadcastAccuracy, GalileoSisaIsTheSigmaAndGpsUraItsIndexValue) {
+  KeplerEphemeris e;
+  e.sat = {System::Galileo, 1};
+  e.accuracy = 3.12;  // every ESBC 2020-177 record: index 107 = 2 m + 7 x 0.16 m
+  EXPECT_EQ(broadcastSigma(e), 3.12);
+  e.accuracy = 0.0;  // index 0: no error beyond the 1 cm resolution
+  EXPECT_EQ(broadcastSigma(e), 0.01);
+  e.accuracy = 6.0;  // index 125, the last one defined
+  EXPECT_EQ(broadcastSigma(e), 6.0);
+  e.accuracy = 6.16;  // spare indexes 126-254: no sigma
+  EXPECT_EQ(broadcastSigma(e), 0.0);
+  e.accuracy = -1.0;  // NAPA
+  EXPECT_EQ(broadcastSigma(e), 0.0);
+  e.sat.system = System::Gps;
+  e.accuracy = 2.0;
+  EXPECT_EQ(broadcastSigma(e), 2.4);
+  e.accuracy = 3.12;
+  EXPECT_EQ(broadcastSigma(e), 3.4);
+}
+
+// BeiDou GEO records (BDS-SIS-ICD-B1I 5.2.4.12, the -5 deg tilted frame) of ESBC's
+// mixed navigation file must put each satellite at its published orbital slot (C01 140
+// E, C02 80 E, C03 110.5 E, C04 160 E, C05 58.75 E), on the equator within the few degrees
+// of inclination BeiDou GEOs keep, at the geostationary radius 42164 km, and keep it there
+// over +-1 h: no more than the north-south swing of a 3 deg inclination moves them,
+// 42164 km x 0.0524 x 7.29e-5 /s x 3600 s = 580 km (a MEO satellite flies 13000 km).
+TEST(BeidouGeo, EsbcRecordsHoldTheirOrbitalSlots) {
+  OMMGPS_REQUIRE_SHARED("static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx");
+  const NavigationData nav = readRinexNavigation(
+      (ommgps::test::sharedData() / "static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx")
+          .string());
+  const std::map<int, double> slot_deg = {
+      {1, 140.0}, {2, 80.0}, {3, 110.5}, {4, 160.0}, {5, 58.75}};
+  int records = 0;
+  for (const auto& e : nav.kepler) {
+    if (!isBeidouGeo(e.sat) || !slot_deg.count(e.sat.prn)) continue;
+    const auto at_toe = keplerState(e, e.toe);
+    ASSERT_TRUE(at_toe);
+    for (double dt : {-3600.0, 0.0, 3600.0}) {
+      const Vec3 x = keplerState(e, e.toe + dt)->position;
+      const Geodetic g = ecefToGeodetic(x);
+      EXPECT_NEAR(x.norm(), 42164e3, 50e3) << e.sat.str();
+      EXPECT_NEAR(g.lat * kRadToDeg, 0.0, 3.0) << e.sat.str();
+      EXPECT_NEAR(g.lon * kRadToDeg, slot_deg.at(e.sat.prn), 1.0) << e.sat.str();
+      EXPECT_LT((x - at_toe->position).norm(), 580e3) << e.sat.str();
+    }
+    ++records;
+  }
+  EXPECT_GT(records, 10);
 }
 
 TEST(Glonass, ReturnsTheBroadcastStateAtTbAndIntegratesReversibly) {
@@ -150,6 +209,30 @@ TEST(Klobuchar, HandCalculatedDaytimeValue) {
   const double delay =
       klobucharDelay(test::berlinKlobuchar(), rx, ae, GpsTime::fromWeekTow(1900, 43200.0));
   EXPECT_NEAR(delay, kSpeedOfLight * 1.84884e-8, 0.002);
+}
+
+// BeiDou's own Klobuchar (BDS-SIS-ICD-B1I 3.0 5.2.4.7) with the BDSA/BDSB parameters of
+// nav_d_exponents_r304.rnx: Wuhan 30.5N 114.3E, az 45 deg, el 40 deg, BDT 06:00:00
+// (GPST tow 4 d 6 h 14 s). By hand: psi = pi/2 - E - asin(6378/6753 cos E) = 0.0637979;
+// phi_M = asin(sin phi cos psi + cos phi sin psi cos A) = 0.1836030 sc; lambda_M =
+// lambda + asin(sin psi sin A / cos phi_M) = 0.6521279 sc; t = 21600 + 43200 lambda_M =
+// 49771.93 s; A2 = sum alpha_n |phi_M|^n = 6.64088e-9 s; A4 = sum beta_n |phi_M|^n =
+// 81120.3 s; Iz = 5e-9 + A2 cos(2 pi (t - 50400)/A4) = 1.163303e-8 s; slant factor
+// 1/sqrt(1 - (6378/6753 cos E)^2) = 1.448606; delay 1.685167e-8 s = 5.05200 m on B1I.
+TEST(Klobuchar, BeidouHandCalculatedValueAndNight) {
+  const KlobucharParameters bds{{1.1176e-08, 2.9802e-08, -4.1723e-07, 6.5565e-07},
+                                {1.4131e+05, -5.2429e+05, 1.3107e+06, -1.3107e+06}};
+  const Geodetic rx{30.5 * kDegToRad, 114.3 * kDegToRad, 30.0};
+  const AzEl ae{45.0 * kDegToRad, 40.0 * kDegToRad};
+  const GpsTime t = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 6 * 3600.0 + 14.0);
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, t), 5.05200, 1e-4);
+  // 12 h later the pierce point is at local 01:49, |t - 50400| > A4/4: the night's 5 ns.
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, t + 43200.0), kSpeedOfLight * 5e-9 * 1.448606,
+              1e-4);
+  // On the morning slope the day runs in BDT: BDT 00:50:00 (t = 31171.93 s, Iz =
+  // 5.540519e-9 s) gives 2.40614 m; had GPST's 00:50:14 been taken, 2.40926 m.
+  const GpsTime morning = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 50 * 60.0 + 14.0);
+  EXPECT_NEAR(beidouKlobucharDelay(bds, rx, ae, morning), 2.40614, 1e-4);
 }
 
 TEST(AtmosphereModels, AgreeWithRtklib) {

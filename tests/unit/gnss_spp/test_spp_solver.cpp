@@ -211,6 +211,7 @@ TEST_F(SppSolverTest, RaimExcludesTheFaultySatellite) {
 TEST_F(SppSolverTest, ElevationWeightsByHand) {
   SppOptions o;
   o.use_ionosphere = o.use_troposphere = false;
+  o.weighting = SppWeighting::Elevation;
   const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
   const Geodetic geo = ecefToGeodetic(truth_.position);
   const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
@@ -225,6 +226,67 @@ TEST_F(SppSolverTest, ElevationWeightsByHand) {
     EXPECT_NEAR(1.0 / squared.weight, 0.09 + 0.09 / (s * s) + 2.4 * 2.4 + 0.09, 1e-12);
     EXPECT_NEAR(1.0 / linear.weight, 0.09 + 0.09 / s + 2.4 * 2.4 + 0.09, 1e-12);
   }
+}
+
+// The default form (a^2 + b^2 / sin el): the URA term scaled by broadcast_variance_factor,
+// the code terms by the C/N0 factor 10^((ref - C/N0)/10) below cn0_ref_dbhz (35 dB-Hz
+// against 45 is a factor 10) and, for GLONASS, by glonass_code_factor^2 = 2.25.
+TEST_F(SppSolverTest, BroadcastVarianceFactorCn0AndGlonassWeightsByHand) {
+  SppOptions o;
+  o.use_ionosphere = o.use_troposphere = false;
+  o.broadcast_variance_factor = 0.5;
+  o.cn0_ref_dbhz = 45.0;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const Geodetic geo = ecefToGeodetic(truth_.position);
+  for (SppCandidate c : MeasurementModel(o, nav_).candidates(epoch)) {
+    SppSatellite u;
+    for (const double cn0 : {0.0, 50.0, 35.0}) {  // none in the file, strong, weak
+      c.snr_dbhz = cn0;
+      MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, u);
+      const double s = std::sin(u.azel.elevation), factor = cn0 == 35.0 ? 10.0 : 1.0;
+      EXPECT_NEAR(1.0 / u.weight, (0.09 + 0.09 / s) * factor + 0.5 * 2.4 * 2.4 + 0.09, 1e-12);
+    }
+    c.sat.sat.system = System::Glonass;  // the same state, weighed as GLONASS
+    c.snr_dbhz = 0.0;
+    MeasurementModel(o, nav_).evaluate(c, epochTime(), truth_.position, geo, false, u);
+    const double s = std::sin(u.azel.elevation);
+    EXPECT_NEAR(1.0 / u.weight, (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09, 1e-12);
+    // With the ionosphere, sigma_I = 0.5 x its delay on L1: the channel-0 G1 delay times
+    // (1602 / 1575.42)^2 = 1.03402804.
+    SppOptions iono = o;
+    iono.use_ionosphere = true;
+    MeasurementModel(iono, nav_).evaluate(c, epochTime(), truth_.position, geo, true, u);
+    ASSERT_GT(u.iono_m, 1.0);
+    EXPECT_NEAR(1.0 / u.weight,
+                (0.09 + 0.09 / s) * 2.25 + 0.5 * 2.4 * 2.4 + 0.09 +
+                    std::pow(0.5 * u.iono_m * 1.03402804, 2),
+                1e-6);
+  }
+}
+
+// BeiDou takes its own Klobuchar set where the navigation header has one (BDSA/BDSB),
+// else the GPS set scaled from L1 to B1I by (1575.42 / 1561.098)^2 = 1.0184328.
+TEST(MeasurementModelIonosphere, BeidouOwnParametersElseGpsScaled) {
+  NavigationData d;
+  d.klobuchar = test::berlinKlobuchar();
+  const KlobucharParameters bds{{1.1176e-08, 2.9802e-08, -4.1723e-07, 6.5565e-07},
+                                {1.4131e+05, -5.2429e+05, 1.3107e+06, -1.3107e+06}};
+  const Geodetic rx{30.5 * kDegToRad, 114.3 * kDegToRad, 30.0};
+  const AzEl ae{45.0 * kDegToRad, 40.0 * kDegToRad};
+  const GpsTime t = GpsTime::fromWeekTow(2111, 4 * 86400.0 + 6 * 3600.0 + 14.0);
+  SatelliteAtTransmission c01;
+  c01.sat = {System::Beidou, 1};
+  const SppOptions o;
+  const double gps_l1 = klobucharDelay(*d.klobuchar, rx, ae, t);
+  EXPECT_NEAR(*MeasurementModel(o, NavigationStore(d)).ionosphere(c01, rx, ae, t),
+              gps_l1 * 1.0184328, 1e-6);
+  d.beidou_klobuchar = bds;
+  const NavigationStore with_bds(d);
+  EXPECT_NEAR(*MeasurementModel(o, with_bds).ionosphere(c01, rx, ae, t), 5.05200, 1e-4);
+  SatelliteAtTransmission g01;
+  g01.sat = {System::Gps, 1};
+  EXPECT_EQ(*MeasurementModel(o, with_bds).ionosphere(g01, rx, ae, t), gps_l1);
+  EXPECT_FALSE(MeasurementModel(o, NavigationStore()).ionosphere(c01, rx, ae, t));
 }
 
 TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {

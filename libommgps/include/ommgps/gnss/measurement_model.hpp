@@ -22,6 +22,7 @@ namespace ommgps::gnss {
 struct SppCandidate {
   SatelliteAtTransmission sat;
   double pseudorange_m = 0.0;
+  double snr_dbhz = 0.0;  // C/N0 of the selected signal's band, 0 where the file has none
 };
 
 // The satellite's motion at transmission, for range-rate (Doppler) rows: velocity in the
@@ -53,10 +54,19 @@ class MeasurementModel {
   void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
                 bool atmosphere, SppSatellite& u) const;
 
+  // Slant ionospheric delay (m) on the satellite's band-1 carrier: BeiDou's own Klobuchar
+  // set where the navigation header gives one, else the GPS set scaled by (f_L1 / f)^2.
+  // nullopt without any parameters.
+  std::optional<double> ionosphere(const SatelliteAtTransmission& sat, const Geodetic& geo,
+                                   const AzEl& azel, const GpsTime& t) const;
+
   const SppOptions& options() const { return o_; }
   const NavigationStore& navigation() const { return nav_; }
 
  private:
+  // The code-noise variance multiplier of a C/N0 (SppOptions::cn0_ref_dbhz).
+  double cn0Factor(double snr_dbhz) const;
+
   const SppOptions& o_;
   const NavigationStore& nav_;
 };
