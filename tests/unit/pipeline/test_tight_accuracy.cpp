@@ -72,7 +72,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 1.07 m mean, causal 1.40 m, every epoch; 100 % and 98.6 % within
+  // Measured: smoothed 1.05 m mean, causal 1.37 m, every epoch; 100 % and 99.2 % within
   // bound95_m (the default 2 m route error, which the simulated route has not).
   EXPECT_LT(smoothed.total.mean, 1.6);
   EXPECT_LT(causal.total.mean, 2.0);
@@ -80,7 +80,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   EXPECT_GT(smoothed.within_bound95, 0.90);
   EXPECT_GT(report.ommgps.truth->within_bound95, 0.90);
   ASSERT_TRUE(report.raw_error_estimate);
-  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.30 m
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.31 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
   // the run-in): measured 0.28 %.
@@ -106,7 +106,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 1.38 m, causal 1.37 m.
+  // Measured: smoothed 1.37 m, causal 1.36 m.
   EXPECT_LT(run.report.postprocessed.truth->total.mean, 2.0);
   EXPECT_LT(run.report.ommgps.truth->total.mean, 2.0);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
