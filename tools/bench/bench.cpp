@@ -6,7 +6,8 @@
 // processes: (a) parsing the RINEX observations alone, (b) `ommgps spp`, (c) the whole
 // `ommgps match` pipeline writing a GeoPackage and, as rnx2rtkp writes text, CSV tables
 // (the station as a parked bus: a route through it and a still odometer), and rnx2rtkp's
-// SPP of the same files with the same models. Each row gives epochs per second
+// SPP of the same files with the same models, on GPS alone and on every system of the file
+// (the tight estimator's systems=auto). Each row gives epochs per second
 // (epochs of the file / CPU time of the whole process, start-up included; --clock wall for
 // wall time, which on a shared machine also counts waiting for a core) and peak resident
 // memory (the child's rusage), and the ratios ours / rnx2rtkp.
@@ -161,7 +162,8 @@ struct Row {
   long epochs = 0;
   // match: GeoPackage output, match_csv: CSV, both with the default (tight) estimator;
   // paper_csv: CSV with the paper's loop.
-  Process parse, spp, match, match_csv, paper_csv, rtk;
+  // rtk: rnx2rtkp on GPS alone, as our spp; rtk_all: on every system, as tight's systems=auto.
+  Process parse, spp, match, match_csv, paper_csv, rtk, rtk_all;
   bool has_match = false, has_paper = false;
 };
 
@@ -172,27 +174,29 @@ double rate(const Settings& s, long epochs, const Process& p) {
 
 void printHeader() {
   std::printf(
-      "%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %7s %7s %7s %7s "
-      "%7s\n",
+      "%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s | %7s %7s %7s "
+      "%7s %7s %7s\n",
       "case", "epochs", "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "csv/s", "MB", "paper/s",
-      "MB", "rnx2rtkp/s", "MB", "spp/rtk", "mat/rtk", "csv/rtk", "pap/rtk", "MB m/r");
+      "MB", "rnx2rtkp/s", "MB", "rtk-all/s", "spp/rtk", "mat/rtk", "csv/rtk", "pap/rtk", "csv/all",
+      "MB m/r");
 }
 
 void printRow(const Settings& s, const Row& r) {
-  const double rtk = rate(s, r.epochs, r.rtk);
+  const double rtk = rate(s, r.epochs, r.rtk), rtk_all = rate(s, r.epochs, r.rtk_all);
   const double match = r.has_match ? rate(s, r.epochs, r.match) : NAN;
   const double csv = r.has_match ? rate(s, r.epochs, r.match_csv) : NAN;
   const bool has_paper = r.has_paper;
   const double paper = has_paper ? rate(s, r.epochs, r.paper_csv) : NAN;
   std::printf(
       "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f "
-      "%6.1f | %7.2f %7.2f %7.2f %7.2f %7.2f\n",
+      "%6.1f | %9.0f | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f\n",
       r.name.c_str(), r.epochs, rate(s, r.epochs, r.parse), r.parse.peak_mb,
       rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, csv,
       r.has_match ? r.match_csv.peak_mb : NAN, paper, has_paper ? r.paper_csv.peak_mb : NAN, rtk,
-      r.rtk.peak_mb, rate(s, r.epochs, r.spp) / rtk, match / rtk, csv / rtk, paper / rtk,
-      r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
-  for (const auto* p : {&r.parse, &r.spp, &r.match, &r.match_csv, &r.paper_csv, &r.rtk}) {
+      r.rtk.peak_mb, rtk_all, rate(s, r.epochs, r.spp) / rtk, match / rtk, csv / rtk, paper / rtk,
+      csv / rtk_all, r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
+  for (const auto* p :
+       {&r.parse, &r.spp, &r.match, &r.match_csv, &r.paper_csv, &r.rtk, &r.rtk_all}) {
     const bool is_match = p == &r.match || p == &r.match_csv;
     const bool skipped = (is_match && !r.has_match) || (p == &r.paper_csv && !r.has_paper);
     if (p->exit_code != 0 && !skipped) {
@@ -201,7 +205,8 @@ void printRow(const Settings& s, const Row& r) {
   }
 }
 
-// (a), (b) and rnx2rtkp on one observation file, GPS only for both SPPs, into r.
+// (a), (b) and rnx2rtkp on one observation file, GPS only for both SPPs, and rnx2rtkp on
+// every system of the file, into r.
 void queueSpp(Rounds& rounds, const Settings& s, Row& r, const fs::path& obs, const fs::path& nav) {
   const std::string stem = (s.work / r.name).string();
   rounds.add(r.parse, {"/proc/self/exe", kParseOnly, obs.string()}, stem + ".parse.log");
@@ -211,6 +216,10 @@ void queueSpp(Rounds& rounds, const Settings& s, Row& r, const fs::path& obs, co
              stem + ".spp.log");
   rounds.add(r.rtk, [&s, obs, nav, stem, name = r.name] {
     return ommgps::bench::runRnx2rtkpSpp(obs, {nav}, "G", stem + ".pos", s.work, name);
+  });
+  rounds.add(r.rtk_all, [&s, obs, nav, stem, name = r.name] {
+    return ommgps::bench::runRnx2rtkpSpp(obs, {nav}, "GRECJ", stem + ".all.pos", s.work,
+                                         name + ".all");
   });
 }
 
@@ -253,7 +262,8 @@ std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& s
 void queueMatch(Rounds& rounds, const Settings& s, Row& r, const std::vector<std::string>& match,
                 const fs::path& trip) {
   r.has_match = r.has_paper = true;
-  for (auto [into, out] : {std::pair{&r.match, "match.gpkg"}, {&r.match_csv, "match.csv"},
+  for (auto [into, out] : {std::pair{&r.match, "match.gpkg"},
+                           {&r.match_csv, "match.csv"},
                            {&r.paper_csv, "match-paper.csv"}}) {
     std::vector<std::string> argv = match;
     argv.insert(argv.end(), {"--out", (trip / out).string()});
@@ -364,7 +374,7 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
   Row r;
   r.name = name;
   r.has_match = true;
-  r.parse.exit_code = r.spp.exit_code = r.rtk.exit_code = 0;
+  r.parse.exit_code = r.spp.exit_code = r.rtk.exit_code = r.rtk_all.exit_code = 0;
   const GpsTime start = firstObservation(sim);
   const fs::path gpkg_list = s.work / (std::string(name) + "-gpkg.csv");
   const fs::path csv_list = s.work / (std::string(name) + "-csv.csv");
@@ -401,6 +411,7 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
     addUp(r.parse, one.parse);
     addUp(r.spp, one.spp);
     addUp(r.rtk, one.rtk);
+    addUp(r.rtk_all, one.rtk_all);
   }
   return r;
 }
@@ -450,7 +461,8 @@ int main(int argc, char** argv) {
       "the process; spp and rnx2rtkp: GPS only, L1, mask 15, broadcast iono, Saastamoinen, no\n"
       "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, truth and beacon\n"
       "evaluation, report) writing a GeoPackage; csv: the same writing CSV tables, the peer of\n"
-      "rnx2rtkp's text output. fleet: the trips matched by one `ommgps batch`; its other\n"
+      "rnx2rtkp's text output; rtk-all and csv/all: rnx2rtkp on every system of the file, as\n"
+      "tight uses them (systems=auto). fleet: the trips matched by one `ommgps batch`; its other\n"
       "columns add up one process per trip.\n"
       "The station is matched as a parked bus (a route through it, a still odometer, its\n"
       "position as truth). Work folder: %s\n",
