@@ -160,6 +160,64 @@ TEST(RouteFilter, SolvesChainageAndClockFromTwoSatellitesOnACurvedRoute) {
        [=](double s) { return Vec3(-std::sin(s / r) * e1 + std::cos(s / r) * e2); }});
 }
 
+// Stochastic cloning: after a GNSS epoch the prediction copies the chainage and the first
+// clock into the clones, so a carrier step row (s - s' and c0 - c0') pins the step the
+// odometer only roughly knew. Hand computation: the step's prior is the odometer's 10 m with
+// the scale's 3 % and the step noise; one row of 2 cm sigma saying 10.3 m and a row saying
+// the clock moved by 0.7 m leave the step within a millimetre of that, with about the row's
+// sigma, while the chainage's own sigma stays near its prior (the step says nothing of it).
+TEST(RouteFilter, ClonesLetACarrierStepPinTheChainageStep) {
+  TightParameters p;
+  RouteFilter f(1, p);
+  Gaussian g;
+  const int n = f.dimension();
+  g.x = Eigen::VectorXd::Zero(n);
+  g.P = Eigen::MatrixXd::Identity(n, n);
+  g.x[kChainage] = 100.0;
+  g.P(kChainage, kChainage) = 4.0;
+  g.x[kScale] = 1.0;
+  g.P(kScale, kScale) = p.scale_init_sigma * p.scale_init_sigma;
+  g.x[kFirstClock] = 50.0;
+  f.reset(g);
+  f.predict(1.0, 10.0, /*clone=*/true);
+  EXPECT_DOUBLE_EQ(f.state().x[f.clonedChainage()], 100.0);
+  EXPECT_DOUBLE_EQ(f.state().x[f.clonedClock()], 50.0);
+  EXPECT_NEAR(f.state().x[kChainage], 110.0, 1e-9);
+  constexpr double kStep = 10.3, kClockStep = 0.7, kSigma = 0.02;
+  // Started where the steps agree, as RangeMeasurements::withProfiledClocks starts it: from
+  // the prediction the rows are 1 m, 50 sigmas, off and the gate would drop them.
+  Eigen::VectorXd start = f.state().x;
+  start[kChainage] += kStep - 10.0;
+  start[kFirstClock] += kClockStep;
+  f.update(
+      [&](const Eigen::VectorXd& x, Linearisation& m) {
+        m.residual.resize(2);
+        m.sigma = Eigen::VectorXd::Constant(2, kSigma);
+        m.H = Eigen::MatrixXd::Zero(2, x.size());
+        // Two satellites' steps along and against the route: e't = -1 and +1.
+        m.residual[0] = (kStep + kClockStep) - (x[kChainage] - x[f.clonedChainage()] +
+                                                x[kFirstClock] - x[f.clonedClock()]);
+        m.residual[1] = (-kStep + kClockStep) - (-(x[kChainage] - x[f.clonedChainage()]) +
+                                                 x[kFirstClock] - x[f.clonedClock()]);
+        for (int j = 0; j < 2; ++j) {
+          const double a = j == 0 ? 1.0 : -1.0;
+          m.H(j, kChainage) = a;
+          m.H(j, f.clonedChainage()) = -a;
+          m.H(j, kFirstClock) = 1.0;
+          m.H(j, f.clonedClock()) = -1.0;
+        }
+      },
+      start);
+  const Eigen::VectorXd& x = f.state().x;
+  const Eigen::MatrixXd& P = f.state().P;
+  const int s = kChainage, c = f.clonedChainage();
+  EXPECT_NEAR(x[s] - x[c], kStep, 1e-3);
+  EXPECT_NEAR(x[kFirstClock] - x[f.clonedClock()], kClockStep, 1e-3);
+  const double step_var = P(s, s) + P(c, c) - 2.0 * P(s, c);
+  EXPECT_NEAR(std::sqrt(step_var), kSigma / std::sqrt(2.0), 1e-3);
+  EXPECT_NEAR(std::sqrt(P(s, s)), 2.0, 0.05);
+}
+
 // A street 500 m long passed out (chainage 0-500) and back (500-1000): position s and
 // 1000 - s are the same place. Each epoch's cost cannot tell them apart, but the motion
 // can: the vehicle moves on by 10 m an epoch, which on the wrong leg means going back.
