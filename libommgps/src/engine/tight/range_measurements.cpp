@@ -202,8 +202,9 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
 }
 
 // The chainage and clock steps (ds, dc) the carrier step rows of m agree on, by a robust fit
-// r = a ds + dc whose Cauchy scale shrinks from a metre to the rows' own sigmas: the
-// prediction may be a metre off, far beyond centimetre sigmas, and a slipped arc is voted out.
+// r = a ds + dc whose Cauchy scale shrinks from a metre to the rows' own sigmas: without an
+// odometer the prediction may be metres off, beyond the gate of the rows' sigmas, and an arc
+// that slipped or changed path is voted out.
 Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) const {
   const int ns = static_cast<int>(steps_.size());
   const Eigen::Index first = m.residual.size() - ns;
