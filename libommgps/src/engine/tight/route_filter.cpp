@@ -4,6 +4,13 @@
 #include <cmath>
 
 namespace ommgps::engine {
+namespace {
+
+// m (m/s, 1 for the scale): a Gauss-Newton step this small leaves the robust weights as
+// they are, so further iterations would not change the update.
+constexpr double kConverged = 1e-5;
+
+}  // namespace
 
 RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
   const int n = clocks > 0 ? kFirstClock + clocks + 2 : kClockDrift;
@@ -71,6 +78,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   Linearisation m;
   UpdateResult r;
   Eigen::MatrixXd info;
+  bool converged = false;
   for (int it = 0; it <= p_.irls_iterations; ++it) {
     model(x, m);
     const Eigen::Index rows = m.residual.size();
@@ -83,10 +91,14 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     }
     const Eigen::VectorXd w = r.weight.array() / m.sigma.array().square();
     info = info_pred + m.H.transpose() * w.asDiagonal() * m.H;
-    if (it == p_.irls_iterations) break;  // the last pass only refreshes weights and info
+    // The last pass only refreshes weights and info: after the iterations, or once a step
+    // moved no element by more than kConverged.
+    if (it == p_.irls_iterations || converged) break;
     const Eigen::VectorXd g =
         m.H.transpose() * (w.asDiagonal() * m.residual) - info_pred * (x - x_pred);
-    x += info.ldlt().solve(g);
+    const Eigen::VectorXd step = info.ldlt().solve(g);
+    x += step;
+    converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
   r.residual = m.residual;
   const Eigen::MatrixXd P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
