@@ -65,7 +65,6 @@ class RangeMeasurements {
              const Vec3& reference, double correlation);
   const std::vector<RangeMeasurement>& ranges() const { return ranges_; }
   int rateCount() const;
-  const std::vector<CarrierStep>& carrierSteps() const { return steps_; }
   // This epoch's carrier steps are not used: the state's clones are not the previous
   // epoch's (the filter has just started or moved).
   void dropCarrierSteps() { steps_.clear(); }
