@@ -185,7 +185,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     ++k;
   }
   if (steps_.empty()) return;
-  const int cloned_s = kFirstClock + clocks_, cloned_clock = cloned_s + 1;
+  const int cloned_s = clonedChainageIndex(clocks_), cloned_clock = clonedClockIndex(clocks_);
   const RouteCurve::Point q = curve.at(x[cloned_s]);
   for (const CarrierStep& c : steps_) {
     Vec3 los, los_before;
@@ -260,7 +260,7 @@ Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
     if (!by_clock[c].empty()) x[kFirstClock + c] += weightedMedian(by_clock[c]);
   }
   // The cloned clock moves with the first, so the clock step the carriers gave stays.
-  x[kFirstClock + clocks_ + 1] += x[kFirstClock] - first_clock;
+  x[clonedClockIndex(clocks_)] += x[kFirstClock] - first_clock;
   if (!rates.empty()) x[kClockDrift] += weightedMedian(rates);
   return x;
 }

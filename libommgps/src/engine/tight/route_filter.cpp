@@ -13,7 +13,7 @@ constexpr double kConverged = 1e-5;
 }  // namespace
 
 RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
-  const int n = clocks > 0 ? kFirstClock + clocks + 2 : kClockDrift;
+  const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
 }

@@ -25,6 +25,13 @@
 namespace ommgps::engine {
 
 enum StateIndex { kChainage = 0, kSpeed = 1, kScale = 2, kClockDrift = 3, kFirstClock = 4 };
+// After the `clocks` clock biases: the clones of the chainage and of the first clock.
+constexpr int clonedChainageIndex(int clocks) {
+  return kFirstClock + clocks;
+}
+constexpr int clonedClockIndex(int clocks) {
+  return kFirstClock + clocks + 1;
+}
 
 struct Gaussian {
   Eigen::VectorXd x;
@@ -54,8 +61,8 @@ class RouteFilter {
   bool hasClocks() const { return clocks_ > 0; }
   int clocks() const { return clocks_; }
   // Indices of the clones (with clocks only).
-  int clonedChainage() const { return kFirstClock + clocks_; }
-  int clonedClock() const { return kFirstClock + clocks_ + 1; }
+  int clonedChainage() const { return clonedChainageIndex(clocks_); }
+  int clonedClock() const { return clonedClockIndex(clocks_); }
   const Gaussian& state() const { return state_; }
   void reset(const Gaussian& g) { state_ = g; }
 
