@@ -218,6 +218,42 @@ TEST(RouteFilter, ClonesLetACarrierStepPinTheChainageStep) {
   EXPECT_NEAR(std::sqrt(P(s, s)), 2.0, 0.05);
 }
 
+// The bound's covariance against the actual error of a weighted mean. A chainage of prior
+// variance 4 m^2 is observed twice, with no motion between, by fixes the filter takes as
+// 1 m^2 but whose errors are 9 m^2 (error factor 9, as a reflection that stays): the
+// estimate is (s0/4 + z1 + z2) / (1/4 + 2), whose error variance by hand is
+// (4/16 + 9 + 9) / (1/4 + 2)^2 = 3.6049 m^2, while P says 1 / (1/4 + 2) = 0.4444 m^2. The
+// factor changes neither the estimate nor P.
+TEST(RouteFilter, BoundCovarianceIsTheActualErrorOfItsGains) {
+  TightParameters p;
+  p.robust_loss = RobustLoss::huber;
+  p.robust_c = 100.0;  // every weight 1: the plain weighted mean
+  for (const double factor : {1.0, 9.0}) {
+    RouteFilter f(0, p);
+    Gaussian g;
+    g.x = Eigen::VectorXd::Zero(f.dimension());
+    g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension());
+    g.P(kChainage, kChainage) = 4.0;
+    f.reset(g);
+    for (const double z : {0.5, -0.3}) {
+      f.update(
+          [&](const Eigen::VectorXd& x, Linearisation& m) {
+            m.residual = Eigen::VectorXd::Constant(1, z - x[kChainage]);
+            m.H = Eigen::MatrixXd::Zero(1, x.size());
+            m.H(0, kChainage) = 1.0;
+            m.sigma = Eigen::VectorXd::Constant(1, 1.0);
+          },
+          std::nullopt, factor);
+    }
+    const double info = 1.0 / 4.0 + 2.0;
+    EXPECT_NEAR(f.state().x[kChainage], (0.5 - 0.3) / info, 1e-9);
+    EXPECT_NEAR(f.state().P(kChainage, kChainage), 1.0 / info, 1e-9);
+    EXPECT_NEAR(f.state().B(kChainage, kChainage), (4.0 / 16.0 + 2.0 * factor) / (info * info),
+                1e-9)
+        << "factor " << factor;
+  }
+}
+
 // A street 500 m long passed out (chainage 0-500) and back (500-1000): position s and
 // 1000 - s are the same place. Each epoch's cost cannot tell them apart, but the motion
 // can: the vehicle moves on by 10 m an epoch, which on the wrong leg means going back.
@@ -278,7 +314,7 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
     got_p.push_back(s.P(0, 0));
   });
   const auto gaussian = [](double mean, double var) {
-    return Gaussian{Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var)};
+    return Gaussian{Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var), {}};
   };
   const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
   smoother.start(t0, gaussian(xf[0], pf[0]), 0);
@@ -300,7 +336,7 @@ TEST(BlockSmoother, AShortLagDeliversEveryEpochInOrder) {
   std::vector<int> order;
   BlockSmoother<int> smoother(5.0, [&](const int& k, const Gaussian&) { order.push_back(k); });
   const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
-  const Gaussian g{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1)};
+  const Gaussian g{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1), {}};
   smoother.start(t0, g, 0);
   for (int k = 1; k < 100; ++k) {
     smoother.add(t0 + double(k), g, g, Eigen::MatrixXd::Identity(1, 1), k);

@@ -73,7 +73,8 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
   // Measured: smoothed 1.05 m mean, causal 1.37 m, every epoch; 100 % and 99.2 % within
-  // bound95_m (the default 2 m route error, which the simulated route has not).
+  // bound95_m (the default 2 m route error, which the simulated route has not; at
+  // route_sigma_m=0 86.6 % and 88.1 %).
   EXPECT_LT(smoothed.total.mean, 1.6);
   EXPECT_LT(causal.total.mean, 2.0);
   EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
@@ -127,8 +128,10 @@ class SmartLocTight : public ::testing::Test {
     ASSERT_EQ(std::system(convert.c_str()), 0) << convert;
   }
 
-  pipeline::TripRunReport run(bool odometer) const {
-    const io::RunParameters params = tight({"offset_m=0", "antenna_height_m=1.5", "systems=G,R"});
+  pipeline::TripRunReport run(bool odometer, const std::vector<std::string>& more = {}) const {
+    std::vector<std::string> assignments{"offset_m=0", "antenna_height_m=1.5", "systems=G,R"};
+    assignments.insert(assignments.end(), more.begin(), more.end());
+    const io::RunParameters params = tight(assignments);
     pipeline::TripSetupOptions so;
     so.route = (dir_ / "route.geojson").string();
     so.dtm = (dir_ / "dtm.tif").string();
@@ -152,7 +155,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
   // Measured: smoothed 1.61 m mean, p95 3.27 m, 1372 of 1373 truth epochs, 98.8 % within
-  // bound95_m (causal 96.5 %); causal 2.26 m; raw-fix error estimate 0.42 m from the true
+  // bound95_m (causal 99.0 %); causal 2.26 m; raw-fix error estimate 0.42 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
@@ -166,6 +169,16 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   ASSERT_TRUE(r.raw_error_estimate);
   EXPECT_GT(r.raw_error_estimate->n, 1300u);
   EXPECT_LT(r.raw_error_estimate->median_abs_diff_m, 2.0);
+}
+
+// The route is the reference path itself: told so (route_sigma_m=0), the bound is the
+// filter's own, whose GNSS errors last bound_correlation_s. Measured 71.8 % causal and
+// 68.3 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
+TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
+  const auto r = run(true, {"route_sigma_m=0"});
+  EXPECT_GT(r.ommgps.truth->within_bound95, 0.65);
+  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.60);
+  EXPECT_LT(r.postprocessed.truth->total.mean, 2.5);
 }
 
 TEST_F(SmartLocTight, WithoutAnOdometer) {

@@ -12,10 +12,24 @@ constexpr double kConverged = 1e-5;
 
 }  // namespace
 
+void restartElement(Gaussian& g, int i, double variance) {
+  for (Eigen::MatrixXd* m : {&g.P, &g.B}) {
+    if (m->size() == 0) continue;
+    m->row(i).setZero();
+    m->col(i).setZero();
+    (*m)(i, i) = variance;
+  }
+}
+
 RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
   const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
+}
+
+void RouteFilter::reset(const Gaussian& g) {
+  state_ = g;
+  if (state_.B.size() == 0) state_.B = g.P;
 }
 
 Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool clone) {
@@ -50,15 +64,13 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
   }
   state_.x = F * state_.x;  // the model is linear in the state
   state_.P = F * state_.P * F.transpose() + Q;
+  state_.B = F * state_.B * F.transpose() + Q;
   return F;
 }
 
 void RouteFilter::releaseClocks(double sigma_m) {
   for (int c = kFirstClock; c < dimension(); ++c) {
-    if (c == clonedChainage()) continue;
-    state_.P.row(c).setZero();
-    state_.P.col(c).setZero();
-    state_.P(c, c) = sigma_m * sigma_m;
+    if (c != clonedChainage()) restartElement(state_, c, sigma_m * sigma_m);
   }
 }
 
@@ -69,7 +81,7 @@ double RouteFilter::weight(double u) const {
 }
 
 UpdateResult RouteFilter::update(const MeasurementModelFn& model,
-                                 const std::optional<Eigen::VectorXd>& start) {
+                                 const std::optional<Eigen::VectorXd>& start, double error_factor) {
   const Eigen::VectorXd& x_pred = state_.x;
   const Eigen::LDLT<Eigen::MatrixXd> prior(state_.P);
   const Eigen::MatrixXd info_pred =
@@ -107,6 +119,9 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     r.used.assign(r.used.size(), false);
     return r;
   }
+  // B+ = (I - K H) B- (I - K H)' + K (factor R) K' with the final gain K = P+ H' W, where
+  // I - K H = P+ info_pred and K R K' = P+ (info - info_pred) P+.
+  state_.B = P * (info_pred * state_.B * info_pred + error_factor * (info - info_pred)) * P;
   state_.x = x;
   state_.P = P;
   return r;

@@ -23,6 +23,9 @@ struct Payload {
   GpsTime time;
   PositionSource source = PositionSource::odometer;
   int nsat_used = -1;
+  // The bound's chainage variance over the filter's at this epoch: the smoothed Gaussian
+  // carries only P, and its bound keeps the filter's ratio.
+  double along_ratio = 1.0;
 };
 
 // A start far from everything known: the first update's measurements set these.
@@ -110,12 +113,14 @@ struct TightEstimator::State {
   Measured measure(const EpochInput& in, double correlation, EpochSolution& out);
   void searchStep(const Measured& m, std::optional<double> dd, double dt, double correlation);
   void start(const ChainageSearch::Peak& peak, std::optional<double> dd, double dt);
-  int update(const Measured& m, double correlation, EpochSolution& out);
+  int update(const Measured& m, double correlation, double error_factor, EpochSolution& out);
   bool clockJumped(const Eigen::VectorXd& profiled) const;
   void watchConsistency(const UpdateResult& r);
   void reacquire(std::optional<double> dd, double dt, const Measured& m, double correlation);
   void describe(EpochSolution& out, int nsat_used) const;
-  EstimateState estimateOf(const Gaussian& g, int nsat_used) const;
+  // along_var: the chainage variance the bound reads (m^2).
+  EstimateState estimateOf(const Gaussian& g, double along_var, int nsat_used) const;
+  double boundAlongVariance() const;
   geo::RoutePosition positionAt(double s3) const {
     return context.route.atChainage3d(std::clamp(s3, 0.0, curve.length()));
   }
@@ -259,22 +264,26 @@ void TightEstimator::State::start(const ChainageSearch::Peak& peak, std::optiona
 }
 
 // The robust update; returns the satellites (or fix) used.
-int TightEstimator::State::update(const Measured& m, double correlation, EpochSolution& out) {
+int TightEstimator::State::update(const Measured& m, double correlation, double error_factor,
+                                  EpochSolution& out) {
   if (m.fix_snap) {
     const double s_meas = m.fix_snap->at.s3, sigma = tp.fix_sigma_m * std::sqrt(correlation);
-    const auto r = filter.update([&](const Eigen::VectorXd& x, Linearisation& l) {
-      l.residual = Eigen::VectorXd::Constant(1, s_meas - x[kChainage]);
-      l.H = Eigen::MatrixXd::Zero(1, x.size());
-      l.H(0, kChainage) = 1.0;
-      l.sigma = Eigen::VectorXd::Constant(1, sigma);
-    });
+    const auto r = filter.update(
+        [&](const Eigen::VectorXd& x, Linearisation& l) {
+          l.residual = Eigen::VectorXd::Constant(1, s_meas - x[kChainage]);
+          l.H = Eigen::MatrixXd::Zero(1, x.size());
+          l.H(0, kChainage) = 1.0;
+          l.sigma = Eigen::VectorXd::Constant(1, sigma);
+        },
+        std::nullopt, error_factor);
     return r.used[0] ? 1 : 0;
   }
   if (!m.ranges) return 0;
   const auto start_x = ranges->withProfiledClocks(curve, filter.state().x);
   if (clockJumped(start_x)) filter.releaseClocks(kUnknownClockSigma_m);
   const UpdateResult r = filter.update(
-      [&](const Eigen::VectorXd& x, Linearisation& l) { ranges->linearise(curve, x, l); }, start_x);
+      [&](const Eigen::VectorXd& x, Linearisation& l) { ranges->linearise(curve, x, l); }, start_x,
+      error_factor);
   int used = 0;
   const auto& rs = ranges->ranges();
   out.satellites.reserve(rs.size());
@@ -333,9 +342,7 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
   if (std::fabs(peak.mean - g.x[kChainage]) > far) {
     Gaussian moved = g;
     moved.x[kChainage] = peak.mean;
-    moved.P.row(kChainage).setZero();
-    moved.P.col(kChainage).setZero();
-    moved.P(kChainage, kChainage) = std::max(peak.sigma * peak.sigma, 1.0);
+    restartElement(moved, kChainage, std::max(peak.sigma * peak.sigma, 1.0));
     filter.reset(moved);
     ranges->dropCarrierSteps();
     smoother.flush();
@@ -344,11 +351,21 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
   inconsistent = 0;
 }
 
-EstimateState TightEstimator::State::estimateOf(const Gaussian& g, int nsat_used) const {
+double TightEstimator::State::boundAlongVariance() const {
+  return filter.state().B(kChainage, kChainage);
+}
+
+EstimateState TightEstimator::State::estimateOf(const Gaussian& g, double along_var,
+                                                int nsat_used) const {
   EstimateState e;
-  e.sigma_along_m = std::sqrt(g.P(kChainage, kChainage));
-  // The route line's own error is along it as well as across (ALGORITHMS.md 12).
-  e.bound95_m = horizontalBound95(std::hypot(e.sigma_along_m, tp.route_sigma_m), tp.route_sigma_m);
+  e.sigma_along_m = std::sqrt(along_var);
+  // The route line's own error is along it as well as across (ALGORITHMS.md 12). Along, it
+  // and the GNSS errors that last (along_var) are two accounts of the error the filter
+  // leaves out: the bound takes the larger. Their sum held 100 % of smartLoc's epochs on its
+  // exact route, where the larger holds 99 %, and 93 % on simulator seed 8 (README).
+  const double route_var = tp.route_sigma_m * tp.route_sigma_m;
+  const double along = std::sqrt(std::max(along_var, g.P(kChainage, kChainage) + route_var));
+  e.bound95_m = horizontalBound95(along, tp.route_sigma_m);
   e.speed_mps = g.x[kSpeed];
   e.odo_scale = g.x[kScale];
   if (filter.hasClocks()) e.clock_bias_m = g.x[kFirstClock];
@@ -363,12 +380,13 @@ void TightEstimator::State::describe(EpochSolution& out, int nsat_used) const {
   out.end_of_route = s < 0.0 || s > curve.length();
   const double h = curve.groundHeight(*out.position);
   if (std::isfinite(h)) out.height_m = h;
-  out.estimate = estimateOf(g, nsat_used);
+  out.estimate = estimateOf(g, boundAlongVariance(), nsat_used);
 }
 
 void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) const {
   if (!sink) return;
-  sink({e.time, positionAt(g.x[kChainage]), e.source, estimateOf(g, e.nsat_used)});
+  const double along_var = g.P(kChainage, kChainage) * e.along_ratio;
+  sink({e.time, positionAt(g.x[kChainage]), e.source, estimateOf(g, along_var, e.nsat_used)});
 }
 
 // The epochs before the start, placed by walking back from it: by the odometer where both
@@ -382,8 +400,11 @@ void TightEstimator::State::walkBackWaiting() {
                                                         : v * (*prev_time - w.time);
       Gaussian at = g;
       at.x[kChainage] = s0 - back;
-      at.P(kChainage, kChainage) += std::pow(tp.scale_init_sigma * back, 2);
-      sink({w.time, positionAt(at.x[kChainage]), PositionSource::odometer, estimateOf(at, 0)});
+      const double walk_var = std::pow(tp.scale_init_sigma * back, 2);
+      at.P(kChainage, kChainage) += walk_var;
+      const double along_var = boundAlongVariance() + walk_var;
+      sink({w.time, positionAt(at.x[kChainage]), PositionSource::odometer,
+            estimateOf(at, along_var, 0)});
     }
   }
   waiting.clear();
@@ -412,6 +433,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
   const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
+  const double error_factor = std::max(1.0, tp.bound_correlation_s / dt_gnss) / correlation;
   const Measured m = measure(in, correlation, out);
   const bool was_running = running;
   if (!running) searchStep(m, dd, dt, correlation);
@@ -426,10 +448,12 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   }
   if (!was_running) walkBackWaiting();
   if (was_running) reacquire(dd, dt, m, correlation);
-  const int used = update(m, correlation, out);
+  const int used = update(m, correlation, error_factor, out);
   out.source = used > 0 ? PositionSource::gps : PositionSource::odometer;
   describe(out, used);
-  const Payload payload{in.time, out.source, used};
+  const Gaussian& g = filter.state();
+  const Payload payload{in.time, out.source, used,
+                        boundAlongVariance() / g.P(kChainage, kChainage)};
   if (!sink) return out;
   if (!was_running || F.size() == 0) {
     smoother.start(in.time, filter.state(), payload);

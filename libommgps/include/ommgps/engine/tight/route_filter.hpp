@@ -36,7 +36,14 @@ constexpr int clonedClockIndex(int clocks) {
 struct Gaussian {
   Eigen::VectorXd x;
   Eigen::MatrixXd P;
+  // The covariance of x's actual error (consider analysis): the filter's own gains applied to
+  // GNSS errors that stay for seconds, which P counts as new at every epoch. bound95_m and
+  // sigma_along_m read it; empty where it is P.
+  Eigen::MatrixXd B;
 };
+
+// Element i of g starts again, uncorrelated, with the variance given (in P and B).
+void restartElement(Gaussian& g, int i, double variance);
 
 // The measurements of one update at one iterate of the state.
 struct Linearisation {
@@ -64,7 +71,8 @@ class RouteFilter {
   int clonedChainage() const { return clonedChainageIndex(clocks_); }
   int clonedClock() const { return clonedClockIndex(clocks_); }
   const Gaussian& state() const { return state_; }
-  void reset(const Gaussian& g) { state_ = g; }
+  // Restarts from g; the bound's covariance from g.B, or P where g has none.
+  void reset(const Gaussian& g);
 
   // Advances by dt (s, > 0) with an odometer step dd (m), or at constant speed without one;
   // clone: the epoch left was a GNSS epoch, whose chainage and clock the clones take (else
@@ -76,8 +84,12 @@ class RouteFilter {
   void releaseClocks(double sigma_m);
 
   // Robust update from the model; start: the first iterate (nullopt: the prediction).
+  // error_factor: the variance of the measurements' actual error over the model's, as the
+  // bound's covariance B takes them (>= 1 where their errors stay longer than the model
+  // assumes).
   UpdateResult update(const MeasurementModelFn& model,
-                      const std::optional<Eigen::VectorXd>& start = std::nullopt);
+                      const std::optional<Eigen::VectorXd>& start = std::nullopt,
+                      double error_factor = 1.0);
 
  private:
   double weight(double u) const;

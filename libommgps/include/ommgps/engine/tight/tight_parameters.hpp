@@ -66,6 +66,11 @@ struct TightParameters {
   double clock_jump_m = 100.0;
 
   double route_sigma_m = 2.0;  // m, error of the route line (cross-track and along) [D]
+  // s, how long a satellite's code error stays, for bound95_m and sigma_along_m: the filter
+  // weighs each epoch's pseudoranges as new (beyond pr_correlation_s), but reflections and
+  // multipath stay for many seconds, so the error of an estimate that averages them over
+  // the odometer's and carriers' chain is this / dt times larger in variance than its P.
+  double bound_correlation_s = 9.0;
 
   // Initialisation: a discrete Bayes filter over the route's chainage.
   double init_grid_m = 1.0;          // m, cell size
