@@ -6,7 +6,10 @@ epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
                     route = the reference path, no offset, the stand-in DTM, the wheel
                     odometer; systems G,R, antenna 1.5 m); rnx2rtkp mask 15, broadcast
                     ionosphere, Saastamoinen, RAIM-FDE on, G+R, scored on the epochs it solves
-  london-canyon     `ommgps simulate` on data/sample-route.geojson, seeds 1-8
+  london-canyon     `ommgps simulate` on data/sample-route.geojson, seeds 1-8; and tight
+                    again on each seed's trip with its route line written 2 m off (a lateral
+                    error over 200 m, geometry.published_error_m), as the default
+                    route_sigma_m says a real map may be
 
 Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
 """
@@ -134,19 +137,24 @@ def smartloc(exe, work, shared):
 def canyon(exe, work):
     data = os.path.join(ROOT, "data")
     print("Simulated london-canyon on data/sample-route.geojson (every truth epoch):")
-    for seed in range(1, 9):
-        d = os.path.join(work, "seed%d" % seed)
+    def simulated(seed, d, extra=()):
         subprocess.run([exe, "simulate", "--route", os.path.join(data, "sample-route.geojson"),
                         "--dtm", os.path.join(data, "sample-dtm.tif"), "--preset",
-                        "london-canyon", "--seed", str(seed), "--out", d], check=True,
+                        "london-canyon", "--seed", str(seed), "--out", d, *extra], check=True,
                        stdout=subprocess.DEVNULL)
         j = lambda n: os.path.join(d, n)
-        common = ["--route", j("route.gpkg"), "--dtm", j("dtm.tif"), "--obs",
-                  j("observations.rnx"), "--nav", j("navigation.rnx"), "--odometer",
-                  j("odometer.csv"), "--pulses-per-metre", "4", "--truth", j("truth.csv")]
+        return j, ["--route", j("route.gpkg"), "--dtm", j("dtm.tif"), "--obs",
+                   j("observations.rnx"), "--nav", j("navigation.rnx"), "--odometer",
+                   j("odometer.csv"), "--pulses-per-metre", "4", "--truth", j("truth.csv")]
+
+    for seed in range(1, 9):
+        j, common = simulated(seed, os.path.join(work, "seed%d" % seed))
         for est in ("paper", "tight"):
             r = match(exe, j(est), common + ["--param", "estimator=" + est])
             print(report_line("seed %d %s" % (seed, est), r))
+        j, common = simulated(seed, os.path.join(work, "seed%d-route-off" % seed),
+                              ["--param", "geometry.published_error_m=2"])
+        print(report_line("seed %d tight, route 2 m off" % seed, match(exe, j("tight"), common)))
 
 
 def main(exe, work, shared=os.path.join(ROOT, "..", "shared", "data")):

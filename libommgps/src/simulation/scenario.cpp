@@ -58,6 +58,8 @@ std::vector<NamedParameter> parameterTable(ScenarioParameters& p) {
       OMMGPS_PARAM(geometry, dtm_margin_m),
       OMMGPS_PARAM(geometry, synthetic_relief_m),
       OMMGPS_PARAM(geometry, synthetic_base_m),
+      OMMGPS_PARAM(geometry, published_error_m),
+      OMMGPS_PARAM(geometry, published_error_length_m),
       OMMGPS_PARAM(vehicle, cruise_speed_mps),
       OMMGPS_PARAM(vehicle, cruise_speed_sd_mps),
       OMMGPS_PARAM(vehicle, cruise_speed_min_mps),

@@ -21,6 +21,7 @@
 #include "ommgps/io/rinex_obs_writer.hpp"
 #include "ommgps/io/truth_csv_writer.hpp"
 #include "ommgps/io/vector_writer.hpp"
+#include "ommgps/simulation/published_route.hpp"
 
 namespace ommgps::sim {
 namespace {
@@ -309,7 +310,7 @@ TripSummary simulateTrip(const ScenarioParameters& p, const io::RouteLine& route
   // GeoPackages carry a last-change stamp: pin it so that the same seed gives the same bytes.
   ::setenv("OGR_CURRENT_DATE", (p.start.iso(3) + "Z").c_str(), 1);
   Rng rng(p.seed);
-  writeRoute(out / TripFiles::kRoute, route);
+  writeRoute(out / TripFiles::kRoute, publishedRoute(route, p.geometry, rng.fork("published")));
   io::writeDtmGeoTiff((out / TripFiles::kDtm).string(),
                       heightGrid(p.geometry, route, dtm, rng.fork("dtm")));
   World world = buildWorld(p, route, out / TripFiles::kDtm, rng);

@@ -1,11 +1,12 @@
-// Vehicle motion, odometer, beacons and the random streams, each checked against the
-// simulator's own truth.
+// Vehicle motion, odometer, beacons, the published route line and the random streams, each
+// checked against the simulator's own truth.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "ommgps/simulation/beacons.hpp"
 #include "ommgps/simulation/odometer_model.hpp"
+#include "ommgps/simulation/published_route.hpp"
 #include "ommgps/simulation/random.hpp"
 #include "ommgps/simulation/receiver_clock.hpp"
 #include "ommgps/simulation/vehicle_motion.hpp"
@@ -44,6 +45,33 @@ TEST(Random, NormalDeviatesHaveUnitMoments) {
   }
   EXPECT_NEAR(sum / n, 0.0, 0.01);    // 4.5 sigma of the mean
   EXPECT_NEAR(sum2 / n, 1.0, 0.015);  // 4.7 sigma of the variance
+}
+
+// A straight 20 km centre-line along x, published with a 2 m lateral error over 200 m: the
+// vertices' y is that error. Its RMS is 2 m within the sampling error of about 50
+// independent stretches (25 %), and its correlation 200 m on is 1/e (0.37) within 0.15; the
+// line still runs from the centre-line's first x to its last. With no error the line is the
+// centre-line itself.
+TEST(PublishedRoute, LateralErrorHasItsSigmaAndCorrelationLength) {
+  io::RouteLine centre;
+  centre.vertices = {{0.0, 0.0}, {20000.0, 0.0}};
+  TripGeometry g;
+  EXPECT_EQ(publishedRoute(centre, g, Rng(5)).vertices, centre.vertices);
+  g.published_error_m = 2.0;
+  g.published_error_length_m = 200.0;
+  const geo::Polyline v = publishedRoute(centre, g, Rng(5)).vertices;
+  ASSERT_EQ(v.size(), 4001u);  // every 5 m
+  EXPECT_DOUBLE_EQ(v.front().x(), 0.0);
+  EXPECT_DOUBLE_EQ(v.back().x(), 20000.0);
+  double sum2 = 0.0, lagged = 0.0;
+  constexpr std::size_t kLag = 40;  // 200 m
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    sum2 += v[k].y() * v[k].y();
+    if (k + kLag < v.size()) lagged += v[k].y() * v[k + kLag].y();
+  }
+  const double var = sum2 / v.size();
+  EXPECT_NEAR(std::sqrt(var), 2.0, 0.5);
+  EXPECT_NEAR(lagged / (v.size() - kLag) / var, std::exp(-1.0), 0.15);
 }
 
 TEST(VehicleMotion, StopsDwellsAndRespectsLimits) {

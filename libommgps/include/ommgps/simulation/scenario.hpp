@@ -28,6 +28,10 @@ struct TripGeometry {
   double dtm_margin_m = 300.0;      // m, DTM extent beyond the route's bounding box [R]
   double synthetic_relief_m = 6.0;  // m, relief of the gentle DTM made when none is given [R]
   double synthetic_base_m = 25.0;   // m, mean height of that DTM (central London ODN) [R]
+  // m, sigma of the written route line's lateral error from the centre-line the bus drives
+  // beside (0: the exact line), and the distance over which that error stays [D].
+  double published_error_m = 0.0;
+  double published_error_length_m = 200.0;
 };
 
 struct ScenarioParameters {
