@@ -120,9 +120,12 @@ QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions) {
                feature.id());
     }
   });
-  sortByX(gps);
-  sortByX(odometer);
-  return {gps, odometer};
+  QVector<PlotSeries> out;
+  for (PlotSeries* s : {&gps, &odometer}) {
+    sortByX(*s);
+    if (!s->points.isEmpty()) out << *s;
+  }
+  return out;
 }
 
 QVector<PlotSeries> beaconErrorsAlongChainage(const QgsVectorLayer& beacons,

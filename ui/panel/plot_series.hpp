@@ -40,8 +40,10 @@ struct PlotSeries {
 QColor sourceColor(const QString& source);
 
 // Per epoch, the distance of the raw GPS fix from the route (raw_distance_m) against
-// chainage: one series for GPS epochs and one for odometer epochs; epochs without either
-// value are left out. Throws InputError if the layer lacks a field.
+// chainage: one series for GPS epochs and one for odometer epochs, each only where it has
+// points (the tight estimator often has no odometer epoch), so the legend names only what is
+// drawn; epochs without either value are left out. Throws InputError if the layer lacks a
+// field.
 QVector<PlotSeries> rawDistanceAlongChainage(const QgsVectorLayer& positions);
 
 // The beacon errors of the beacon accuracy layer against chainage: OMMGPS's (error_m) and,

@@ -191,6 +191,21 @@ TEST_F(PanelTest, RawDistanceSeriesAreInChainageOrderAndColouredBySource) {
   EXPECT_NE(s[0].color, s[1].color);
 }
 
+// A trip whose every epoch used GPS, as the tight estimator's often do: no odometer series,
+// so the legend does not name one.
+TEST_F(PanelTest, RawDistanceSeriesOnlyWhereThereArePoints) {
+  QgsVectorLayer* layer = memoryLayer(
+      "Point?crs=EPSG:27700&field=time:string&field=chainage:double&field=source:string&"
+      "field=raw_distance_m:double",
+      "positions");
+  addFeature(layer, "Point(530010 180000)", {"2024-03-12T09:00:00", 10.0, "gps", 2.5});
+  addFeature(layer, "Point(530020 180000)", {"2024-03-12T09:00:01", 20.0, "gps", 4.0});
+  const QVector<PlotSeries> s = ommgps::plugin::rawDistanceAlongChainage(*layer);
+  ASSERT_EQ(s.size(), 1);
+  EXPECT_EQ(xs(s[0]), QVector<double>({10.0, 20.0}));
+  EXPECT_EQ(s[0].color, QColor(46, 158, 68));  // GPS
+}
+
 TEST_F(PanelTest, BeaconErrorsSitAtTheChainageOfTheNearestEpoch) {
   const Positions p = positionsLayer();
   const QVector<PlotSeries> s = ommgps::plugin::beaconErrorsAlongChainage(*beaconLayer(), *p.layer);
@@ -541,8 +556,9 @@ TEST_F(PanelRunTest, WithoutBeaconsMatchesTheTripAndShowsItsEpochs) {
   ASSERT_TRUE(runAndWait());
   expectPositionsShown();
   saveScreenshot(*dock_);
-  // The tight estimator's +-bound95_m band, then GPS and odometer epochs: no beacon series.
-  EXPECT_EQ(dock_->errorPlot()->series().size(), 3);
+  // The tight estimator's +-bound95_m band, then the GPS epochs: every epoch of the trip used
+  // GPS, so no odometer series; no beacon series.
+  EXPECT_EQ(dock_->errorPlot()->series().size(), 2);
   EXPECT_EQ(dock_->errorPlot()->series()[0].style, PlotSeries::Style::kBand);
   EXPECT_EQ(dock_->accuracyTable()->item(1, 0)->text(), "–");
 }
@@ -565,11 +581,11 @@ TEST_F(PanelRunTest, WithBeaconsAlsoEvaluatesAndFillsTheTables) {
               1e-9);
   EXPECT_EQ(dock_->accuracyTable()->item(1, 2)->text(),
             QString::number(r.evaluation.value("GPS_ONLY_MEAN_ERROR").toDouble(), 'f', 1));
-  // The bound95_m band, GPS, odometer, OMMGPS, GPS only.
+  // The bound95_m band, GPS (no odometer epoch), OMMGPS, GPS only.
   const auto& series = dock_->errorPlot()->series();
-  ASSERT_EQ(series.size(), 5);
-  EXPECT_EQ(series[3].points.size(), r.beacon_accuracy->featureCount());
-  EXPECT_GT(series[4].points.size(), 0);
+  ASSERT_EQ(series.size(), 4);
+  EXPECT_EQ(series[2].points.size(), r.beacon_accuracy->featureCount());
+  EXPECT_GT(series[3].points.size(), 0);
 }
 
 TEST_F(PanelRunTest, CancelStopsTheRunAndSaysSo) {
