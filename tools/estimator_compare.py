@@ -11,6 +11,9 @@ epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
                     error over 200 m, geometry.published_error_m), as the default
                     route_sigma_m says a real map may be
 
+Both routes are exact: tight runs once more on each told so (route_sigma_m=0), where its
+bound is the filter's own.
+
 Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
 """
 
@@ -121,8 +124,11 @@ def smartloc(exe, work, shared):
     print("  %-22s solves %d of %d epochs (%.1f %%): mean %.2f m, p95 %.2f m on those" %
           ("rnx2rtkp, RAIM", len(errors), epochs, 100.0 * len(errors) / epochs,
            sum(errors) / len(errors), errors[int(0.95 * (len(errors) - 1))]))
+    # The route is the reference path itself: told so (route_sigma_m=0), the bound is the
+    # filter's own.
     for name, args in (("paper", odo + ["--param", "estimator=paper"]),
                        ("tight", odo + ["--param", "estimator=tight"]),
+                       ("tight, exact route", odo + ["--param", "route_sigma_m=0"]),
                        ("tight, no odometer", ["--param", "estimator=tight"])):
         print(report_line(name, match(exe, j(name.replace(", ", "-").replace(" ", "-")), common + args)))
     # The same with the route moved 2 m left and simplified by 2 m (issue 14's map error);
@@ -152,6 +158,8 @@ def canyon(exe, work):
         for est in ("paper", "tight"):
             r = match(exe, j(est), common + ["--param", "estimator=" + est])
             print(report_line("seed %d %s" % (seed, est), r))
+        r = match(exe, j("tight-exact"), common + ["--param", "route_sigma_m=0"])
+        print(report_line("seed %d tight, exact route" % seed, r))
         j, common = simulated(seed, os.path.join(work, "seed%d-route-off" % seed),
                               ["--param", "geometry.published_error_m=2"])
         print(report_line("seed %d tight, route 2 m off" % seed, match(exe, j("tight"), common)))
