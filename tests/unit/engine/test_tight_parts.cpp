@@ -92,6 +92,49 @@ TEST(RouteFilter, VotesDownOneReflectedRange) {
   for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
 }
 
+// Street reflections come weak: three of the eight ranges are 30 m long at a C/N0 whose
+// factor puts their sigma at 20 m, ten times the code's 2 m. With the loss's scale that
+// sigma, each is within 1.5 sigmas and keeps a Cauchy weight near 1/(1 + (1.5/2)^2) = 0.64:
+// together they pull s by a metre. With the code's own 2 m as the scale they are 15 scales
+// off, weight 1/(1 + 7.5^2) < 0.02, and s stays within 0.3 m.
+TEST(RouteFilter, JudgesAWeakSignalByTheCodesOwnSigma) {
+  TightParameters p;
+  const std::vector<double> a = {-0.9, -0.6, -0.3, 0.1, 0.4, 0.7, 0.95, -0.2};
+  const std::vector<int> weak = {4, 5, 6};  // all on one side: their pull does not cancel
+  std::vector<double> z, sigma(a.size(), 2.0);
+  for (double aj : a) z.push_back(aj * 100.0 + 37.0);
+  for (int j : weak) z[j] += 30.0, sigma[j] = 20.0;
+  for (const bool code_scale : {false, true}) {
+    RouteFilter f(1, p);
+    Gaussian g;
+    g.x = Eigen::VectorXd::Zero(f.dimension());
+    g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 1e6;
+    g.x[kChainage] = 100.0;
+    g.x[kFirstClock] = 37.0;  // started at the truth: only the weights move it
+    f.reset(g);
+    const UpdateResult r = f.update([&](const Eigen::VectorXd& x, Linearisation& m) {
+      const int n = static_cast<int>(a.size());
+      m.residual.resize(n);
+      m.sigma = Eigen::Map<const Eigen::VectorXd>(sigma.data(), n);
+      m.scale = code_scale ? Eigen::VectorXd::Constant(n, 2.0) : m.sigma;
+      m.H = Eigen::MatrixXd::Zero(n, x.size());
+      for (int j = 0; j < n; ++j) {
+        m.residual[j] = z[j] - (a[j] * x[kChainage] + x[kFirstClock]);
+        m.H(j, kChainage) = a[j];
+        m.H(j, kFirstClock) = 1.0;
+      }
+    });
+    const double error = std::fabs(f.state().x[kChainage] - 100.0);
+    if (code_scale) {
+      EXPECT_LT(error, 0.3);
+      for (int j : weak) EXPECT_LT(r.weight[j], 0.02) << j;
+    } else {
+      EXPECT_GT(error, 0.8);
+      for (int j : weak) EXPECT_GT(r.weight[j], 0.5) << j;
+    }
+  }
+}
+
 // The 1D solve of Yamamoto, Takasu and Kubo (2018): on a route the position has one unknown,
 // so two satellites give chainage and clock. Pseudoranges from a vehicle at chainage 120 m
 // with a clock of 37 m, the solve started 8 m off: it lands on the truth, with the

@@ -72,19 +72,19 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 1.05 m mean, causal 1.37 m, every epoch; 100 % and 99.2 % within
-  // bound95_m (the default 2 m route error, which the simulated route has not; at
-  // route_sigma_m=0 86.6 % and 88.1 %).
-  EXPECT_LT(smoothed.total.mean, 1.6);
-  EXPECT_LT(causal.total.mean, 2.0);
+  // Measured: smoothed 0.48 m mean, causal 0.77 m, every epoch; 100 % within bound95_m
+  // (the default 2 m route error, which the simulated route has not; also 100 % at
+  // route_sigma_m=0: the simulator's reflections last less than bound_correlation_s).
+  EXPECT_LT(smoothed.total.mean, 0.75);
+  EXPECT_LT(causal.total.mean, 1.2);
   EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
   EXPECT_GT(smoothed.within_bound95, 0.90);
   EXPECT_GT(report.ommgps.truth->within_bound95, 0.90);
   ASSERT_TRUE(report.raw_error_estimate);
-  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.7);  // measured 0.31 m
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.3);  // measured 0.14 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
-  // the run-in): measured 0.28 %.
+  // the run-in): measured 0.23 %.
   io::CsvTable truth(o.truth), smoothed_rows((dir / "tight-postprocessed.csv").string());
   std::map<std::string, double> true_scale;
   const auto ts = truth.require("time", "time"), tk = truth.require("odometer_scale", "scale");
@@ -107,9 +107,9 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 1.37 m, causal 1.36 m.
-  EXPECT_LT(run.report.postprocessed.truth->total.mean, 2.0);
-  EXPECT_LT(run.report.ommgps.truth->total.mean, 2.0);
+  // Measured: smoothed 0.65 m, causal 0.82 m.
+  EXPECT_LT(run.report.postprocessed.truth->total.mean, 1.0);
+  EXPECT_LT(run.report.ommgps.truth->total.mean, 1.25);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
 }
 
@@ -154,8 +154,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.61 m mean, p95 3.27 m, 1372 of 1373 truth epochs, 98.8 % within
-  // bound95_m (causal 99.0 %); causal 2.26 m; raw-fix error estimate 0.42 m from the true
+  // Measured: smoothed 1.46 m mean, p95 3.30 m, 1372 of 1373 truth epochs, 98.6 % within
+  // bound95_m (causal 98.9 %); causal 1.76 m; raw-fix error estimate 0.34 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
@@ -172,18 +172,18 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 }
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
-// filter's own, whose GNSS errors last bound_correlation_s. Measured 71.8 % causal and
-// 68.3 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
+// filter's own, whose GNSS errors last bound_correlation_s. Measured 90.1 % causal and
+// 83.7 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
-  EXPECT_GT(r.ommgps.truth->within_bound95, 0.65);
-  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.60);
+  EXPECT_GT(r.ommgps.truth->within_bound95, 0.85);
+  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.78);
   EXPECT_LT(r.postprocessed.truth->total.mean, 2.5);
 }
 
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
-  // Measured: smoothed 4.06 m mean, causal 4.16 m.
+  // Measured: smoothed 3.55 m mean, causal 3.20 m.
   EXPECT_LT(r.postprocessed.truth->total.mean, 6.0);
   EXPECT_LT(r.ommgps.truth->total.mean, 6.0);
 }

@@ -96,9 +96,11 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
       weak = std::pow(10.0, (p_.cn0_ref_dbhz - *sel->snr_dbhz) / 10.0);
     }
     const double factor = weak * correlation;
-    r.sigma_m =
-        std::sqrt((p_.pr_sigma_m * p_.pr_sigma_m + std::pow(p_.pr_sigma_el_m / s, 2)) * factor +
-                  c.sat.variance_m2);
+    const double code_var = p_.pr_sigma_m * p_.pr_sigma_m + std::pow(p_.pr_sigma_el_m / s, 2);
+    r.sigma_m = std::sqrt(code_var * factor + c.sat.variance_m2);
+    // With the C/N0 factor in the loss's scale too, seed 3's twenty reflections of 25 dB-Hz
+    // and 30 m each stayed inliers and drew it 10 m along.
+    r.scale_m = std::sqrt(code_var * correlation + c.sat.variance_m2);
     const auto d = doppler(*obs, sel->code);
     const auto motion = d ? gnss::satelliteMotion(model_.navigation(), c.sat) : std::nullopt;
     if (motion && std::isfinite(*d) && motion->velocity.allFinite()) {
@@ -161,6 +163,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   const int rows = n + rateCount() + static_cast<int>(steps_.size());
   out.residual.resize(rows);
   out.sigma.resize(rows);
+  out.scale.resize(rows);
   out.H.setZero(rows, x.size());
   const RouteCurve::Point p = curve.at(x[kChainage]);
   const Vec3 v_rx = p.tangent * x[kSpeed];
@@ -172,14 +175,16 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     const int clock = kFirstClock + r.clock;
     const double along = -los.dot(p.tangent);
     out.residual[j] = r.pseudorange_m - (range + x[clock]);
-    out.sigma[j] = std::sqrt(r.sigma_m * r.sigma_m + routeSigma2(los, p));
+    const double route_var = routeSigma2(los, p);
+    out.sigma[j] = std::sqrt(r.sigma_m * r.sigma_m + route_var);
+    out.scale[j] = std::sqrt(r.scale_m * r.scale_m + route_var);
     out.H(j, kChainage) = along;
     out.H(j, clock) = 1.0;
     if (!r.has_rate) continue;
     const double rate =
         los.dot(r.velocity - v_rx) + sagnacRate(r.position, r.velocity, p.ecef, v_rx);
     out.residual[k] = r.range_rate_mps - (rate + x[kClockDrift]);
-    out.sigma[k] = r.sigma_rate_mps;
+    out.sigma[k] = out.scale[k] = r.sigma_rate_mps;
     out.H(k, kSpeed) = along;
     out.H(k, kClockDrift) = 1.0;
     ++k;
@@ -192,7 +197,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     const double now = gnss::sagnacRange(ranges_[c.range].position, p.ecef, &los);
     const double before = gnss::sagnacRange(c.previous_position, q.ecef, &los_before);
     out.residual[k] = c.step_m - (now - before + x[kFirstClock] - x[cloned_clock]);
-    out.sigma[k] = stepSigma(c, los, p);
+    out.sigma[k] = out.scale[k] = stepSigma(c, los, p);
     out.H(k, kChainage) = -los.dot(p.tangent);
     out.H(k, cloned_s) = los_before.dot(q.tangent);
     out.H(k, kFirstClock) = 1.0;

@@ -97,7 +97,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     r.weight.resize(rows);
     r.used.assign(rows, false);
     for (Eigen::Index j = 0; j < rows; ++j) {
-      const double u = m.residual[j] / m.sigma[j];
+      const double u = m.residual[j] / (m.scale.size() > 0 ? m.scale[j] : m.sigma[j]);
       r.used[j] = std::fabs(u) <= p_.gate_sigmas;
       r.weight[j] = r.used[j] ? weight(u) : 0.0;
     }

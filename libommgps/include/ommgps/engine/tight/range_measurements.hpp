@@ -39,6 +39,9 @@ struct RangeMeasurement {
   Vec3 velocity = Vec3::Zero();  // m/s
   double pseudorange_m = 0.0;    // model-corrected: P + c dt_sv - I - T
   double sigma_m = 0.0;          // before the route's own error
+  // The robust loss's scale: sigma_m without the C/N0 factor. A weak signal keeps the small
+  // weight its C/N0 gives, but a residual of many code sigmas still marks it a reflection.
+  double scale_m = 0.0;
   bool has_rate = false;
   double range_rate_mps = 0.0;  // -lambda D + c dt_sv'
   double sigma_rate_mps = 0.0;

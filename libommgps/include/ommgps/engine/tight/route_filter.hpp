@@ -6,9 +6,11 @@
 //   J(x) = (x - x_pred)' P_pred^-1 (x - x_pred) + sum_j w_j (r_j(x) / sigma_j)^2,
 //
 // where r_j = z_j - h_j(x) and each weight w_j = loss'(u_j) / u_j of the normalised residual
-// u_j = r_j / sigma_j is refreshed at every iterate (Cauchy or Huber). A measurement a
-// reflection has moved by many sigmas is voted down by the others instead of pulling the
-// state; P_post = (P_pred^-1 + H' W H)^-1 with the final weights.
+// u_j = r_j / scale_j is refreshed at every iterate (Cauchy or Huber); the scale is the
+// row's sigma, or a smaller one where sigma also stands for what the residual should judge
+// (a pseudorange's C/N0 factor). A measurement a reflection has moved by many sigmas is voted
+// down by the others instead of pulling the state; P_post = (P_pred^-1 + H' W H)^-1 with
+// the final weights.
 //
 // State: chainage s (m, 3D, along the route), speed ds/dt (m/s), odometer scale factor;
 // with GNSS also the receiver clock drift (m/s), one clock bias per system (m), and clones
@@ -50,6 +52,7 @@ struct Linearisation {
   Eigen::VectorXd residual;  // z - h(x)
   Eigen::MatrixXd H;         // dh/dx
   Eigen::VectorXd sigma;     // > 0
+  Eigen::VectorXd scale;     // > 0, the robust loss's scale of each row; empty: sigma
 };
 using MeasurementModelFn = std::function<void(const Eigen::VectorXd& x, Linearisation& out)>;
 
