@@ -50,7 +50,9 @@ EphemerisState glonassState(const GlonassEphemeris& eph, const GpsTime& t,
   }
   EphemerisState state;
   state.position = s.head<3>();
+  state.velocity = s.tail<3>();
   state.clock_s = glonassClock(eph, t);
+  state.clock_drift = eph.gamma_n;
   return state;
 }
 

@@ -28,24 +28,83 @@ std::optional<double> eccentricAnomaly(double mean_anomaly, double e) {
   return std::nullopt;
 }
 
-// Earth-fixed position from the orbital-plane coordinates (x', y') and inclination.
-Vec3 earthFixed(const KeplerEphemeris& eph, const KeplerConstants& k, double tk, double xp,
-                double yp, double inc) {
+// The satellite in its orbital plane: coordinates (x', y') and the inclination, with their
+// rates.
+struct InPlane {
+  double xp, yp, inc;
+  double xp_rate, yp_rate, inc_rate;
+};
+
+// The satellite in its orbital plane at tk (mean motion n, eccentric anomaly E), with the
+// rates: dE/dt from Kepler's equation, the true anomaly's from dE/dt, the harmonic
+// corrections' through 2 phi.
+InPlane inPlane(const KeplerEphemeris& eph, double tk, double n, double sinE, double cosE) {
+  const double a = eph.sqrt_a * eph.sqrt_a;
+  const double phi = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * sinE, cosE - eph.e) + eph.omega;
+  const double s2 = std::sin(2.0 * phi), c2 = std::cos(2.0 * phi);
+  const double u = phi + eph.cus * s2 + eph.cuc * c2;
+  const double r = a * (1.0 - eph.e * cosE) + eph.crs * s2 + eph.crc * c2;
+  const double one_minus_ecos = 1.0 - eph.e * cosE;
+  const double anomaly_rate = n / one_minus_ecos;
+  const double phi_rate = std::sqrt(1.0 - eph.e * eph.e) * anomaly_rate / one_minus_ecos;
+  const double u_rate = phi_rate * (1.0 + 2.0 * (eph.cus * c2 - eph.cuc * s2));
+  const double r_rate =
+      a * eph.e * sinE * anomaly_rate + 2.0 * phi_rate * (eph.crs * c2 - eph.crc * s2);
+  const double cu = std::cos(u), su = std::sin(u);
+  InPlane o;
+  o.xp = r * cu;
+  o.yp = r * su;
+  o.inc = eph.i0 + eph.cis * s2 + eph.cic * c2 + eph.idot * tk;
+  o.xp_rate = r_rate * cu - r * su * u_rate;
+  o.yp_rate = r_rate * su + r * cu * u_rate;
+  o.inc_rate = eph.idot + 2.0 * phi_rate * (eph.cis * c2 - eph.cic * s2);
+  return o;
+}
+
+struct Motion {
+  Vec3 position, velocity;
+};
+
+// The plane point turned by the inclination and the node longitude (whose rate is
+// node_rate), with its velocity.
+Motion turnedByNode(const InPlane& o, double node, double node_rate) {
+  const double cn = std::cos(node), sn = std::sin(node), ci = std::cos(o.inc);
+  const double si = std::sin(o.inc);
+  Motion m;
+  m.position = {o.xp * cn - o.yp * ci * sn, o.xp * sn + o.yp * ci * cn, o.yp * si};
+  const double yp_ci_rate = o.yp_rate * ci - o.yp * si * o.inc_rate;  // d(y' cos i)/dt
+  m.velocity = {o.xp_rate * cn - yp_ci_rate * sn - node_rate * m.position.y(),
+                o.xp_rate * sn + yp_ci_rate * cn + node_rate * m.position.x(),
+                o.yp_rate * si + o.yp * ci * o.inc_rate};
+  return m;
+}
+
+// Earth-fixed position and velocity from the orbital-plane coordinates.
+Motion earthFixed(const KeplerEphemeris& eph, const KeplerConstants& k, double tk,
+                  const InPlane& o) {
   const double toes = toeSecondsOfWeek(eph);
   if (!isBeidouGeo(eph.sat)) {
     const double node = eph.omega0 + (eph.omega_dot - k.omega_e) * tk - k.omega_e * toes;
-    const double cn = std::cos(node), sn = std::sin(node), ci = std::cos(inc);
-    return {xp * cn - yp * ci * sn, xp * sn + yp * ci * cn, yp * std::sin(inc)};
+    return turnedByNode(o, node, eph.omega_dot - k.omega_e);
   }
   // GEO: position in a frame fixed at toe, tilted by -5 deg about X, then rotated by the
   // Earth's turn since toe about Z.
   const double node = eph.omega0 + eph.omega_dot * tk - k.omega_e * toes;
-  const double cn = std::cos(node), sn = std::sin(node), ci = std::cos(inc);
-  const Vec3 g(xp * cn - yp * ci * sn, xp * sn + yp * ci * cn, yp * std::sin(inc));
+  const Motion g = turnedByNode(o, node, eph.omega_dot);
   const double ct = std::cos(kBeidouGeoTilt), st = std::sin(kBeidouGeoTilt);
-  const Vec3 tilted(g.x(), ct * g.y() + st * g.z(), -st * g.y() + ct * g.z());
+  const auto tilt = [&](const Vec3& v) {
+    return Vec3(v.x(), ct * v.y() + st * v.z(), -st * v.y() + ct * v.z());
+  };
+  const Vec3 tilted = tilt(g.position), tilted_rate = tilt(g.velocity);
   const double ce = std::cos(k.omega_e * tk), se = std::sin(k.omega_e * tk);
-  return {ce * tilted.x() + se * tilted.y(), -se * tilted.x() + ce * tilted.y(), tilted.z()};
+  const auto turn = [&](const Vec3& v) {
+    return Vec3(ce * v.x() + se * v.y(), -se * v.x() + ce * v.y(), v.z());
+  };
+  Motion m;
+  m.position = turn(tilted);
+  // The turn's own rate: omega_e times the turned point a quarter turn further.
+  m.velocity = turn(tilted_rate) + k.omega_e * Vec3(m.position.y(), -m.position.x(), 0.0);
+  return m;
 }
 
 }  // namespace
@@ -73,17 +132,17 @@ std::optional<EphemerisState> keplerState(const KeplerEphemeris& eph, const GpsT
   const auto E = eccentricAnomaly(eph.m0 + n * tk, eph.e);
   if (!E) return std::nullopt;
   const double sinE = std::sin(*E), cosE = std::cos(*E);
-  const double phi = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * sinE, cosE - eph.e) + eph.omega;
-  const double s2 = std::sin(2.0 * phi), c2 = std::cos(2.0 * phi);
-  const double u = phi + eph.cus * s2 + eph.cuc * c2;
-  const double r = a * (1.0 - eph.e * cosE) + eph.crs * s2 + eph.crc * c2;
-  const double inc = eph.i0 + eph.cis * s2 + eph.cic * c2 + eph.idot * tk;
-
   EphemerisState state;
-  state.position = earthFixed(eph, k, tk, r * std::cos(u), r * std::sin(u), inc);
-  // F e sqrt(A) sin E with F = -2 sqrt(GM) / c^2 of the system.
-  state.relativity_s = -2.0 * std::sqrt(k.gm * a) * eph.e * sinE / (kSpeedOfLight * kSpeedOfLight);
+  const Motion m = earthFixed(eph, k, tk, inPlane(eph, tk, n, sinE, cosE));
+  state.position = m.position;
+  state.velocity = m.velocity;
+  // F e sqrt(A) sin E with F = -2 sqrt(GM) / c^2 of the system; its rate through dE/dt.
+  const double f_e_sqrt_a_c2 = -2.0 * std::sqrt(k.gm * a) * eph.e;
+  constexpr double kC2 = kSpeedOfLight * kSpeedOfLight;
+  state.relativity_s = f_e_sqrt_a_c2 * sinE / kC2;
   state.clock_s = keplerClockPolynomial(eph, t) + state.relativity_s;
+  state.clock_drift = eph.af1 + 2.0 * eph.af2 * (t - eph.toc) +
+                      f_e_sqrt_a_c2 * cosE * n / (1.0 - eph.e * cosE) / kC2;
   return state;
 }
 

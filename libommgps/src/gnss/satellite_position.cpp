@@ -43,6 +43,8 @@ std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
   const auto state = keplerState(eph, s.transmission_time);
   if (!state) return std::nullopt;
   s.position = state->position;
+  s.velocity = state->velocity;
+  s.clock_drift = state->clock_drift;
   s.clock_s = state->clock_s - (model.use_relativity ? 0.0 : state->relativity_s) -
               (model.use_group_delay ? singleFrequencyGroupDelay(eph) : 0.0);
   s.variance_m2 = sigma * sigma;
@@ -60,7 +62,9 @@ std::optional<SatelliteAtTransmission> fromGlonass(const GlonassEphemeris& eph,
   s.transmission_time = *t_tx;
   const EphemerisState state = glonassState(eph, s.transmission_time);
   s.position = state.position;
+  s.velocity = state.velocity;
   s.clock_s = state.clock_s;
+  s.clock_drift = state.clock_drift;
   s.variance_m2 = model.glonass_sigma_m * model.glonass_sigma_m;
   s.glonass_frequency = eph.frequency_number;
   return s;

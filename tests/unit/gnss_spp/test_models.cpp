@@ -120,6 +120,49 @@ TEST(BeidouGeo, EsbcRecordsHoldTheirOrbitalSlots) {
   EXPECT_GT(records, 10);
 }
 
+// The records' own rates against a central difference of position and clock over +-0.5 s,
+// whose truncation error (h^2 / 6 times the jerk, about 1e-5 m/s on an orbit) is far below
+// the 1 mm/s asked: the Doppler rows take these rates instead of differencing the orbit.
+constexpr double kHalfStep_s = 0.5;
+constexpr double kVelocityTolerance_mps = 1e-3;
+constexpr double kDriftTolerance = 1e-15;  // s/s, 0.3 um/s of range rate
+
+template <typename StateAt>
+void expectRatesAreDerivatives(const StateAt& state, const GpsTime& t, const std::string& sat) {
+  const EphemerisState s = state(t), before = state(t - kHalfStep_s),
+                       after = state(t + kHalfStep_s);
+  const Vec3 velocity = (after.position - before.position) / (2.0 * kHalfStep_s);
+  EXPECT_LT((s.velocity - velocity).norm(), kVelocityTolerance_mps) << sat;
+  EXPECT_NEAR(s.clock_drift, (after.clock_s - before.clock_s) / (2.0 * kHalfStep_s),
+              kDriftTolerance)
+      << sat;
+}
+
+// Every Kepler record of the ESBC file (GPS, Galileo, BeiDou MEO, IGSO and GEO) and every
+// GLONASS one, within their validity about toe.
+TEST(BroadcastRates, VelocityAndClockDriftAreTheStatesDerivatives) {
+  OMMGPS_REQUIRE_SHARED("static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx");
+  const NavigationData nav = readRinexNavigation(
+      (ommgps::test::sharedData() / "static/esbc-2020-177/ESBC00DNK_R_20201770000_01D_MN.rnx")
+          .string());
+  std::map<System, int> records;
+  for (const auto& e : nav.kepler) {
+    const auto state = [&](const GpsTime& t) { return *keplerState(e, t); };
+    for (double dt : {-3600.0, 0.0, 1800.0})
+      expectRatesAreDerivatives(state, e.toe + dt, e.sat.str());
+    ++records[e.sat.system];
+  }
+  for (const auto& g : nav.glonass) {
+    const auto state = [&](const GpsTime& t) { return glonassState(g, t); };
+    for (double dt : {-900.0, 0.0, 870.0})
+      expectRatesAreDerivatives(state, g.toe + dt, g.sat.str());
+    ++records[System::Glonass];
+  }
+  for (const auto system : {System::Gps, System::Galileo, System::Beidou, System::Glonass}) {
+    EXPECT_GT(records[system], 10) << static_cast<char>(system);
+  }
+}
+
 TEST(Glonass, ReturnsTheBroadcastStateAtTbAndIntegratesReversibly) {
   GlonassEphemeris g;
   g.sat = {System::Glonass, 1};

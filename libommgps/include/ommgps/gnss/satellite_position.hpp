@@ -21,13 +21,16 @@ struct SatelliteAtTransmission {
   SatId sat;
   GpsTime transmission_time;     // GPST, satellite clock removed
   Vec3 position = Vec3::Zero();  // m, ECEF of the transmission instant
+  Vec3 velocity = Vec3::Zero();  // m/s, in that frame (the record's own derivative)
   double clock_s = 0.0;          // total satellite clock offset incl. relativity and TGD
+  double clock_drift = 0.0;      // s/s, the broadcast clock's rate incl. relativity
   double variance_m2 = 0.0;      // orbit + clock (URA^2)
   int glonass_frequency = 0;     // GLONASS channel, else 0
 };
 
 // Transmission time t_tx = t_rx - P/c - dt_sv with dt_sv iterated on the clock polynomial
-// (7.3), then position and full clock at t_tx. nullopt: no usable record, or URA unusable.
+// (7.3), then position, velocity, full clock and its rate at t_tx. nullopt: no usable record, or
+// URA unusable.
 std::optional<SatelliteAtTransmission> satelliteAtTransmission(const NavigationStore& nav,
                                                                const SatId& sat,
                                                                const GpsTime& receive_time,

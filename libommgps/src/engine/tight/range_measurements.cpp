@@ -102,12 +102,11 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     // and 30 m each stayed inliers and drew it 10 m along.
     r.scale_m = std::sqrt(code_var * correlation + c.sat.variance_m2);
     const auto d = doppler(*obs, sel->code);
-    const auto motion = d ? gnss::satelliteMotion(model_.navigation(), c.sat) : std::nullopt;
-    if (motion && std::isfinite(*d) && motion->velocity.allFinite()) {
+    if (d && std::isfinite(*d) && c.sat.velocity.allFinite()) {
       r.has_rate = true;
-      r.velocity = motion->velocity;
+      r.velocity = c.sat.velocity;
       r.range_rate_mps =
-          -*d * kSpeedOfLight / gnss::carrierHz(c.sat) + kSpeedOfLight * motion->clock_drift;
+          -*d * kSpeedOfLight / gnss::carrierHz(c.sat) + kSpeedOfLight * c.sat.clock_drift;
       r.sigma_rate_mps = p_.doppler_sigma_mps * std::sqrt(factor) / s;
     }
     ranges_.push_back(r);
