@@ -219,19 +219,23 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
   d[1] = weightedMedian(offsets);
   constexpr double kWidest_m = 1.0;
   constexpr int kSteps = 12;
-  for (int it = 0; it < kSteps; ++it) {
-    const double widen = kWidest_m * std::pow(0.5, it);
-    Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  const double c2 = p_.robust_c * p_.robust_c;
+  double widen = kWidest_m;
+  for (int it = 0; it < kSteps; ++it, widen *= 0.5) {
+    // The normal equations of the two unknowns by hand: this loop runs 12 times an epoch.
+    double n00 = 0.0, n01 = 0.0, n11 = 0.0, b0 = 0.0, b1 = 0.0;
     for (int j = 0; j < ns; ++j) {
-      const Eigen::Vector2d a(m.H(first + j, kChainage), 1.0);
-      const double r = m.residual[first + j] - a.dot(d);
-      const double scale = p_.robust_c * std::hypot(m.sigma[first + j], widen);
-      const double w = 1.0 / (scale * scale + r * r);
-      N += w * a * a.transpose();
-      b += w * a * m.residual[first + j];
+      const double a = m.H(first + j, kChainage), z = m.residual[first + j];
+      const double sigma = m.sigma[first + j], r = z - a * d[0] - d[1];
+      const double w = 1.0 / (c2 * (sigma * sigma + widen * widen) + r * r);
+      n00 += w * a * a;
+      n01 += w * a;
+      n11 += w;
+      b0 += w * a * z;
+      b1 += w * z;
     }
-    const Eigen::Vector2d next = N.ldlt().solve(b);
+    const Eigen::Vector2d next =
+        (Eigen::Matrix2d() << n00, n01, n01, n11).finished().ldlt().solve(Eigen::Vector2d(b0, b1));
     if (!next.allFinite()) break;
     d = next;
   }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <vector>
 
 namespace ommgps::engine {
 namespace {
@@ -9,6 +10,30 @@ namespace {
 // m (m/s, 1 for the scale): a Gauss-Newton step this small leaves the robust weights as
 // they are, so further iterations would not change the update.
 constexpr double kConverged = 1e-5;
+
+// H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
+// (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
+// products' work on a state of nine and some seventy rows.
+void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, Eigen::MatrixXd& N,
+                     Eigen::VectorXd& b) {
+  const Eigen::Index n = m.H.cols();
+  N.setZero(n, n);
+  b.setZero(n);
+  std::vector<Eigen::Index> nonzero;
+  nonzero.reserve(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < m.H.rows(); ++j) {
+    if (w[j] == 0.0) continue;  // gated
+    nonzero.clear();
+    for (Eigen::Index c = 0; c < n; ++c) {
+      if (m.H(j, c) != 0.0) nonzero.push_back(c);
+    }
+    for (const Eigen::Index a : nonzero) {
+      const double wa = w[j] * m.H(j, a);
+      b[a] += wa * m.residual[j];
+      for (const Eigen::Index c : nonzero) N(a, c) += wa * m.H(j, c);
+    }
+  }
+}
 
 }  // namespace
 
@@ -90,6 +115,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   Linearisation m;
   UpdateResult r;
   Eigen::MatrixXd info;
+  Eigen::VectorXd b;
   bool converged = false;
   for (int it = 0; it <= p_.irls_iterations; ++it) {
     model(x, m);
@@ -102,13 +128,12 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
       r.weight[j] = r.used[j] ? weight(u) : 0.0;
     }
     const Eigen::VectorXd w = r.weight.array() / m.sigma.array().square();
-    info = info_pred + m.H.transpose() * w.asDiagonal() * m.H;
+    normalEquations(m, w, info, b);
+    info += info_pred;
     // The last pass only refreshes weights and info: after the iterations, or once a step
     // moved no element by more than kConverged.
     if (it == p_.irls_iterations || converged) break;
-    const Eigen::VectorXd g =
-        m.H.transpose() * (w.asDiagonal() * m.residual) - info_pred * (x - x_pred);
-    const Eigen::VectorXd step = info.ldlt().solve(g);
+    const Eigen::VectorXd step = info.ldlt().solve(b - info_pred * (x - x_pred));
     x += step;
     converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
