@@ -77,7 +77,7 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
     const auto sat =
         satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);
-    if (sat) out.push_back({*sat, sig->pseudorange_m, sig->snr_dbhz.value_or(0.0)});
+    if (sat) out.push_back({*sat, sig->pseudorange_m, sig->snr_dbhz.value_or(0.0), sig->code});
   }
   return out;
 }

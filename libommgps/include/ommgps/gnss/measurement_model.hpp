@@ -6,6 +6,7 @@
 // it, so a model change reaches both.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ommgps/core/geodesy.hpp"
@@ -23,6 +24,7 @@ struct SppCandidate {
   SatelliteAtTransmission sat;
   double pseudorange_m = 0.0;
   double snr_dbhz = 0.0;  // C/N0 of the selected signal's band, 0 where the file has none
+  std::string code;       // the selected pseudorange's RINEX code, e.g. "C1C"
 };
 
 // The satellite's motion at transmission, for range-rate (Doppler) rows: velocity in the

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ommgps/gnss/signal_selection.hpp"
-
 namespace ommgps::engine {
 namespace {
 
@@ -82,7 +80,6 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     }
     const auto obs = std::find_if(epoch.sats.begin(), epoch.sats.end(),
                                   [&](const auto& o) { return o.sat == c.sat.sat; });
-    const auto sel = gnss::selectPseudorange(*obs, model_.options().precision_code_first);
     RangeMeasurement r;
     r.sat = c.sat.sat;
     r.clock = clock_of_system_[static_cast<unsigned char>(gnss::clockSystem(r.sat.system))];
@@ -92,8 +89,8 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     r.azel = u.azel;
     const double s = std::max(std::sin(u.azel.elevation), kMinSinElevation);
     double weak = 1.0;  // the C/N0 variance factor
-    if (p_.cn0_ref_dbhz > 0.0 && sel->snr_dbhz && *sel->snr_dbhz < p_.cn0_ref_dbhz) {
-      weak = std::pow(10.0, (p_.cn0_ref_dbhz - *sel->snr_dbhz) / 10.0);
+    if (p_.cn0_ref_dbhz > 0.0 && c.snr_dbhz > 0.0 && c.snr_dbhz < p_.cn0_ref_dbhz) {
+      weak = std::pow(10.0, (p_.cn0_ref_dbhz - c.snr_dbhz) / 10.0);
     }
     const double factor = weak * correlation;
     const double code_var = p_.pr_sigma_m * p_.pr_sigma_m + std::pow(p_.pr_sigma_el_m / s, 2);
@@ -101,7 +98,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     // With the C/N0 factor in the loss's scale too, seed 3's twenty reflections of 25 dB-Hz
     // and 30 m each stayed inliers and drew it 10 m along.
     r.scale_m = std::sqrt(code_var * correlation + c.sat.variance_m2);
-    const auto d = doppler(*obs, sel->code);
+    const auto d = doppler(*obs, c.code);
     if (d && std::isfinite(*d) && c.sat.velocity.allFinite()) {
       r.has_rate = true;
       r.velocity = c.sat.velocity;
@@ -110,7 +107,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
       r.sigma_rate_mps = p_.doppler_sigma_mps * std::sqrt(factor) / s;
     }
     ranges_.push_back(r);
-    if (p_.tdcp) addCarrier(*obs, sel->code, c, u, weak, carriers);
+    if (p_.tdcp) addCarrier(*obs, c.code, c, u, weak, carriers);
   }
   carriers_ = std::move(carriers);
   carriers_time_ = epoch.time;
