@@ -101,6 +101,14 @@ double MeasurementModel::cn0Factor(double snr_dbhz) const {
   return std::pow(10.0, (o_.cn0_ref_dbhz - snr_dbhz) / 10.0);
 }
 
+std::vector<SppSatellite> MeasurementModel::evaluateAll(const std::vector<SppCandidate>& sats,
+                                                        const GpsTime& t, const Vec3& rx) const {
+  const Geodetic geo = ecefToGeodetic(rx);
+  std::vector<SppSatellite> out(sats.size());
+  for (std::size_t i = 0; i < sats.size(); ++i) evaluate(sats[i], t, rx, geo, true, out[i]);
+  return out;
+}
+
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
                                 const Geodetic& geo, bool atmosphere, SppSatellite& u) const {
   u.sat = c.sat.sat;

@@ -22,6 +22,7 @@ constexpr double kModelRefreshM = 0.1;
 struct Candidate : SppCandidate {
   double correction_m = 0.0;
   double elevation_at_apriori = 0.0;
+  const SppSatellite* model_at_apriori = nullptr;  // SppAiding::apriori_models' entry
 };
 
 // The adjustment of one fixed satellite set, from a start position.
@@ -93,7 +94,7 @@ class Adjustment {
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      if (remodel) model_.evaluate(set_[i], t_, rx, geo, atmosphere_, u);
+      if (remodel) model(set_[i], rx, geo, u);
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
@@ -110,6 +111,15 @@ class Adjustment {
           std::cos(geo.lat) * std::sin(geo.lon), std::sin(geo.lat);
       v_[r] = aid_->height_m - geo.h;
       w_[r] = 1.0 / (aid_->sigma_h_m * aid_->sigma_h_m);
+    }
+  }
+
+  // The satellite's models at rx: the caller's where rx is their a priori position.
+  void model(const Candidate& c, const Vec3& rx, const Geodetic& geo, SppSatellite& u) const {
+    if (c.model_at_apriori && atmosphere_ && aid_ && rx == aid_->apriori_ecef) {
+      u = *c.model_at_apriori;
+    } else {
+      model_.evaluate(c, t_, rx, geo, atmosphere_, u);
     }
   }
 
@@ -142,13 +152,18 @@ class Adjustment {
   Eigen::MatrixXd h_;
 };
 
-// The candidates with their corrections; without a correction a satellite is not used.
+// The candidates with their corrections (without a correction a satellite is not used) and
+// the models the caller gave at an a priori position (else the start-up moves the a priori).
 std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
-                                 const PseudorangeCorrections* prc) {
+                                 const PseudorangeCorrections* prc, const SppAiding* aid) {
   std::vector<Candidate> out;
   out.reserve(all.size());
-  for (const auto& a : all) {
+  const bool position = aid && aid->apriori_ecef.norm() >= kMinAprioriRadius;
+  const auto* models = position ? aid->apriori_models : nullptr;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const SppCandidate& a = all[i];
     Candidate c{a};
+    if (models) c.model_at_apriori = &models->at(i);
     if (prc) {
       const auto it = prc->find(a.sat.sat);
       if (it == prc->end()) continue;
@@ -166,7 +181,9 @@ std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
   std::vector<Candidate> kept;
   for (auto& c : all) {
     c.elevation_at_apriori =
-        azimuthElevation(geo, (c.sat.position - apriori).normalized()).elevation;
+        c.model_at_apriori
+            ? c.model_at_apriori->azel.elevation
+            : azimuthElevation(geo, (c.sat.position - apriori).normalized()).elevation;
     if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(c);
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {
@@ -221,7 +238,7 @@ SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStor
 SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& satellites,
                              const NavigationStore& nav, const SppAiding* aiding,
                              const PseudorangeCorrections* corrections) const {
-  const std::vector<Candidate> all = corrected(satellites, corrections);
+  const std::vector<Candidate> all = corrected(satellites, corrections, aiding);
   Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
   if (apriori.norm() < kMinAprioriRadius) {
     // Start-up (7.4): no mask, no atmosphere and no height row (its gradient needs a

@@ -88,6 +88,26 @@ TEST_F(SppSolverTest, KlobucharAndSaastamoinenAreRemovedExactly) {
   EXPECT_GT((biased.position - truth_.position).norm(), 1.0);
 }
 
+// The models a caller evaluated at the a priori (the tight estimator's, shared with its
+// ranges) give the very fix the solver's own evaluation gives, and the same truth.
+TEST_F(SppSolverTest, CallersModelsAtTheAprioriGiveTheSameFix) {
+  truth_.atmosphere = true;
+  const auto epoch = test::observe(nav_, sats_, epochTime(), truth_);
+  const SppOptions o;
+  const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
+  SppAiding a = apriori();
+  const SppSolution own = SppSolver(o).solve(epochTime(), candidates, nav_, &a);
+  const auto models =
+      MeasurementModel(o, nav_).evaluateAll(candidates, epochTime(), a.apriori_ecef);
+  a.apriori_models = &models;
+  const SppSolution shared = SppSolver(o).solve(epochTime(), candidates, nav_, &a);
+  ASSERT_TRUE(own.ok()) << own.reason;
+  ASSERT_TRUE(shared.ok()) << shared.reason;
+  EXPECT_EQ(shared.position, own.position);
+  EXPECT_EQ(shared.iterations, own.iterations);
+  EXPECT_LT((shared.position - truth_.position).norm(), 1e-3);
+}
+
 TEST_F(SppSolverTest, HeightAidingWithThreeSatellitesIsExact) {
   SppOptions o;
   o.use_ionosphere = o.use_troposphere = false;

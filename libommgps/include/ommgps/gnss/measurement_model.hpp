@@ -55,6 +55,9 @@ class MeasurementModel {
   // P + c dt_sv - I - T and its weight 1/variance (the SppOptions weighting).
   void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
                 bool atmosphere, SppSatellite& u) const;
+  // evaluate() with the atmosphere for every candidate, in their order.
+  std::vector<SppSatellite> evaluateAll(const std::vector<SppCandidate>& sats, const GpsTime& t,
+                                        const Vec3& rx) const;
 
   // Slant ionospheric delay (m) on the satellite's band-1 carrier: BeiDou's own Klobuchar
   // set where the navigation header gives one, else the GPS set scaled by (f_L1 / f)^2.

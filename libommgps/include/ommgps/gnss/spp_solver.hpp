@@ -22,6 +22,10 @@ struct SppAiding {
   Vec3 apriori_ecef = Vec3::Zero();  // m; mask and models are evaluated here
   double height_m = NAN;             // ellipsoidal antenna height h_aid; NaN: no height row
   double sigma_h_m = 3.0;            // m, sigma of h_aid (ALGORITHMS.md 7.8) [R]
+  // Optional: the candidates' models at apriori_ecef (MeasurementModel::evaluateAll), index
+  // for index with the candidates solve() is given. A caller that evaluated them already
+  // (the tight estimator, whose prediction is the a priori) saves the solver doing it again.
+  const std::vector<SppSatellite>* apriori_models = nullptr;
 };
 
 // Metres added to the model-corrected pseudorange of each satellite (virtual DGPS, 2.6).

@@ -61,18 +61,17 @@ int RangeMeasurements::rateCount() const {
 }
 
 void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
-                              const std::vector<gnss::SppCandidate>& sats, const Vec3& reference,
-                              double correlation) {
+                              const std::vector<gnss::SppCandidate>& sats,
+                              const std::vector<gnss::SppSatellite>& models, double correlation) {
   ranges_.clear();
   steps_.clear();
   step_dt_ = epoch.time - carriers_time_;
   if (!(step_dt_ > 0.0 && step_dt_ <= p_.tdcp_max_gap_s)) carriers_.clear();  // arcs broken
   std::vector<Carrier> carriers;
-  const Geodetic geo = ecefToGeodetic(reference);
   const double mask = model_.options().elevation_mask_deg * kDegToRad;
-  for (const auto& c : sats) {
-    gnss::SppSatellite u;
-    model_.evaluate(c, epoch.time, reference, geo, true, u);
+  for (std::size_t i = 0; i < sats.size(); ++i) {
+    const gnss::SppCandidate& c = sats[i];
+    const gnss::SppSatellite& u = models[i];
     // A record that gives no finite state is no measurement (nor is one below the mask).
     if (!std::isfinite(u.corrected_pseudorange_m) || !c.sat.position.allFinite() ||
         !(u.azel.elevation >= mask)) {

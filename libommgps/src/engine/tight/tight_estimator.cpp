@@ -107,7 +107,8 @@ struct TightEstimator::State {
   };
 
   bool rawFromObservations(const EpochInput& in, const std::vector<gnss::SppCandidate>& sats,
-                           EpochSolution& out);
+                           const gnss::SppAiding& aid, EpochSolution& out);
+  bool measureRanges(const EpochInput& in, double correlation, EpochSolution& out);
   void rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const;
   void finishRaw(RawFix raw, EpochSolution& out) const;
   Measured measure(const EpochInput& in, double correlation, EpochSolution& out);
@@ -135,12 +136,10 @@ void TightEstimator::State::finishRaw(RawFix raw, EpochSolution& out) const {
 }
 
 // The raw fix whose accuracy the trip estimates: single point positioning of the epoch, at
-// the current estimate as a priori, without the height row.
+// the current estimate as a priori (aid), without the height row.
 bool TightEstimator::State::rawFromObservations(const EpochInput& in,
                                                 const std::vector<gnss::SppCandidate>& sats,
-                                                EpochSolution& out) {
-  gnss::SppAiding aid;
-  if (running) aid.apriori_ecef = curve.at(filter.state().x[kChainage]).ecef;
+                                                const gnss::SppAiding& aid, EpochSolution& out) {
   const auto fix = solver.solve(in.time, sats, *context.navigation, &aid);
   if (!fix.ok()) {
     out.no_raw_reason = std::string(gnss::toString(fix.status)) + ": " + fix.reason;
@@ -164,6 +163,32 @@ bool TightEstimator::State::rawFromObservations(const EpochInput& in,
   return true;
 }
 
+// The raw fix and the ranges, their models evaluated where the vehicle is thought to be: the
+// prediction, which is also the raw fix's a priori (so one evaluation serves both), else the
+// raw fix, else the middle of the route (the search's first epochs). True: ranges were built.
+bool TightEstimator::State::measureRanges(const EpochInput& in, double correlation,
+                                          EpochSolution& out) {
+  if (!model) throw InputError("engine", "observations were given but no navigation data");
+  const gnss::ObservationEpoch& epoch = *in.observations;
+  const auto sats = model->candidates(epoch);
+  gnss::SppAiding aid;
+  std::vector<gnss::SppSatellite> models;
+  if (running) {
+    aid.apriori_ecef = curve.at(filter.state().x[kChainage]).ecef;
+    models = model->evaluateAll(sats, epoch.time, aid.apriori_ecef);
+    // The raw fix is solved at the epoch's time, which an odometer reading it was merged
+    // with may have moved off the observations' own: then these are not its models.
+    if (in.time == epoch.time) aid.apriori_models = &models;
+  }
+  const bool raw = rawFromObservations(in, sats, aid, out);
+  if (!running) {
+    const Vec3 reference = raw ? out.raw->ecef : curve.at(0.5 * curve.length()).ecef;
+    models = model->evaluateAll(sats, epoch.time, reference);
+  }
+  ranges->build(epoch, sats, models, correlation);
+  return !ranges->ranges().empty();
+}
+
 void TightEstimator::State::rawFromFix(const gnss::PositionFix& fix, EpochSolution& out) const {
   RawFix raw;
   try {
@@ -185,19 +210,7 @@ TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput&
                                                                EpochSolution& out) {
   Measured m;
   if (in.observations) {
-    if (!model) throw InputError("engine", "observations were given but no navigation data");
-    const auto sats = model->candidates(*in.observations);
-    const bool raw = rawFromObservations(in, sats, out);
-    // Models where the vehicle is thought to be: the prediction, else the raw fix, else the
-    // middle of the route (the search's first epochs).
-    Vec3 reference = curve.at(0.5 * curve.length()).ecef;
-    if (running) {
-      reference = curve.at(filter.state().x[kChainage]).ecef;
-    } else if (raw) {
-      reference = out.raw->ecef;
-    }
-    ranges->build(*in.observations, sats, reference, correlation);
-    m.ranges = !ranges->ranges().empty();
+    m.ranges = measureRanges(in, correlation, out);
   } else if (in.fix) {
     rawFromFix(*in.fix, out);
     if (!out.raw) return m;

@@ -62,10 +62,11 @@ class RangeMeasurements {
   RangeMeasurements(const std::vector<gnss::System>& clocks, const TightParameters& params,
                     const gnss::MeasurementModel& model);
 
-  // The epoch's measurements, models evaluated at `reference` (ECEF, m); correlation: the
-  // variance factor for errors that persist over epochs (>= 1).
+  // The epoch's measurements from the candidates and their models at the reference position
+  // (MeasurementModel::evaluateAll, index for index); correlation: the variance factor for
+  // errors that persist over epochs (>= 1).
   void build(const gnss::ObservationEpoch& epoch, const std::vector<gnss::SppCandidate>& sats,
-             const Vec3& reference, double correlation);
+             const std::vector<gnss::SppSatellite>& models, double correlation);
   const std::vector<RangeMeasurement>& ranges() const { return ranges_; }
   int rateCount() const;
   // This epoch's carrier steps are not used: the state's clones are not the previous
