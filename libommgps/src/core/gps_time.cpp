@@ -99,16 +99,6 @@ int leapSecondsAtUtc(int64_t utc_seconds) {
   return leap;
 }
 
-GpsTime::GpsTime(int64_t whole_seconds, double fraction) {
-  const double fl = std::floor(fraction);
-  whole_ = whole_seconds + static_cast<int64_t>(fl);
-  frac_ = fraction - fl;
-  if (frac_ >= 1.0) {  // rounding of fraction - floor(fraction) can give exactly 1
-    frac_ = 0.0;
-    ++whole_;
-  }
-}
-
 GpsTime GpsTime::fromWeekTow(int week, double tow) {
   return GpsTime(static_cast<int64_t>(week) * kSecondsPerWeek, 0.0) + tow;
 }
@@ -229,15 +219,6 @@ std::string GpsTime::iso(int decimals) const {
     p = std::copy(fbuf + 1, r.ptr, p);
   }
   return std::string(buf, p);
-}
-
-GpsTime GpsTime::operator+(double seconds) const {
-  const double whole = std::floor(seconds);
-  return GpsTime(whole_ + static_cast<int64_t>(whole), frac_ + (seconds - whole));
-}
-
-double GpsTime::operator-(const GpsTime& other) const {
-  return static_cast<double>(whole_ - other.whole_) + (frac_ - other.frac_);
 }
 
 }  // namespace ommgps

@@ -2,6 +2,7 @@
 // GPS time (GPST): the one time scale used inside OMMGPS. UTC appears only at the edges
 // (timestamps with a zone in CSV files, NMEA), converted with the leap-second table.
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -53,6 +54,27 @@ class GpsTime {
   int64_t whole_ = 0;
   double frac_ = 0.0;  // in [0, 1)
 };
+
+// The arithmetic is inline: orbits, clocks and the filters do it for every satellite and
+// epoch, and a call each cost more than the arithmetic.
+inline GpsTime::GpsTime(int64_t whole_seconds, double fraction) {
+  const double fl = std::floor(fraction);
+  whole_ = whole_seconds + static_cast<int64_t>(fl);
+  frac_ = fraction - fl;
+  if (frac_ >= 1.0) {  // rounding of fraction - floor(fraction) can give exactly 1
+    frac_ = 0.0;
+    ++whole_;
+  }
+}
+
+inline GpsTime GpsTime::operator+(double seconds) const {
+  const double whole = std::floor(seconds);
+  return GpsTime(whole_ + static_cast<int64_t>(whole), frac_ + (seconds - whole));
+}
+
+inline double GpsTime::operator-(const GpsTime& other) const {
+  return static_cast<double>(whole_ - other.whole_) + (frac_ - other.frac_);
+}
 
 // GPST - UTC in whole seconds at a UTC instant given as seconds since the GPS epoch
 // counted in UTC. Valid from 1980 on; the table ends with the 2017-01-01 leap second.
