@@ -36,7 +36,11 @@ Eigen::Matrix3d enuRotation(double lat, double lon) {
 }
 
 AzEl azimuthElevation(const Geodetic& rx, const Vec3& los) {
-  const Vec3 enu = enuRotation(rx.lat, rx.lon) * los;
+  return azimuthElevation(enuRotation(rx.lat, rx.lon), los);
+}
+
+AzEl azimuthElevation(const Eigen::Matrix3d& enu_rotation, const Vec3& los) {
+  const Vec3 enu = enu_rotation * los;
   AzEl ae;
   ae.azimuth = std::atan2(enu.x(), enu.y());
   if (ae.azimuth < 0.0) ae.azimuth += 2.0 * kPi;

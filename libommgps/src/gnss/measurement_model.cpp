@@ -104,18 +104,25 @@ double MeasurementModel::cn0Factor(double snr_dbhz) const {
 std::vector<SppSatellite> MeasurementModel::evaluateAll(const std::vector<SppCandidate>& sats,
                                                         const GpsTime& t, const Vec3& rx) const {
   const Geodetic geo = ecefToGeodetic(rx);
+  const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
   std::vector<SppSatellite> out(sats.size());
-  for (std::size_t i = 0; i < sats.size(); ++i) evaluate(sats[i], t, rx, geo, true, out[i]);
+  for (std::size_t i = 0; i < sats.size(); ++i) evaluate(sats[i], t, rx, geo, enu, true, out[i]);
   return out;
 }
 
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
                                 const Geodetic& geo, bool atmosphere, SppSatellite& u) const {
+  evaluate(c, t, rx, geo, enuRotation(geo.lat, geo.lon), atmosphere, u);
+}
+
+void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
+                                const Geodetic& geo, const Eigen::Matrix3d& enu, bool atmosphere,
+                                SppSatellite& u) const {
   u.sat = c.sat.sat;
   u.position = c.sat.position;
   u.clock_s = c.sat.clock_s;
   u.pseudorange_m = c.pseudorange_m;
-  u.azel = azimuthElevation(geo, (c.sat.position - rx).normalized());
+  u.azel = azimuthElevation(enu, (c.sat.position - rx).normalized());
   const bool models = atmosphere && rx.norm() > kMinAprioriRadius;
   double var_iono = 0.0;
   u.iono_m = 0.0;

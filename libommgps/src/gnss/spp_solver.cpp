@@ -90,7 +90,10 @@ class Adjustment {
     const Vec3 rx = x_.head<3>();
     const Geodetic geo = ecefToGeodetic(rx);
     const bool remodel = !modelled_at_ || (rx - *modelled_at_).norm() > kModelRefreshM;
-    if (remodel) modelled_at_ = rx;
+    if (remodel) {
+      modelled_at_ = rx;
+      enu_ = enuRotation(geo.lat, geo.lon);
+    }
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
@@ -119,7 +122,7 @@ class Adjustment {
     if (c.model_at_apriori && atmosphere_ && aid_ && rx == aid_->apriori_ecef) {
       u = *c.model_at_apriori;
     } else {
-      model_.evaluate(c, t_, rx, geo, atmosphere_, u);
+      model_.evaluate(c, t_, rx, geo, enu_, atmosphere_, u);
     }
   }
 
@@ -148,6 +151,7 @@ class Adjustment {
   const SppAiding* aid_;
   std::map<System, int> columns_;
   std::optional<Vec3> modelled_at_;  // where the satellites' models were last evaluated
+  Eigen::Matrix3d enu_;              // the ENU rotation there
   Eigen::VectorXd x_, v_, w_;
   Eigen::MatrixXd h_;
 };
@@ -178,12 +182,13 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
 std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
                               const SppOptions& o) {
   const Geodetic geo = ecefToGeodetic(apriori);
+  const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
   std::vector<Candidate> kept;
   for (auto& c : all) {
     c.elevation_at_apriori =
         c.model_at_apriori
             ? c.model_at_apriori->azel.elevation
-            : azimuthElevation(geo, (c.sat.position - apriori).normalized()).elevation;
+            : azimuthElevation(enu, (c.sat.position - apriori).normalized()).elevation;
     if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(c);
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {

@@ -38,6 +38,9 @@ struct AzEl {
   double elevation = 0.0;  // rad
 };
 AzEl azimuthElevation(const Geodetic& receiver, const Vec3& line_of_sight_unit);
+// The same with the receiver's enuRotation given: who looks at many satellites from one
+// place computes it once.
+AzEl azimuthElevation(const Eigen::Matrix3d& enu_rotation, const Vec3& line_of_sight_unit);
 
 // Angle wrapped to (-pi, pi].
 double wrapAngle(double rad);

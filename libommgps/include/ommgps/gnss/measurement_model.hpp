@@ -55,6 +55,10 @@ class MeasurementModel {
   // P + c dt_sv - I - T and its weight 1/variance (the SppOptions weighting).
   void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
                 bool atmosphere, SppSatellite& u) const;
+  // The same with rx's enuRotation(geo.lat, geo.lon) given: who evaluates many satellites
+  // from one position computes it once.
+  void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
+                const Eigen::Matrix3d& enu, bool atmosphere, SppSatellite& u) const;
   // evaluate() with the atmosphere for every candidate, in their order.
   std::vector<SppSatellite> evaluateAll(const std::vector<SppCandidate>& sats, const GpsTime& t,
                                         const Vec3& rx) const;
