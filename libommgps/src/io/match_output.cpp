@@ -32,14 +32,17 @@ FieldValue text(std::string_view s) {
 }
 // The ISO text of t. The rows of one epoch (positions, raw_fixes, its post-processed
 // anchor) ask for the same time in turn, so the last one formatted is kept.
-FieldValue isoText(const GpsTime& t) {
+const std::string& isoString(const GpsTime& t) {
   thread_local std::optional<GpsTime> last;
   thread_local std::string iso;
   if (last != t) {
     iso = t.iso();
     last = t;
   }
-  return FieldValue(iso);
+  return iso;
+}
+FieldValue isoText(const GpsTime& t) {
+  return FieldValue(isoString(t));
 }
 FieldValue count(int n) {  // -1: unknown
   return n >= 0 ? integer(n) : FieldValue();
@@ -327,9 +330,28 @@ std::vector<FieldValue> postprocessedRow(const engine::SmoothedEpoch& e, std::op
           count(a.nsat_used)};
 }
 
+namespace {
+
+// satelliteRow into `row`, whose storage, and that of its time text, is reused: the table
+// has a row for every satellite of every epoch.
+void fillSatelliteRow(const GpsTime& t, const engine::SatelliteResidual& s,
+                      std::vector<FieldValue>& row) {
+  row.resize(7);
+  row[0] = isoString(t);
+  row[1] = s.sat.str();
+  row[2] = real(s.elevation_deg);
+  row[3] = real(s.azimuth_deg);
+  row[4] = real(s.residual_m);
+  row[5] = real(s.weight);
+  row[6] = integer(s.used);
+}
+
+}  // namespace
+
 std::vector<FieldValue> satelliteRow(const GpsTime& t, const engine::SatelliteResidual& s) {
-  return {isoText(t),         text(s.sat.str()), real(s.elevation_deg), real(s.azimuth_deg),
-          real(s.residual_m), real(s.weight),    integer(s.used)};
+  std::vector<FieldValue> row;
+  fillSatelliteRow(t, s, row);
+  return row;
 }
 
 std::vector<FieldValue> beaconRow(const evaluation::BeaconError& b,
@@ -357,7 +379,8 @@ struct MatchOutput::Impl {
   int layers[kTables] = {-1, -1, -1, -1, -1};
   std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
-  std::vector<FieldValue> epoch_row;  // kept across epochs, so its storage is reused
+  std::vector<FieldValue> epoch_row;      // kept across epochs, so its storage is reused
+  std::vector<FieldValue> satellite_row;  // likewise
 
   void addLayers(LayerSink& sink) {
     layers_sink = &sink;
@@ -419,7 +442,8 @@ void MatchOutput::add(const EpochSolution& e) {
   fillRow(kPositionColumns, e, impl_->epoch_row);
   impl_->row(kPositions, at, impl_->epoch_row, positionFields());
   for (const auto& s : e.satellites) {
-    impl_->row(kSatellites, std::nullopt, satelliteRow(e.time, s), kSatelliteFields);
+    fillSatelliteRow(e.time, s, impl_->satellite_row);
+    impl_->row(kSatellites, std::nullopt, impl_->satellite_row, kSatelliteFields);
   }
 }
 
