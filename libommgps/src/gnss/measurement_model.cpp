@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "ommgps/gnss/ephemeris_glonass.hpp"
 #include "ommgps/gnss/ephemeris_kepler.hpp"
@@ -67,12 +66,15 @@ std::optional<SatelliteMotion> satelliteMotion(const NavigationStore& nav,
 
 std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& epoch) const {
   std::vector<SppCandidate> out;
-  std::set<SatId> seen;
+  std::vector<SatId> seen;  // a few tens: a vector beats a set's node per satellite
+  seen.reserve(epoch.sats.size());
   for (const auto& obs : epoch.sats) {
     if (std::find(o_.systems.begin(), o_.systems.end(), obs.sat.system) == o_.systems.end()) {
       continue;
     }
-    if (!seen.insert(obs.sat).second) continue;  // duplicate record: keep the first (7.11)
+    // A duplicate record: keep the first (7.11).
+    if (std::find(seen.begin(), seen.end(), obs.sat) != seen.end()) continue;
+    seen.push_back(obs.sat);
     const auto sig = selectPseudorange(obs, o_.precision_code_first);
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
     const auto sat =

@@ -22,19 +22,32 @@ void insertSorted(std::vector<Record>& list, const Record& r) {
   list.insert(at, r);
 }
 
-// The closest toe within max_age among the records accepted by `usable`; the later one on
-// a tie (it is the newer upload of the same fit).
+// The closest toe within max_age among the records accepted by `usable`; the later one in
+// the list on a tie (it is the newer upload of the same fit). The list is sorted by toe, so
+// the search starts where t falls and walks outwards only while a record can still win:
+// every satellite is looked up at every epoch.
 template <typename Record, typename Usable>
 const Record* closest(const std::vector<Record>& list, const GpsTime& t, double max_age,
                       Usable usable) {
+  const auto split = std::lower_bound(
+      list.begin(), list.end(), t, [](const Record& r, const GpsTime& at) { return r.toe < at; });
   const Record* best = nullptr;
   double best_age = max_age;
-  for (const Record& r : list) {
-    const double age = std::fabs(t - r.toe);
-    if (age <= best_age && usable(r)) {
-      best = &r;
+  for (auto it = split; it != list.end(); ++it) {  // toe >= t: ages grow, the last equal wins
+    const double age = std::fabs(t - it->toe);
+    if (age > best_age) break;
+    if (usable(*it)) {
+      best = &*it;
       best_age = age;
     }
+  }
+  // toe < t: ages grow backwards; the first usable one met wins if it is strictly closer
+  // than the best after t (that one is later in the list).
+  for (auto it = split; it != list.begin();) {
+    --it;
+    const double age = std::fabs(t - it->toe);
+    if (best ? age >= best_age : age > best_age) break;
+    if (usable(*it)) return &*it;
   }
   return best;
 }

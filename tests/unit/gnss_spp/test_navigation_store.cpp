@@ -38,6 +38,25 @@ TEST(NavigationStore, ClosestHealthyRecordWithinTheAgeLimit) {
   EXPECT_EQ(NavigationStore(d, any_health).kepler({System::Gps, 5}, kT0 + 3600.0)->iode, 3);
 }
 
+// Of two uploads with the same toe the later is taken, on either side of the epoch, and an
+// unhealthy record is passed over whether it lies before or after it.
+TEST(NavigationStore, LaterUploadOfATieAndUnhealthyOnEitherSide) {
+  NavigationData d;
+  d.kepler = {record(System::Gps, 0.0, 1),    record(System::Gps, 0.0, 2),
+              record(System::Gps, 1800.0, 3), record(System::Gps, 3600.0, 4),
+              record(System::Gps, 3600.0, 5), record(System::Gps, 5400.0, 6)};
+  d.kepler[2].health = d.kepler[5].health = 1;
+  const NavigationStore nav(d);
+  const SatId g05{System::Gps, 5};
+  EXPECT_EQ(nav.kepler(g05, kT0 + 1000.0)->iode, 2);  // 1800 unhealthy: 0 (1000 s) over 3600
+  EXPECT_EQ(nav.kepler(g05, kT0 + 2000.0)->iode, 5);  // 3600 (1600 s) over 0 (2000 s)
+  EXPECT_EQ(nav.kepler(g05, kT0 + 1800.0)->iode, 5);  // 0 and 3600 tie: the later
+  EXPECT_EQ(nav.kepler(g05, kT0 + 5000.0)->iode, 5);  // 5400 unhealthy
+  EXPECT_EQ(nav.kepler(g05, kT0 - 100.0)->iode, 2);
+  EXPECT_EQ(nav.kepler(g05, kT0 + 9000.0)->iode, 5);   // 5400 s old, within GPS's 2 h
+  EXPECT_EQ(nav.kepler(g05, kT0 + 12601.0), nullptr);  // 7201 s after the last healthy
+}
+
 TEST(NavigationStore, InconsistentIssueOfDataIsDropped) {
   NavigationData d;
   d.kepler = {record(System::Gps, 0.0, 9)};
