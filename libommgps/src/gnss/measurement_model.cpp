@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ommgps/gnss/ephemeris_glonass.hpp"
-#include "ommgps/gnss/ephemeris_kepler.hpp"
 #include "ommgps/gnss/klobuchar.hpp"
 #include "ommgps/gnss/saastamoinen.hpp"
 #include "ommgps/gnss/signal_selection.hpp"
@@ -13,31 +11,10 @@ namespace ommgps::gnss {
 namespace {
 
 constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "no position"
-constexpr double kMotionStep_s = 1e-3;     // s, half the central difference of the motion
 
 bool plausible(const SatId& sat, double pr, const SppOptions& o) {
   const bool high = sat.system == System::Beidou || sat.system == System::Qzss;
   return pr >= o.pr_min_m && pr <= (high ? o.pr_max_high_orbit_m : o.pr_max_m);
-}
-
-struct StateAt {
-  Vec3 position;
-  double clock_s;
-};
-
-std::optional<StateAt> broadcastState(const NavigationStore& nav, const SatId& sat,
-                                      const GpsTime& t) {
-  if (sat.system == System::Glonass) {
-    const auto* g = nav.glonass(sat, t);
-    if (!g) return std::nullopt;
-    const EphemerisState s = glonassState(*g, t);
-    return StateAt{s.position, s.clock_s};
-  }
-  const auto* k = nav.kepler(sat, t);
-  if (!k) return std::nullopt;
-  const auto s = keplerState(*k, t);
-  if (!s) return std::nullopt;
-  return StateAt{s->position, s->clock_s};
 }
 
 }  // namespace
@@ -51,17 +28,6 @@ double carrierHz(const SatelliteAtTransmission& s) {
     default:
       return kGpsL1Hz;
   }
-}
-
-std::optional<SatelliteMotion> satelliteMotion(const NavigationStore& nav,
-                                               const SatelliteAtTransmission& sat) {
-  const auto before = broadcastState(nav, sat.sat, sat.transmission_time - kMotionStep_s);
-  const auto after = broadcastState(nav, sat.sat, sat.transmission_time + kMotionStep_s);
-  if (!before || !after) return std::nullopt;
-  SatelliteMotion m;
-  m.velocity = (after->position - before->position) / (2 * kMotionStep_s);
-  m.clock_drift = (after->clock_s - before->clock_s) / (2 * kMotionStep_s);
-  return m;
 }
 
 std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& epoch) const {

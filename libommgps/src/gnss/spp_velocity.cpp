@@ -27,20 +27,18 @@ std::optional<RateRow> rateRow(const SatObservation& obs, const SppSatellite& us
   if (!sig || !sig->doppler_hz) return std::nullopt;
   const auto sat = satelliteAtTransmission(nav, obs.sat, t, sig->pseudorange_m, o.satellite);
   if (!sat) return std::nullopt;
-  const auto motion = satelliteMotion(nav, *sat);
-  if (!motion) return std::nullopt;
   const double range_rate = -kSpeedOfLight / carrierHz(*sat) * *sig->doppler_hz;
   // The transmission time runs at dt_tx / dt_rx = 1 - Pdot / c: the satellite's motion as
   // the receiver sees it is scaled so (up to 3 mm/s per satellite, v^2 / c).
   const double transmission_rate = 1.0 - range_rate / kSpeedOfLight;
   const Vec3& xs = sat->position;
-  const Vec3 vs = motion->velocity * transmission_rate;
+  const Vec3 vs = sat->velocity * transmission_rate;
   const Vec3 e = (xs - rx).normalized();
   const double k = wgs84::kOmegaEarth / kSpeedOfLight;
   RateRow r;
   r.h << -e.x() - k * xs.y(), -e.y() + k * xs.x(), -e.z(), 1.0;
   r.y = range_rate - e.dot(vs) - k * (vs.x() * rx.y() - vs.y() * rx.x()) +
-        kSpeedOfLight * motion->clock_drift * transmission_rate;
+        kSpeedOfLight * sat->clock_drift * transmission_rate;
   const double sin_el = std::sin(used.azel.elevation);
   r.weight = sin_el * sin_el;
   return r;

@@ -112,13 +112,11 @@ TEST(CarrierAndDoppler, DopplerIsTheRangeRateOfTheIndependentGeometry) {
       const double pr = find(obs, codes[0])->value;
       const auto sat = gnss::satelliteAtTransmission(d.nav, obs.sat, d.epochs[k].epoch.time, pr);
       ASSERT_TRUE(sat);
-      const auto motion = gnss::satelliteMotion(d.nav, *sat);
-      ASSERT_TRUE(motion);
       const Vec3 u = (sat->position - d.antenna[k]).normalized();
-      const double rate = (motion->velocity - d.velocity[k]).dot(u) +
-                          kSpeedOfLight * (d.clock[k].drift - motion->clock_drift);
+      const double rate = (sat->velocity - d.velocity[k]).dot(u) +
+                          kSpeedOfLight * (d.clock[k].drift - sat->clock_drift);
       // Earth rotation during the flight makes a few mm/s of difference, far below the noise.
-      EXPECT_NEAR(look.truth.range_rate_mps, (motion->velocity - d.velocity[k]).dot(u), 0.01);
+      EXPECT_NEAR(look.truth.range_rate_mps, (sat->velocity - d.velocity[k]).dot(u), 0.01);
       const double sigma = o.doppler_sigma_45dbhz_mps * scale(look);
       const double residual = -lambda * doppler - rate;
       EXPECT_LT(std::fabs(residual), 5.0 * sigma + 0.01) << obs.sat.str();

@@ -27,16 +27,6 @@ struct SppCandidate {
   std::string code;       // the selected pseudorange's RINEX code, e.g. "C1C"
 };
 
-// The satellite's motion at transmission, for range-rate (Doppler) rows: velocity in the
-// ECEF frame of that instant and the clock drift, by a central difference of the broadcast
-// record over +-1 ms. nullopt where the record is gone.
-struct SatelliteMotion {
-  Vec3 velocity = Vec3::Zero();  // m/s
-  double clock_drift = 0.0;      // s/s
-};
-std::optional<SatelliteMotion> satelliteMotion(const NavigationStore& nav,
-                                               const SatelliteAtTransmission& sat);
-
 // Carrier frequency of the band-1 signal the pseudorange selection picks, Hz.
 double carrierHz(const SatelliteAtTransmission& sat);
 

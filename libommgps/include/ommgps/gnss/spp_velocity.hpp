@@ -2,7 +2,8 @@
 // Receiver velocity and clock drift of one epoch from Doppler, at the position of its SPP
 // fix, over the satellites that fix used. The observed range rate is -lambda D (RINEX
 // Doppler is positive for an approaching satellite); its model, with e the unit vector
-// from receiver to satellite, v_s and dt_s' from the broadcast record (satelliteMotion):
+// from receiver to satellite, v_s and dt_s' the broadcast record's own rates
+// (SatelliteAtTransmission):
 //
 //   -lambda D = e . (v_s - v_r) + (w_E / c)(v_sx y_r + x_s v_ry - v_sy x_r - y_s v_rx)
 //               + d - c dt_s'
