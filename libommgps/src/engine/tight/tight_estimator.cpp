@@ -375,7 +375,7 @@ EstimateState TightEstimator::State::estimateOf(const Gaussian& g, double along_
   // The route line's own error is along it as well as across (ALGORITHMS.md 12). Along, it
   // and the GNSS errors that last (along_var) are two accounts of the error the filter
   // leaves out: the bound takes the larger. Their sum held 100 % of smartLoc's epochs on its
-  // exact route, where the larger holds 99 %, and 93 % on simulator seed 8 (README).
+  // exact route, where the larger holds 99 % (README).
   const double route_var = tp.route_sigma_m * tp.route_sigma_m;
   const double along = std::sqrt(std::max(along_var, g.P(kChainage, kChainage) + route_var));
   e.bound95_m = horizontalBound95(along, tp.route_sigma_m);
