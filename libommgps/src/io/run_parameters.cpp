@@ -489,6 +489,8 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.clock_jump_m), 1.0);
   t.real("route_sigma_m", "m", "error of the route line itself (cross-track and along)",
          FIELD(engine.tight.route_sigma_m), 0.0);
+  t.real("route_error_length_m", "m", "distance over which the route line's error stays",
+         FIELD(engine.tight.route_error_length_m), 1.0);
   t.real("bound_correlation_s", "s", "how long GNSS errors stay, for the bound and sigma_along",
          FIELD(engine.tight.bound_correlation_s), 0.0);
   t.real("init_grid_m", "m", "cell of the chainage search", FIELD(engine.tight.init_grid_m), 0.05,

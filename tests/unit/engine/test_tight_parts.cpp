@@ -261,6 +261,15 @@ TEST(RouteFilter, ClonesLetACarrierStepPinTheChainageStep) {
   EXPECT_NEAR(std::sqrt(P(s, s)), 2.0, 0.05);
 }
 
+// The filter restarted at chainage 0 with the variance given, every other element at 1.
+void startAtChainageVariance(RouteFilter& f, double variance) {
+  Gaussian g;
+  g.x = Eigen::VectorXd::Zero(f.dimension());
+  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension());
+  g.P(kChainage, kChainage) = variance;
+  f.reset(g);
+}
+
 // The bound's covariance against the actual error of a weighted mean. A chainage of prior
 // variance 4 m^2 is observed twice, with no motion between, by fixes the filter takes as
 // 1 m^2 but whose errors are 9 m^2 (error factor 9, as a reflection that stays): the
@@ -273,11 +282,7 @@ TEST(RouteFilter, BoundCovarianceIsTheActualErrorOfItsGains) {
   p.robust_c = 100.0;  // every weight 1: the plain weighted mean
   for (const double factor : {1.0, 9.0}) {
     RouteFilter f(0, p);
-    Gaussian g;
-    g.x = Eigen::VectorXd::Zero(f.dimension());
-    g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension());
-    g.P(kChainage, kChainage) = 4.0;
-    f.reset(g);
+    startAtChainageVariance(f, 4.0);
     for (const double z : {0.5, -0.3}) {
       f.update(
           [&](const Eigen::VectorXd& x, Linearisation& m) {
@@ -295,6 +300,61 @@ TEST(RouteFilter, BoundCovarianceIsTheActualErrorOfItsGains) {
                 1e-9)
         << "factor " << factor;
   }
+}
+
+// The route line's lateral offset as a consider parameter. Odometer steps of 10 m along a
+// line that turns 90 degrees left at 100 m and back right at 150 m: a vehicle `offset` left
+// of the line drives offset x pi/2 less than the line at the first bend and as much more at
+// the second. No update runs, so B - P is the offset's share alone: route_sigma^2 (pi/2)^2
+// after the first bend and, the offset having decorrelated over the 50 m between them,
+// 2 route_sigma^2 (pi/2)^2 (1 - exp(-50 / route_error_length_m)) after the second.
+TEST(RouteFilter, ABendCarriesTheLinesOffsetAlongAndTheBendBackUndoesIt) {
+  TightParameters p;
+  const double theta = M_PI / 2.0, var = p.route_sigma_m * p.route_sigma_m;
+  const auto crosses = [](double a, double b, double at) { return a < at && b >= at; };
+  RouteFilter f(0, p, [&](double a, double b) {
+    return (crosses(a, b, 100.0) ? theta : 0.0) - (crosses(a, b, 150.0) ? theta : 0.0);
+  });
+  Gaussian g;
+  g.x = Eigen::VectorXd::Zero(f.dimension());
+  g.x[kScale] = 1.0;
+  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 0.01;
+  f.reset(g);
+  const auto offsetShare = [&] {
+    return f.state().B(kChainage, kChainage) - f.state().P(kChainage, kChainage);
+  };
+  for (int step = 0; step < 10; ++step) f.predict(1.0, 10.0);
+  EXPECT_NEAR(offsetShare(), var * theta * theta, 1e-9);
+  for (int step = 0; step < 5; ++step) f.predict(1.0, 10.0);
+  EXPECT_NEAR(offsetShare(), 2.0 * var * theta * theta * (1.0 - std::exp(-50.0 / 200.0)), 1e-9);
+  EXPECT_NEAR(f.state().x[kChainage], 150.0, 1e-9);  // the estimate does not see the offset
+}
+
+// A measurement that sees the line's offset (J = 0.5 m per m of offset) counts it as the
+// same at every epoch, not as new noise. Two updates of the chainage alone (prior 4 m^2),
+// each with 1 m^2 of its own noise plus the offset's var J^2 = 1 m^2: by hand,
+// e1 = e0/3 + (2/3)(J d + v1), e2 = (3/5) e1 + (2/5)(J d + v2), so var(e2) = 0.48 + 0.32 +
+// 0.16 + 0.16 = 1.12 m^2 and cov(e2, d) = 1.6 m^2, where P says 1 / (1/4 + 1/2 + 1/2) = 0.8.
+TEST(RouteFilter, TheLinesOffsetInAMeasurementStaysFromEpochToEpoch) {
+  TightParameters p;
+  p.robust_loss = RobustLoss::huber;
+  p.robust_c = 100.0;  // every weight 1
+  RouteFilter f(0, p);
+  startAtChainageVariance(f, 4.0);
+  const double J = 0.5, offset_var = p.route_sigma_m * p.route_sigma_m * J * J;
+  for (const double z : {0.5, -0.3}) {
+    f.update([&](const Eigen::VectorXd& x, Linearisation& m) {
+      m.residual = Eigen::VectorXd::Constant(1, z - x[kChainage]);
+      m.H = Eigen::MatrixXd::Zero(1, x.size());
+      m.H(0, kChainage) = 1.0;
+      m.sigma = Eigen::VectorXd::Constant(1, std::sqrt(1.0 + offset_var));
+      m.offset = Eigen::VectorXd::Constant(1, J);
+      m.offset_var = Eigen::VectorXd::Constant(1, offset_var);
+    });
+  }
+  EXPECT_NEAR(f.state().P(kChainage, kChainage), 0.8, 1e-9);
+  EXPECT_NEAR(f.state().B(kChainage, kChainage), 1.12, 1e-9);
+  EXPECT_NEAR(f.state().offset_cov[kChainage], 1.6, 1e-9);
 }
 
 // A street 500 m long passed out (chainage 0-500) and back (500-1000): position s and
@@ -357,7 +417,8 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
     got_p.push_back(s.P(0, 0));
   });
   const auto gaussian = [](double mean, double var) {
-    return Gaussian{Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var), {}};
+    return Gaussian{
+        Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var), {}, {}};
   };
   const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
   smoother.start(t0, gaussian(xf[0], pf[0]), 0);
@@ -379,7 +440,7 @@ TEST(BlockSmoother, AShortLagDeliversEveryEpochInOrder) {
   std::vector<int> order;
   BlockSmoother<int> smoother(5.0, [&](const int& k, const Gaussian&) { order.push_back(k); });
   const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
-  const Gaussian g{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1), {}};
+  const Gaussian g{Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1), {}, {}};
   smoother.start(t0, g, 0);
   for (int k = 1; k < 100; ++k) {
     smoother.add(t0 + double(k), g, g, Eigen::MatrixXd::Identity(1, 1), k);

@@ -160,6 +160,8 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   out.sigma.resize(rows);
   out.scale.resize(rows);
   out.H.setZero(rows, x.size());
+  out.offset.setZero(rows);
+  out.offset_var.setZero(rows);
   const RouteCurve::Point p = curve.at(x[kChainage]);
   const Vec3 v_rx = p.tangent * x[kSpeed];
   int k = n;
@@ -173,6 +175,8 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     const double route_var = routeSigma2(los, p);
     out.sigma[j] = std::sqrt(r.sigma_m * r.sigma_m + route_var);
     out.scale[j] = std::sqrt(r.scale_m * r.scale_m + route_var);
+    out.offset[j] = -los.dot(p.left);
+    out.offset_var[j] = route_var;
     out.H(j, kChainage) = along;
     out.H(j, clock) = 1.0;
     if (!r.has_rate) continue;
@@ -197,6 +201,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.H(k, cloned_s) = los_before.dot(q.tangent);
     out.H(k, kFirstClock) = 1.0;
     out.H(k, cloned_clock) = -1.0;
+    out.offset[k] = los_before.dot(q.left) - los.dot(p.left);
     ++k;
   }
 }

@@ -78,4 +78,9 @@ RouteCurve::Point RouteCurve::at(double s3) const {
   return p;
 }
 
+double RouteCurve::turn(double from_s3, double to_s3) const {
+  const Point a = at(from_s3), b = at(to_s3);
+  return std::atan2(b.tangent.dot(a.left), b.tangent.dot(a.tangent));
+}
+
 }  // namespace ommgps::engine

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace ommgps::engine {
@@ -44,21 +45,27 @@ void restartElement(Gaussian& g, int i, double variance) {
     m->col(i).setZero();
     (*m)(i, i) = variance;
   }
+  if (g.offset_cov.size() > 0) g.offset_cov[i] = 0.0;
 }
 
-RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
+RouteFilter::RouteFilter(int clocks, const TightParameters& params, TurnFn turn)
+    : clocks_(clocks), p_(params), turn_(std::move(turn)) {
   const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
+  state_.B = state_.P;
+  state_.offset_cov = Eigen::VectorXd::Zero(n);
 }
 
 void RouteFilter::reset(const Gaussian& g) {
   state_ = g;
   if (state_.B.size() == 0) state_.B = g.P;
+  if (state_.offset_cov.size() == 0) state_.offset_cov = Eigen::VectorXd::Zero(g.x.size());
 }
 
 Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool clone) {
   const int n = dimension();
+  const double from_s = state_.x[kChainage];
   Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
   if (dd) {
@@ -89,8 +96,27 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
   }
   state_.x = F * state_.x;  // the model is linear in the state
   state_.P = F * state_.P * F.transpose() + Q;
-  state_.B = F * state_.B * F.transpose() + Q;
+  predictBound(F, Q, from_s, dd, dt);
   return F;
+}
+
+// With e' = F e + G offset + w and the offset a Gauss-Markov process along the route:
+//   B' = F B F' + Q + F c G' + G c' F' + var G G',   c' = phi (F c + var G),
+// where c = cov(e, offset), G = -turn on the chainage (a vehicle `offset` left of the line
+// drives offset x turn less than it at a left bend) and on the odometer's speed, and
+// phi = exp(-|ds| / route_error_length_m).
+void RouteFilter::predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double from_s,
+                               std::optional<double> dd, double dt) {
+  const double var = p_.route_sigma_m * p_.route_sigma_m, to_s = state_.x[kChainage];
+  const double turn = turn_ ? turn_(from_s, to_s) : 0.0;
+  Eigen::VectorXd G = Eigen::VectorXd::Zero(dimension());
+  G[kChainage] = -turn;
+  if (dd) G[kSpeed] = -turn / dt;
+  const Eigen::VectorXd Fc = F * state_.offset_cov;
+  state_.B = F * state_.B * F.transpose() + Q + Fc * G.transpose() + G * Fc.transpose() +
+             var * G * G.transpose();
+  const double phi = std::exp(-std::fabs(to_s - from_s) / p_.route_error_length_m);
+  state_.offset_cov = phi * (Fc + var * G);
 }
 
 void RouteFilter::releaseClocks(double sigma_m) {
@@ -115,7 +141,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   Linearisation m;
   UpdateResult r;
   Eigen::MatrixXd info;
-  Eigen::VectorXd b;
+  Eigen::VectorXd b, w;
   bool converged = false;
   for (int it = 0; it <= p_.irls_iterations; ++it) {
     model(x, m);
@@ -127,7 +153,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
       r.used[j] = std::fabs(u) <= p_.gate_sigmas;
       r.weight[j] = r.used[j] ? weight(u) : 0.0;
     }
-    const Eigen::VectorXd w = r.weight.array() / m.sigma.array().square();
+    w = r.weight.array() / m.sigma.array().square();
     normalEquations(m, w, info, b);
     info += info_pred;
     // The last pass only refreshes weights and info: after the iterations, or once a step
@@ -144,12 +170,36 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     r.used.assign(r.used.size(), false);
     return r;
   }
-  // B+ = (I - K H) B- (I - K H)' + K (factor R) K' with the final gain K = P+ H' W, where
-  // I - K H = P+ info_pred and K R K' = P+ (info - info_pred) P+.
-  state_.B = P * (info_pred * state_.B * info_pred + error_factor * (info - info_pred)) * P;
+  updateBound(m, w, P, info, info_pred, error_factor);
   state_.x = x;
   state_.P = P;
   return r;
+}
+
+// e+ = (I - K H) e + K (J offset + v) with the final gain K = P+ H' W, where
+// I - K H = P+ info_pred and K R K' = P+ H' W H P+ (R the rows' variance without the
+// offset's share, times error_factor). With a = info_pred c and g = H' W J:
+//   B+ = P+ (info_pred B info_pred + factor H' W H + a g' + g a' + var g g') P+,
+//   c+ = P+ (a + var g).
+void RouteFilter::updateBound(const Linearisation& m, const Eigen::VectorXd& w,
+                              const Eigen::MatrixXd& P, const Eigen::MatrixXd& info,
+                              const Eigen::MatrixXd& info_pred, double error_factor) {
+  const double var = p_.route_sigma_m * p_.route_sigma_m;
+  Eigen::MatrixXd white = info - info_pred;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(dimension());
+  if (m.offset.size() > 0) {
+    const Eigen::VectorXd share =
+        (1.0 - m.offset_var.array() / m.sigma.array().square()).max(0.0).matrix();
+    Eigen::VectorXd unused;
+    normalEquations(m, w.cwiseProduct(share), white, unused);
+    g = m.H.transpose() * w.cwiseProduct(m.offset);
+  }
+  const Eigen::VectorXd a = info_pred * state_.offset_cov;
+  state_.B = P *
+             (info_pred * state_.B * info_pred + error_factor * white + a * g.transpose() +
+              g * a.transpose() + var * g * g.transpose()) *
+             P;
+  state_.offset_cov = P * (a + var * g);
 }
 
 }  // namespace ommgps::engine

@@ -63,7 +63,8 @@ struct TightEstimator::State {
         curve(c.route, c.frames, c.terrain, p.height.antenna_height_m),
         solver(receiverFix(spp)),
         clocks(c.navigation ? clockSystems(spp) : std::vector<gnss::System>{}),
-        filter(static_cast<int>(clocks.size()), tp),
+        filter(static_cast<int>(clocks.size()), tp,
+               [this](double from_s, double to_s) { return curve.turn(from_s, to_s); }),
         sink(std::move(s)),
         smoother(tp.smoother_lag_s,
                  [this](const Payload& e, const Gaussian& g) { smoothed(e, g); }) {
@@ -372,10 +373,9 @@ EstimateState TightEstimator::State::estimateOf(const Gaussian& g, double along_
                                                 int nsat_used) const {
   EstimateState e;
   e.sigma_along_m = std::sqrt(along_var);
-  // The route line's own error is along it as well as across (ALGORITHMS.md 12). Along, it
-  // and the GNSS errors that last (along_var) are two accounts of the error the filter
-  // leaves out: the bound takes the larger. Their sum held 100 % of smartLoc's epochs on its
-  // exact route, where the larger holds 99 % (README).
+  // The route line's own error is along it as well as across (ALGORITHMS.md 12). Along, B
+  // holds what its offset does at the bends, and P plus route_sigma_m^2 what its nodes'
+  // own along error may be: the bound takes the larger.
   const double route_var = tp.route_sigma_m * tp.route_sigma_m;
   const double along = std::sqrt(std::max(along_var, g.P(kChainage, kChainage) + route_var));
   e.bound95_m = horizontalBound95(along, tp.route_sigma_m);

@@ -32,6 +32,9 @@ class RouteCurve {
 
   double length() const { return route_.length3d(); }
   Point at(double s3) const;  // s3 clamped to [0, length()]
+  // The line's heading change from one chainage to another (rad, left positive), from
+  // their tangents: within half a turn, as between two epochs.
+  double turn(double from_s3, double to_s3) const;
   // The ground height under the route at s3 (m, orthometric), NaN where unknown.
   double groundHeight(const geo::RoutePosition& p) const;
 

@@ -40,8 +40,13 @@ struct Gaussian {
   Eigen::MatrixXd P;
   // The covariance of x's actual error (consider analysis): the filter's own gains applied to
   // GNSS errors that stay for seconds, which P counts as new at every epoch. bound95_m and
-  // sigma_along_m read it; empty where it is P.
+  // sigma_along_m read it; empty where it is P. B also holds the route line's lateral offset
+  // from the vehicle's path (a consider parameter, sigma route_sigma_m): a vehicle beside the
+  // line drives offset x turn more or less than the line at each bend, and the pseudoranges
+  // see the offset across their lines of sight.
   Eigen::MatrixXd B;
+  // The covariance of x's actual error with the line's offset here (m^2); empty: zero.
+  Eigen::VectorXd offset_cov;
 };
 
 // Element i of g starts again, uncorrelated, with the variance given (in P and B).
@@ -53,6 +58,11 @@ struct Linearisation {
   Eigen::MatrixXd H;         // dh/dx
   Eigen::VectorXd sigma;     // > 0
   Eigen::VectorXd scale;     // > 0, the robust loss's scale of each row; empty: sigma
+  // dz/d(offset): how each row's measurement moves when the vehicle drives 1 m left of the
+  // route line, and the part of sigma^2 that stands for that offset (which B counts through
+  // offset instead of as new at every epoch); empty: no row sees the line's offset.
+  Eigen::VectorXd offset;
+  Eigen::VectorXd offset_var;
 };
 using MeasurementModelFn = std::function<void(const Eigen::VectorXd& x, Linearisation& out)>;
 
@@ -64,8 +74,12 @@ struct UpdateResult {
 
 class RouteFilter {
  public:
-  // clocks: system clock biases in the state (0: no GNSS ranges, no drift either).
-  RouteFilter(int clocks, const TightParameters& params);
+  // The route line's heading change (rad, left positive) from one chainage to another.
+  using TurnFn = std::function<double(double from_s, double to_s)>;
+
+  // clocks: system clock biases in the state (0: no GNSS ranges, no drift either). turn:
+  // the line's bends, for the offset's share of B (none: a straight line).
+  RouteFilter(int clocks, const TightParameters& params, TurnFn turn = {});
 
   int dimension() const { return static_cast<int>(state_.x.size()); }
   bool hasClocks() const { return clocks_ > 0; }
@@ -96,9 +110,15 @@ class RouteFilter {
 
  private:
   double weight(double u) const;
+  void predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double from_s,
+                    std::optional<double> dd, double dt);
+  void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const Eigen::MatrixXd& P,
+                   const Eigen::MatrixXd& info, const Eigen::MatrixXd& info_pred,
+                   double error_factor);
 
   int clocks_;
   const TightParameters& p_;
+  TurnFn turn_;
   Gaussian state_;
 };
 

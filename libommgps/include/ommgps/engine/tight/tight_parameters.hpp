@@ -66,6 +66,10 @@ struct TightParameters {
   double clock_jump_m = 100.0;
 
   double route_sigma_m = 2.0;  // m, error of the route line (cross-track and along) [D]
+  // m: the distance over which the line's lateral error stays (a Gauss-Markov process along
+  // the route), for bound95_m: a vehicle beside the line drives offset x turn more or less
+  // than the line at each bend, which the odometer and the carrier steps carry on.
+  double route_error_length_m = 200.0;
   // s, how long a satellite's code error stays, for bound95_m and sigma_along_m: the filter
   // weighs each epoch's pseudoranges as new (beyond pr_correlation_s), but reflections and
   // multipath stay for many seconds, so the error of an estimate that averages them over
