@@ -491,6 +491,8 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.route_sigma_m), 0.0);
   t.real("route_error_length_m", "m", "distance over which the route line's error stays",
          FIELD(engine.tight.route_error_length_m), 1.0);
+  t.real("bend_slip_share", "", "share of route_sigma_m x turn the chainage may slip at a bend",
+         FIELD(engine.tight.bend_slip_share), 0.0);
   t.real("bound_correlation_s", "s", "how long GNSS errors stay, for the bound and sigma_along",
          FIELD(engine.tight.bound_correlation_s), 0.0);
   t.real("init_grid_m", "m", "cell of the chainage search", FIELD(engine.tight.init_grid_m), 0.05,

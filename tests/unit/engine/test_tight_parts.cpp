@@ -305,29 +305,44 @@ TEST(RouteFilter, BoundCovarianceIsTheActualErrorOfItsGains) {
 // The route line's lateral offset as a consider parameter. Odometer steps of 10 m along a
 // line that turns 90 degrees left at 100 m and back right at 150 m: a vehicle `offset` left
 // of the line drives offset x pi/2 less than the line at the first bend and as much more at
-// the second. No update runs, so B - P is the offset's share alone: route_sigma^2 (pi/2)^2
-// after the first bend and, the offset having decorrelated over the 50 m between them,
-// 2 route_sigma^2 (pi/2)^2 (1 - exp(-50 / route_error_length_m)) after the second.
+// the second. No update runs, so without the filter's own slip (bend_slip_share 0) B - P is
+// the offset's share alone: route_sigma^2 (pi/2)^2 after the first bend and, the offset
+// having decorrelated over the 50 m between them, 2 route_sigma^2 (pi/2)^2
+// (1 - exp(-50 / route_error_length_m)) after the second. With a share, P grows by
+// (share route_sigma pi/2)^2 at each bend and B stays as it was.
 TEST(RouteFilter, ABendCarriesTheLinesOffsetAlongAndTheBendBackUndoesIt) {
-  TightParameters p;
-  const double theta = M_PI / 2.0, var = p.route_sigma_m * p.route_sigma_m;
+  const double theta = M_PI / 2.0;
   const auto crosses = [](double a, double b, double at) { return a < at && b >= at; };
-  RouteFilter f(0, p, [&](double a, double b) {
-    return (crosses(a, b, 100.0) ? theta : 0.0) - (crosses(a, b, 150.0) ? theta : 0.0);
-  });
-  Gaussian g;
-  g.x = Eigen::VectorXd::Zero(f.dimension());
-  g.x[kScale] = 1.0;
-  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 0.01;
-  f.reset(g);
-  const auto offsetShare = [&] {
-    return f.state().B(kChainage, kChainage) - f.state().P(kChainage, kChainage);
+  const auto drive = [&](double share, int steps) {
+    TightParameters p;
+    p.bend_slip_share = share;
+    RouteFilter f(0, p, [&](double a, double b) {
+      return (crosses(a, b, 100.0) ? theta : 0.0) - (crosses(a, b, 150.0) ? theta : 0.0);
+    });
+    Gaussian g;
+    g.x = Eigen::VectorXd::Zero(f.dimension());
+    g.x[kScale] = 1.0;
+    g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 0.01;
+    f.reset(g);
+    for (int step = 0; step < steps; ++step) f.predict(1.0, 10.0);
+    EXPECT_NEAR(f.state().x[kChainage], 10.0 * steps, 1e-9);  // the estimate is the odometer's
+    return f.state();
   };
-  for (int step = 0; step < 10; ++step) f.predict(1.0, 10.0);
-  EXPECT_NEAR(offsetShare(), var * theta * theta, 1e-9);
-  for (int step = 0; step < 5; ++step) f.predict(1.0, 10.0);
-  EXPECT_NEAR(offsetShare(), 2.0 * var * theta * theta * (1.0 - std::exp(-50.0 / 200.0)), 1e-9);
-  EXPECT_NEAR(f.state().x[kChainage], 150.0, 1e-9);  // the estimate does not see the offset
+  const double var = TightParameters{}.route_sigma_m * TightParameters{}.route_sigma_m;
+  const double slip = 0.5 * 0.5 * var * theta * theta;
+  struct Case {
+    int steps, bends;
+    double offset_share;  // of B
+  };
+  for (const Case& c : {Case{10, 1, var * theta * theta},
+                        Case{15, 2, 2.0 * var * theta * theta * (1.0 - std::exp(-50.0 / 200.0))}}) {
+    const Gaussian plain = drive(0.0, c.steps), slipping = drive(0.5, c.steps);
+    EXPECT_NEAR(plain.B(kChainage, kChainage) - plain.P(kChainage, kChainage), c.offset_share,
+                1e-9);
+    EXPECT_NEAR(slipping.P(kChainage, kChainage) - plain.P(kChainage, kChainage), slip * c.bends,
+                1e-9);
+    EXPECT_NEAR(slipping.B(kChainage, kChainage), plain.B(kChainage, kChainage), 1e-9);
+  }
 }
 
 // A measurement that sees the line's offset (J = 0.5 m per m of offset) counts it as the

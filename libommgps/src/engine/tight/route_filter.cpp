@@ -96,7 +96,13 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
   }
   state_.x = F * state_.x;  // the model is linear in the state
   state_.P = F * state_.P * F.transpose() + Q;
-  predictBound(F, Q, from_s, dd, dt);
+  const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;
+  // At a bend the vehicle drives offset x turn more or less than the line. B counts that
+  // exactly; the filter lets the chainage slip by a share of it, so that the pseudoranges
+  // can take up what the odometer and the carriers cannot know.
+  const double slip = p_.bend_slip_share * p_.route_sigma_m * turn;
+  state_.P(kChainage, kChainage) += slip * slip;
+  predictBound(F, Q, turn, std::fabs(state_.x[kChainage] - from_s), dd, dt);
   return F;
 }
 
@@ -105,17 +111,16 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
 // where c = cov(e, offset), G = -turn on the chainage (a vehicle `offset` left of the line
 // drives offset x turn less than it at a left bend) and on the odometer's speed, and
 // phi = exp(-|ds| / route_error_length_m).
-void RouteFilter::predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double from_s,
-                               std::optional<double> dd, double dt) {
-  const double var = p_.route_sigma_m * p_.route_sigma_m, to_s = state_.x[kChainage];
-  const double turn = turn_ ? turn_(from_s, to_s) : 0.0;
+void RouteFilter::predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double turn,
+                               double moved_m, std::optional<double> dd, double dt) {
+  const double var = p_.route_sigma_m * p_.route_sigma_m;
   Eigen::VectorXd G = Eigen::VectorXd::Zero(dimension());
   G[kChainage] = -turn;
   if (dd) G[kSpeed] = -turn / dt;
   const Eigen::VectorXd Fc = F * state_.offset_cov;
   state_.B = F * state_.B * F.transpose() + Q + Fc * G.transpose() + G * Fc.transpose() +
              var * G * G.transpose();
-  const double phi = std::exp(-std::fabs(to_s - from_s) / p_.route_error_length_m);
+  const double phi = std::exp(-moved_m / p_.route_error_length_m);
   state_.offset_cov = phi * (Fc + var * G);
 }
 

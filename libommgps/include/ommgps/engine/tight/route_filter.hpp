@@ -110,7 +110,7 @@ class RouteFilter {
 
  private:
   double weight(double u) const;
-  void predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double from_s,
+  void predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
   void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const Eigen::MatrixXd& P,
                    const Eigen::MatrixXd& info, const Eigen::MatrixXd& info_pred,

@@ -70,6 +70,11 @@ struct TightParameters {
   // the route), for bound95_m: a vehicle beside the line drives offset x turn more or less
   // than the line at each bend, which the odometer and the carrier steps carry on.
   double route_error_length_m = 200.0;
+  // The share of route_sigma_m x turn by which the filter lets the chainage slip at a bend
+  // (its process noise; the bound counts the whole, correlated from bend to bend). 0.5 was
+  // best over smartLoc on its route and moved 2 m, and the seeds on routes 2 m off: 0.25 and
+  // 1 did worse on one or the other.
+  double bend_slip_share = 0.5;
   // s, how long a satellite's code error stays, for bound95_m and sigma_along_m: the filter
   // weighs each epoch's pseudoranges as new (beyond pr_correlation_s), but reflections and
   // multipath stay for many seconds, so the error of an estimate that averages them over
