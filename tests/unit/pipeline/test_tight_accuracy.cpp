@@ -41,11 +41,13 @@ struct CanyonRun {
   pipeline::TripRunReport report;
 };
 
-CanyonRun runCanyon(int seed, const fs::path& dir) {
+// published_error_m: the sigma of the route line's lateral error as written (0: exact).
+CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.0) {
   const fs::path data = test::sourceDir() / "data";
   CanyonRun run;
   run.scenario = sim::presetParameters("london-canyon");
   run.scenario.seed = seed;
+  run.scenario.geometry.published_error_m = published_error_m;
   sim::simulateTrip(run.scenario, io::readRouteLine((data / "sample-route.geojson").string(), {}),
                     (data / "sample-dtm.tif").string(), dir);
   pipeline::TripSetupOptions so;
@@ -113,6 +115,22 @@ TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
 }
 
+// The route line written with the 2 m lateral error the default route_sigma_m describes (a
+// Gauss-Markov process over 200 m): the bound, which holds that error across the line and
+// its effect at the bends along it, is calibrated. Measured on seed 1: 96.2 % causal and
+// 96.1 % smoothed within bound95_m; 1.95 m smoothed mean (0.47 m on the exact line), most of
+// it the line's own offset across.
+TEST(TightAccuracy, CanyonTripOnARouteLineTwoMetresOff) {
+  const CanyonRun run = runCanyon(1, test::scratchDir("tight-accuracy-canyon-off"), 2.0);
+  const auto& causal = *run.report.ommgps.truth;
+  const auto& smoothed = *run.report.postprocessed.truth;
+  EXPECT_LT(smoothed.total.mean, 2.5);
+  for (const double within : {causal.within_bound95, smoothed.within_bound95}) {
+    EXPECT_GE(within, 0.90);
+    EXPECT_LE(within, 0.99);
+  }
+}
+
 // smartLoc Berlin Potsdamer Platz: route = the reference path, no offset, the stand-in DTM
 // from the reference heights, the real wheel odometer (tools/smartloc_convert.py).
 class SmartLocTight : public ::testing::Test {
@@ -154,8 +172,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.46 m mean, p95 3.30 m, 1372 of 1373 truth epochs, 98.6 % within
-  // bound95_m (causal 98.9 %); causal 1.76 m; raw-fix error estimate 0.34 m from the true
+  // Measured: smoothed 1.46 m mean, p95 3.33 m, 1372 of 1373 truth epochs, 98.3 % within
+  // bound95_m (causal 98.5 %); causal 1.76 m; raw-fix error estimate 0.34 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);

@@ -373,12 +373,9 @@ EstimateState TightEstimator::State::estimateOf(const Gaussian& g, double along_
                                                 int nsat_used) const {
   EstimateState e;
   e.sigma_along_m = std::sqrt(along_var);
-  // The route line's own error is along it as well as across (ALGORITHMS.md 12). Along, B
-  // holds what its offset does at the bends, and P plus route_sigma_m^2 what its nodes'
-  // own along error may be: the bound takes the larger.
-  const double route_var = tp.route_sigma_m * tp.route_sigma_m;
-  const double along = std::sqrt(std::max(along_var, g.P(kChainage, kChainage) + route_var));
-  e.bound95_m = horizontalBound95(along, tp.route_sigma_m);
+  // Across, the error is the route line's own offset; along, B holds what that offset does
+  // at the bends (ALGORITHMS.md 12).
+  e.bound95_m = horizontalBound95(e.sigma_along_m, tp.route_sigma_m);
   e.speed_mps = g.x[kSpeed];
   e.odo_scale = g.x[kScale];
   if (filter.hasClocks()) e.clock_bias_m = g.x[kFirstClock];
