@@ -426,14 +426,19 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
     xs[k] = xf[k] + g * (xs[k + 1] - xp[k + 1]);
     ps[k] = pf[k] + g * g * (ps[k + 1] - pp[k + 1]);
   }
-  std::vector<double> got_x, got_p;
+  // The bound's covariance, kept at three times P by the filter, smooths by the same gains
+  // to three times the smoothed P.
+  std::vector<double> got_x, got_p, got_b;
   BlockSmoother<int> smoother(1e6, [&](const int&, const Gaussian& s) {
     got_x.push_back(s.x[0]);
     got_p.push_back(s.P(0, 0));
+    got_b.push_back(s.B(0, 0));
   });
   const auto gaussian = [](double mean, double var) {
-    return Gaussian{
-        Eigen::VectorXd::Constant(1, mean), Eigen::MatrixXd::Constant(1, 1, var), {}, {}};
+    return Gaussian{Eigen::VectorXd::Constant(1, mean),
+                    Eigen::MatrixXd::Constant(1, 1, var),
+                    Eigen::MatrixXd::Constant(1, 1, 3.0 * var),
+                    {}};
   };
   const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
   smoother.start(t0, gaussian(xf[0], pf[0]), 0);
@@ -446,6 +451,7 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
   for (int k = 0; k < n; ++k) {
     EXPECT_NEAR(got_x[k], xs[k], 1e-12) << k;
     EXPECT_NEAR(got_p[k], ps[k], 1e-12) << k;
+    EXPECT_NEAR(got_b[k], 3.0 * ps[k], 1e-11) << k;
   }
 }
 

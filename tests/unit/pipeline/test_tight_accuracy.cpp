@@ -118,7 +118,7 @@ TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
 // The route line written with the 2 m lateral error the default route_sigma_m describes (a
 // Gauss-Markov process over 200 m): the bound, which holds that error across the line and
 // its effect at the bends along it, is calibrated. Measured on seed 1: 96.2 % causal and
-// 96.1 % smoothed within bound95_m; 1.95 m smoothed mean (0.47 m on the exact line), most of
+// 96.4 % smoothed within bound95_m; 1.95 m smoothed mean (0.47 m on the exact line), most of
 // it the line's own offset across.
 TEST(TightAccuracy, CanyonTripOnARouteLineTwoMetresOff) {
   const CanyonRun run = runCanyon(1, test::scratchDir("tight-accuracy-canyon-off"), 2.0);
@@ -191,7 +191,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
 // filter's own, whose GNSS errors last bound_correlation_s. Measured 90.1 % causal and
-// 83.7 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
+// 87.6 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
   EXPECT_GT(r.ommgps.truth->within_bound95, 0.85);

@@ -23,9 +23,6 @@ struct Payload {
   GpsTime time;
   PositionSource source = PositionSource::odometer;
   int nsat_used = -1;
-  // The bound's chainage variance over the filter's at this epoch: the smoothed Gaussian
-  // carries only P, and its bound keeps the filter's ratio.
-  double along_ratio = 1.0;
 };
 
 // A start far from everything known: the first update's measurements set these.
@@ -395,7 +392,10 @@ void TightEstimator::State::describe(EpochSolution& out, int nsat_used) const {
 
 void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) const {
   if (!sink) return;
-  const double along_var = g.P(kChainage, kChainage) * e.along_ratio;
+  // The smoothed B, by the filter's gains, may fall below the smoothed P: the bound is
+  // never tighter than the smoother's own covariance.
+  const double along_var =
+      std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
   sink({e.time, positionAt(g.x[kChainage]), e.source, estimateOf(g, along_var, e.nsat_used)});
 }
 
@@ -461,9 +461,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   const int used = update(m, correlation, error_factor, out);
   out.source = used > 0 ? PositionSource::gps : PositionSource::odometer;
   describe(out, used);
-  const Gaussian& g = filter.state();
-  const Payload payload{in.time, out.source, used,
-                        boundAlongVariance() / g.P(kChainage, kChainage)};
+  const Payload payload{in.time, out.source, used};
   if (!sink) return out;
   if (!was_running || F.size() == 0) {
     smoother.start(in.time, filter.state(), payload);

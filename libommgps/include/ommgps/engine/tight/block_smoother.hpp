@@ -2,7 +2,9 @@
 // The Rauch-Tung-Striebel smoother of the route filter, in bounded memory (ALGORITHMS.md 12):
 //
 //   x_k|N = x_k|k + G_k (x_k+1|N - x_k+1|k),   P_k|N = P_k|k + G_k (P_k+1|N - P_k+1|k) G_k',
-//   G_k = P_k|k F_k+1' P_k+1|k^-1.
+//   G_k = P_k|k F_k+1' P_k+1|k^-1,
+//
+// and the bound's covariance B (where the filter keeps one) by the same gains, as P.
 //
 // Filtered epochs are held until they span twice the lag; then one backward pass runs from
 // the newest and the older half is delivered, each epoch smoothed by at least `lag` seconds
@@ -64,6 +66,9 @@ class BlockSmoother {
       Gaussian prev;
       prev.x = e.filtered.x + e.G * (s.x - next.predicted.x);
       prev.P = e.filtered.P + e.G * (s.P - next.predicted.P) * e.G.transpose();
+      if (e.filtered.B.size() > 0 && s.B.size() > 0 && next.predicted.B.size() > 0) {
+        prev.B = e.filtered.B + e.G * (s.B - next.predicted.B) * e.G.transpose();
+      }
       s = std::move(prev);
       smoothed[k] = s;
     }
