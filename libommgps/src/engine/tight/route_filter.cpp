@@ -193,10 +193,11 @@ void RouteFilter::updateBound(const Linearisation& m, const Eigen::VectorXd& w,
   Eigen::MatrixXd white = info - info_pred;
   Eigen::VectorXd g = Eigen::VectorXd::Zero(dimension());
   if (m.offset.size() > 0) {
-    const Eigen::VectorXd share =
+    // Each row's own share of its variance, without the offset's.
+    const Eigen::VectorXd own =
         (1.0 - m.offset_var.array() / m.sigma.array().square()).max(0.0).matrix();
     Eigen::VectorXd unused;
-    normalEquations(m, w.cwiseProduct(share), white, unused);
+    normalEquations(m, w.cwiseProduct(own), white, unused);
     g = m.H.transpose() * w.cwiseProduct(m.offset);
   }
   const Eigen::VectorXd a = info_pred * state_.offset_cov;
