@@ -1,8 +1,9 @@
 #include "ommgps/engine/tight/route_filter.hpp"
 
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
-#include <vector>
+#include <stdexcept>
 
 namespace ommgps::engine {
 namespace {
@@ -11,26 +12,35 @@ namespace {
 // they are, so further iterations would not change the update.
 constexpr double kConverged = 1e-5;
 
+// One clock per system at most (G, R, E, C, J, S, I): within this bound the update's
+// matrices live on the stack, where the heap's allocations cost as much as their small
+// products (a state of nine, an update of five passes).
+constexpr int kMaxClocks = 7;
+constexpr int kMaxDimension = clonedClockIndex(kMaxClocks) + 1;
+using StateMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDimension, kMaxDimension>;
+using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1>;
+
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
 // products' work on a state of nine and some seventy rows.
-void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, Eigen::MatrixXd& N,
-                     Eigen::VectorXd& b) {
+void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatrix& N,
+                     StateVector& b) {
   const Eigen::Index n = m.H.cols();
   N.setZero(n, n);
   b.setZero(n);
-  std::vector<Eigen::Index> nonzero;
-  nonzero.reserve(static_cast<std::size_t>(n));
+  std::array<Eigen::Index, kMaxDimension> nonzero;
   for (Eigen::Index j = 0; j < m.H.rows(); ++j) {
     if (w[j] == 0.0) continue;  // gated
-    nonzero.clear();
+    int count = 0;
     for (Eigen::Index c = 0; c < n; ++c) {
-      if (m.H(j, c) != 0.0) nonzero.push_back(c);
+      if (m.H(j, c) != 0.0) nonzero[count++] = c;
     }
-    for (const Eigen::Index a : nonzero) {
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Index a = nonzero[i];
       const double wa = w[j] * m.H(j, a);
       b[a] += wa * m.residual[j];
-      for (const Eigen::Index c : nonzero) N(a, c) += wa * m.H(j, c);
+      for (int k = 0; k < count; ++k) N(a, nonzero[k]) += wa * m.H(j, nonzero[k]);
     }
   }
 }
@@ -47,6 +57,7 @@ void restartElement(Gaussian& g, int i, double variance) {
 }
 
 RouteFilter::RouteFilter(int clocks, const TightParameters& params) : clocks_(clocks), p_(params) {
+  if (clocks > kMaxClocks) throw std::invalid_argument("more clocks than systems");
   const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
@@ -107,15 +118,17 @@ double RouteFilter::weight(double u) const {
 
 UpdateResult RouteFilter::update(const MeasurementModelFn& model,
                                  const std::optional<Eigen::VectorXd>& start, double error_factor) {
-  const Eigen::VectorXd& x_pred = state_.x;
-  const Eigen::LDLT<Eigen::MatrixXd> prior(state_.P);
-  const Eigen::MatrixXd info_pred =
-      prior.solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
-  Eigen::VectorXd x = start ? *start : x_pred;
+  const Eigen::Index n = dimension();
+  const StateVector x_pred = state_.x;
+  const StateMatrix identity = StateMatrix::Identity(n, n);
+  Eigen::LDLT<StateMatrix> ldlt(StateMatrix(state_.P));
+  const StateMatrix info_pred = ldlt.solve(identity);
+  Eigen::VectorXd x = start ? *start : state_.x;
   Linearisation m;
   UpdateResult r;
-  Eigen::MatrixXd info;
-  Eigen::VectorXd b;
+  StateMatrix info;
+  StateVector b;
+  Eigen::VectorXd w;
   bool converged = false;
   for (int it = 0; it <= p_.irls_iterations; ++it) {
     model(x, m);
@@ -127,18 +140,18 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
       r.used[j] = std::fabs(u) <= p_.gate_sigmas;
       r.weight[j] = r.used[j] ? weight(u) : 0.0;
     }
-    const Eigen::VectorXd w = r.weight.array() / m.sigma.array().square();
+    w = r.weight.array() / m.sigma.array().square();
     normalEquations(m, w, info, b);
     info += info_pred;
     // The last pass only refreshes weights and info: after the iterations, or once a step
     // moved no element by more than kConverged.
     if (it == p_.irls_iterations || converged) break;
-    const Eigen::VectorXd step = info.ldlt().solve(b - info_pred * (x - x_pred));
+    const StateVector step = ldlt.compute(info).solve(b - info_pred * (x - x_pred));
     x += step;
     converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
   r.residual = m.residual;
-  const Eigen::MatrixXd P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  const StateMatrix P = ldlt.compute(info).solve(identity);
   if (!x.allFinite() || !P.allFinite()) {  // a degenerate update: keep the prediction
     r.weight.setZero();
     r.used.assign(r.used.size(), false);
