@@ -3,7 +3,9 @@
 #include <Eigen/Cholesky>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 namespace ommgps::engine {
 namespace {
@@ -23,18 +25,24 @@ using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1
 
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
-// products' work on a state of nine and some seventy rows.
+// products' work on a state of nine and some seventy rows. The rows' columns are found
+// column by column, along H's storage, as one bit each.
 void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatrix& N,
                      StateVector& b) {
-  const Eigen::Index n = m.H.cols();
+  const Eigen::Index n = m.H.cols(), rows = m.H.rows();
   N.setZero(n, n);
   b.setZero(n);
+  thread_local std::vector<std::uint32_t> columns;  // of each row; kept between calls
+  columns.assign(static_cast<std::size_t>(rows), 0);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index j = 0; j < rows; ++j) columns[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
+  }
   std::array<Eigen::Index, kMaxDimension> nonzero;
-  for (Eigen::Index j = 0; j < m.H.rows(); ++j) {
+  for (Eigen::Index j = 0; j < rows; ++j) {
     if (w[j] == 0.0) continue;  // gated
     int count = 0;
-    for (Eigen::Index c = 0; c < n; ++c) {
-      if (m.H(j, c) != 0.0) nonzero[count++] = c;
+    for (std::uint32_t bits = columns[j]; bits != 0; bits &= bits - 1) {
+      nonzero[count++] = __builtin_ctz(bits);
     }
     for (int i = 0; i < count; ++i) {
       const Eigen::Index a = nonzero[i];
