@@ -293,13 +293,15 @@ double profiledCost(std::vector<std::pair<double, double>>& values, double c) {
 // The speed along the route that the range rates give at tangent t, with the clock drift
 // profiled out (weighted least squares), held at zero or more: a vehicle does not travel its
 // route backwards, which tells a street passed twice apart by the direction of travel.
-double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const RouteCurve::Point& p) {
+// los: each range's unit line of sight.
+double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const std::vector<Vec3>& los,
+                    const RouteCurve::Point& p) {
   double sw = 0, sa = 0, sb = 0, saa = 0, sab = 0;  // rate = a v + d, a = -e't
-  for (const auto& r : ranges) {
+  for (std::size_t j = 0; j < ranges.size(); ++j) {
+    const RangeMeasurement& r = ranges[j];
     if (!r.has_rate) continue;
-    const Vec3 los = (r.position - p.ecef).normalized();
     const double w = 1.0 / (r.sigma_rate_mps * r.sigma_rate_mps);
-    const double a = -los.dot(p.tangent), b = r.range_rate_mps - los.dot(r.velocity);
+    const double a = -los[j].dot(p.tangent), b = r.range_rate_mps - los[j].dot(r.velocity);
     sw += w;
     sa += w * a;
     sb += w * b;
@@ -318,17 +320,23 @@ double RangeMeasurements::searchCost(const RouteCurve& curve, double s) const {
   // Called for every cell of the search: the buffers keep their storage between calls.
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
   thread_local std::vector<std::pair<double, double>> rates;
+  thread_local std::vector<double> range;
+  thread_local std::vector<Vec3> los;  // the speed's and the residuals'
   by_clock.resize(clocks_);
   for (auto& values : by_clock) values.clear();
   rates.clear();
-  const double v = forwardSpeed(ranges_, p);
-  for (const auto& r : ranges_) {
-    Vec3 los;
-    const double range = gnss::sagnacRange(r.position, p.ecef, &los);
-    const double var = r.sigma_m * r.sigma_m + routeSigma2(los, p);
-    by_clock[r.clock].push_back({r.pseudorange_m - range, 1.0 / var});
+  range.resize(ranges_.size());
+  los.resize(ranges_.size());
+  for (std::size_t j = 0; j < ranges_.size(); ++j) {
+    range[j] = gnss::sagnacRange(ranges_[j].position, p.ecef, &los[j]);
+  }
+  const double v = forwardSpeed(ranges_, los, p);
+  for (std::size_t j = 0; j < ranges_.size(); ++j) {
+    const RangeMeasurement& r = ranges_[j];
+    const double var = r.sigma_m * r.sigma_m + routeSigma2(los[j], p);
+    by_clock[r.clock].push_back({r.pseudorange_m - range[j], 1.0 / var});
     if (r.has_rate) {
-      rates.push_back({r.range_rate_mps - los.dot(r.velocity - p.tangent * v),
+      rates.push_back({r.range_rate_mps - los[j].dot(r.velocity - p.tangent * v),
                        1.0 / (r.sigma_rate_mps * r.sigma_rate_mps)});
     }
   }

@@ -8,6 +8,7 @@
 // first time a segment is visited (a search over a long route visits them all once).
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "ommgps/core/geodesy.hpp"
@@ -42,6 +43,13 @@ class RouteCurve {
     Vec3 up;
   };
   const std::vector<Node>& nodes(std::size_t segment) const;
+  // The node interval of the last at(): the search's cells and the filter's iterates come
+  // in runs within one, which then skip both look-ups and share its tangent and normal.
+  struct Interval {
+    std::size_t segment = 0, next = 0;  // next: the index of its end node
+    Vec3 tangent, left;
+  };
+  bool within(const Interval& i, double s3) const;
 
   const geo::Route& route_;
   const geo::Frames& frames_;
@@ -49,6 +57,7 @@ class RouteCurve {
   double antenna_height_m_;
   std::vector<double> vertex_s3_;
   mutable std::vector<std::vector<Node>> segments_;  // filled on first visit
+  mutable std::optional<Interval> last_;
 };
 
 }  // namespace ommgps::engine
