@@ -1,13 +1,12 @@
 #include "ommgps/gnss/signal_selection.hpp"
 
-#include <cstring>
-
 namespace ommgps::gnss {
 namespace {
 
+// code: three characters. Compared in place: strncmp's call was most of this search.
 const Signal* findSignal(const SatObservation& sat, const char* code) {
   for (const Signal& s : sat.signals)
-    if (std::strncmp(s.code, code, 3) == 0) return &s;
+    if (s.code[0] == code[0] && s.code[1] == code[1] && s.code[2] == code[2]) return &s;
   return nullptr;
 }
 

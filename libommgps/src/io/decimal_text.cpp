@@ -1,6 +1,7 @@
 #include "ommgps/io/decimal_text.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -51,10 +52,29 @@ bool tenDigits(double a, std::uint64_t& digits, int& x) {
   return x >= -4 && x <= 9;
 }
 
+// "00", "01", ..., "99".
+constexpr std::array<char, 200> kDigitPairs = [] {
+  std::array<char, 200> pairs{};
+  for (int i = 0; i < 100; ++i) {
+    pairs[2 * i] = static_cast<char>('0' + i / 10);
+    pairs[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return pairs;
+}();
+
+// The five decimal digits of v < 100000: two pairs and one, from 32-bit divisions.
+void fiveDigits(std::uint32_t v, char* out) {
+  const std::uint32_t rest = v % 10000;
+  out[0] = static_cast<char>('0' + v / 10000);
+  std::memcpy(out + 1, &kDigitPairs[2 * (rest / 100)], 2);
+  std::memcpy(out + 3, &kDigitPairs[2 * (rest % 100)], 2);
+}
+
 // %f of the digits d_0..d_9 with the first at 10^x, trailing fraction zeros dropped.
 char* writeFixed(char* p, std::uint64_t digits, int x) {
-  char d[10];
-  for (int i = 9; i >= 0; --i, digits /= 10) d[i] = static_cast<char>('0' + digits % 10);
+  char d[10];  // two halves, independent: a chain of ten divisions by 10 was most of the cost
+  fiveDigits(static_cast<std::uint32_t>(digits / 100000), d);
+  fiveDigits(static_cast<std::uint32_t>(digits % 100000), d + 5);
   int end = 10;
   while (end > x + 1 && end > 1 && d[end - 1] == '0') --end;
   if (x < 0) {
