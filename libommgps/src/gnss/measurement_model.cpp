@@ -69,33 +69,36 @@ double MeasurementModel::cn0Factor(double snr_dbhz) const {
   return std::pow(10.0, (o_.cn0_ref_dbhz - snr_dbhz) / 10.0);
 }
 
+MeasurementModel::Receiver MeasurementModel::receiver(const Vec3& rx, const Geodetic& geo) const {
+  return {rx, geo, enuRotation(geo.lat, geo.lon),
+          saastamoinenZenith(geo.lat, geo.h, o_.atmosphere)};
+}
+
 std::vector<SppSatellite> MeasurementModel::evaluateAll(const std::vector<SppCandidate>& sats,
                                                         const GpsTime& t, const Vec3& rx) const {
-  const Geodetic geo = ecefToGeodetic(rx);
-  const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
+  const Receiver r = receiver(rx, ecefToGeodetic(rx));
   std::vector<SppSatellite> out(sats.size());
-  for (std::size_t i = 0; i < sats.size(); ++i) evaluate(sats[i], t, rx, geo, enu, true, out[i]);
+  for (std::size_t i = 0; i < sats.size(); ++i) evaluate(sats[i], t, r, true, out[i]);
   return out;
 }
 
 void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
                                 const Geodetic& geo, bool atmosphere, SppSatellite& u) const {
-  evaluate(c, t, rx, geo, enuRotation(geo.lat, geo.lon), atmosphere, u);
+  evaluate(c, t, receiver(rx, geo), atmosphere, u);
 }
 
-void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx,
-                                const Geodetic& geo, const Eigen::Matrix3d& enu, bool atmosphere,
-                                SppSatellite& u) const {
+void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const Receiver& rx,
+                                bool atmosphere, SppSatellite& u) const {
   u.sat = c.sat.sat;
   u.position = c.sat.position;
   u.clock_s = c.sat.clock_s;
   u.pseudorange_m = c.pseudorange_m;
-  u.azel = azimuthElevation(enu, (c.sat.position - rx).normalized());
-  const bool models = atmosphere && rx.norm() > kMinAprioriRadius;
+  u.azel = azimuthElevation(rx.enu, (c.sat.position - rx.ecef).normalized());
+  const bool models = atmosphere && rx.ecef.norm() > kMinAprioriRadius;
   double var_iono = 0.0;
   u.iono_m = 0.0;
   if (models && o_.use_ionosphere) {
-    if (const auto iono = ionosphere(c.sat, geo, u.azel, t)) {
+    if (const auto iono = ionosphere(c.sat, rx.geo, u.azel, t)) {
       u.iono_m = *iono;
       // The factor is a fraction of the delay on GPS L1 (RTKLIB's ERR_BRDCI), whatever the
       // carrier: of the carrier's own delay it would put BeiDou's variance 3.6 % and
@@ -108,9 +111,8 @@ void MeasurementModel::evaluate(const SppCandidate& c, const GpsTime& t, const V
     }
   }
   const double sin_el = std::sin(u.azel.elevation);
-  u.tropo_m = models && o_.use_troposphere
-                  ? saastamoinenDelay(geo.lat, geo.h, u.azel.elevation, o_.atmosphere)
-                  : 0.0;
+  u.tropo_m =
+      models && o_.use_troposphere ? saastamoinenSlant(rx.tropo_zenith_m, u.azel.elevation) : 0.0;
   const double var_tropo =
       models && o_.use_troposphere ? std::pow(o_.tropo_sigma_m / (sin_el + 0.1), 2) : 0.0;
   u.corrected_pseudorange_m =

@@ -89,15 +89,12 @@ class Adjustment {
     w_.resize(rows);
     const Vec3 rx = x_.head<3>();
     const Geodetic geo = ecefToGeodetic(rx);
-    const bool remodel = !modelled_at_ || (rx - *modelled_at_).norm() > kModelRefreshM;
-    if (remodel) {
-      modelled_at_ = rx;
-      enu_ = enuRotation(geo.lat, geo.lon);
-    }
+    const bool remodel = !modelled_at_ || (rx - modelled_at_->ecef).norm() > kModelRefreshM;
+    if (remodel) modelled_at_ = model_.receiver(rx, geo);
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      if (remodel) model(set_[i], rx, geo, u);
+      if (remodel) model(set_[i], rx, u);
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
@@ -118,11 +115,11 @@ class Adjustment {
   }
 
   // The satellite's models at rx: the caller's where rx is their a priori position.
-  void model(const Candidate& c, const Vec3& rx, const Geodetic& geo, SppSatellite& u) const {
+  void model(const Candidate& c, const Vec3& rx, SppSatellite& u) const {
     if (c.model_at_apriori && atmosphere_ && aid_ && rx == aid_->apriori_ecef) {
       u = *c.model_at_apriori;
     } else {
-      model_.evaluate(c, t_, rx, geo, enu_, atmosphere_, u);
+      model_.evaluate(c, t_, *modelled_at_, atmosphere_, u);
     }
   }
 
@@ -150,8 +147,8 @@ class Adjustment {
   bool atmosphere_;
   const SppAiding* aid_;
   std::map<System, int> columns_;
-  std::optional<Vec3> modelled_at_;  // where the satellites' models were last evaluated
-  Eigen::Matrix3d enu_;              // the ENU rotation there
+  // Where the satellites' models were last evaluated.
+  std::optional<MeasurementModel::Receiver> modelled_at_;
   Eigen::VectorXd x_, v_, w_;
   Eigen::MatrixXd h_;
 };

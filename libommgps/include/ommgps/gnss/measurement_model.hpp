@@ -45,10 +45,18 @@ class MeasurementModel {
   // P + c dt_sv - I - T and its weight 1/variance (the SppOptions weighting).
   void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
                 bool atmosphere, SppSatellite& u) const;
-  // The same with rx's enuRotation(geo.lat, geo.lon) given: who evaluates many satellites
-  // from one position computes it once.
-  void evaluate(const SppCandidate& c, const GpsTime& t, const Vec3& rx, const Geodetic& geo,
-                const Eigen::Matrix3d& enu, bool atmosphere, SppSatellite& u) const;
+  // What every satellite's models from one receiver position share: its ENU rotation and
+  // zenith troposphere. Who evaluates many satellites from one position computes it once.
+  struct Receiver {
+    Vec3 ecef;
+    Geodetic geo;
+    Eigen::Matrix3d enu;
+    std::optional<double> tropo_zenith_m;
+  };
+  Receiver receiver(const Vec3& rx, const Geodetic& geo) const;
+  // The same as evaluate() above, from a receiver().
+  void evaluate(const SppCandidate& c, const GpsTime& t, const Receiver& rx, bool atmosphere,
+                SppSatellite& u) const;
   // evaluate() with the atmosphere for every candidate, in their order.
   std::vector<SppSatellite> evaluateAll(const std::vector<SppCandidate>& sats, const GpsTime& t,
                                         const Vec3& rx) const;
