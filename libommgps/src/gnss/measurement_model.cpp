@@ -32,6 +32,7 @@ double carrierHz(const SatelliteAtTransmission& s) {
 
 std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& epoch) const {
   std::vector<SppCandidate> out;
+  out.reserve(epoch.sats.size());
   std::vector<SatId> seen;  // a few tens: a vector beats a set's node per satellite
   seen.reserve(epoch.sats.size());
   for (const auto& obs : epoch.sats) {

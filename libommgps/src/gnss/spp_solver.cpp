@@ -88,9 +88,8 @@ class Adjustment {
     v_.resize(rows);
     w_.resize(rows);
     const Vec3 rx = x_.head<3>();
-    const Geodetic geo = ecefToGeodetic(rx);
     const bool remodel = !modelled_at_ || (rx - modelled_at_->ecef).norm() > kModelRefreshM;
-    if (remodel) modelled_at_ = model_.receiver(rx, geo);
+    if (remodel) modelled_at_ = model_.receiver(rx, ecefToGeodetic(rx));
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
@@ -106,6 +105,7 @@ class Adjustment {
       u.residual_m = v_[i];
     }
     if (s.height_aided) {
+      const Geodetic geo = remodel ? modelled_at_->geo : ecefToGeodetic(rx);
       const int r = rows - 1;
       h_.row(r).head<3>() << std::cos(geo.lat) * std::cos(geo.lon),
           std::cos(geo.lat) * std::sin(geo.lon), std::sin(geo.lat);
