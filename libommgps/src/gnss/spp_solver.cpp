@@ -176,7 +176,7 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
 }
 
 // Mask at the a priori position, then the N highest if asked (7.4).
-std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
+std::vector<Candidate> masked(std::vector<Candidate>&& all, const Vec3& apriori,
                               const SppOptions& o) {
   const Geodetic geo = ecefToGeodetic(apriori);
   const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
@@ -186,7 +186,7 @@ std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
         c.model_at_apriori
             ? c.model_at_apriori->azel.elevation
             : azimuthElevation(enu, (c.sat.position - apriori).normalized()).elevation;
-    if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(c);
+    if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(std::move(c));
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {
     std::partial_sort(kept.begin(), kept.begin() + o.max_satellites, kept.end(),
@@ -240,7 +240,7 @@ SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStor
 SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& satellites,
                              const NavigationStore& nav, const SppAiding* aiding,
                              const PseudorangeCorrections* corrections) const {
-  const std::vector<Candidate> all = corrected(satellites, corrections, aiding);
+  std::vector<Candidate> all = corrected(satellites, corrections, aiding);
   Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
   if (apriori.norm() < kMinAprioriRadius) {
     // Start-up (7.4): no mask, no atmosphere and no height row (its gradient needs a
@@ -249,7 +249,7 @@ SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& 
     if (!start.ok()) return start;
     apriori = start.position;
   }
-  const std::vector<Candidate> set = masked(all, apriori, options_);
+  const std::vector<Candidate> set = masked(std::move(all), apriori, options_);
   SppSolution s = Adjustment(options_, nav, t, set, true, aiding).run(apriori);
   if (!s.ok() || !(options_.validate || options_.raim_fde)) return s;
   const std::string failure = validationFailure(s, options_);

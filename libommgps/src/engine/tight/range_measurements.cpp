@@ -117,9 +117,10 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
 void RangeMeasurements::addCarrier(const gnss::SatObservation& obs, const std::string& code,
                                    const gnss::SppCandidate& c, const gnss::SppSatellite& u,
                                    double weak, std::vector<Carrier>& now) {
-  const std::string phase = "L" + code.substr(1);
-  const auto l = std::find_if(obs.signals.begin(), obs.signals.end(),
-                              [&](const auto& s) { return s.code == phase && s.value != 0.0; });
+  const std::array<char, 3> phase = {'L', code[1], code[2]};
+  const auto l = std::find_if(obs.signals.begin(), obs.signals.end(), [&](const auto& s) {
+    return std::equal(phase.begin(), phase.end(), s.code) && s.value != 0.0;
+  });
   if (l == obs.signals.end() || !std::isfinite(l->value)) return;
   const double lambda = kSpeedOfLight / gnss::carrierHz(c.sat);
   const RangeMeasurement& r = ranges_.back();

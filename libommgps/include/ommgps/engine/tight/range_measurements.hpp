@@ -20,6 +20,7 @@
 // L = lambda phi + c dt_sv + I - T. One receiver oscillator drives every system's carrier.
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -88,7 +89,7 @@ class RangeMeasurements {
   // The carrier of satellite r's selected signal at the last GNSS epoch.
   struct Carrier {
     gnss::SatId sat;
-    std::string code;  // e.g. "L1C"
+    std::array<char, 3> code;  // e.g. "L1C"
     double carrier_m = 0.0;
     Vec3 position = Vec3::Zero();
     double rate_mps = NAN;  // its range rate from Doppler, NaN without
