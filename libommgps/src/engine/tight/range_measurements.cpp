@@ -163,11 +163,16 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   out.H.setZero(rows, x.size());
   const RouteCurve::Point p = curve.at(x[kChainage]);
   const Vec3 v_rx = p.tangent * x[kSpeed];
+  // Each range and line of sight at p, which its carrier step's row takes again.
+  thread_local std::vector<double> ranges_at;
+  thread_local std::vector<Vec3> los_at;
+  ranges_at.resize(n);
+  los_at.resize(n);
   int k = n;
   for (int j = 0; j < n; ++j) {
     const RangeMeasurement& r = ranges_[j];
-    Vec3 los;
-    const double range = gnss::sagnacRange(r.position, p.ecef, &los);
+    const Vec3& los = los_at[j];
+    const double range = ranges_at[j] = gnss::sagnacRange(r.position, p.ecef, &los_at[j]);
     const int clock = kFirstClock + r.clock;
     const double along = -los.dot(p.tangent);
     out.residual[j] = r.pseudorange_m - (range + x[clock]);
@@ -189,8 +194,9 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   const int cloned_s = clonedChainageIndex(clocks_), cloned_clock = clonedClockIndex(clocks_);
   const RouteCurve::Point q = curve.at(x[cloned_s]);
   for (const CarrierStep& c : steps_) {
-    Vec3 los, los_before;
-    const double now = gnss::sagnacRange(ranges_[c.range].position, p.ecef, &los);
+    Vec3 los_before;
+    const Vec3& los = los_at[c.range];
+    const double now = ranges_at[c.range];
     const double before = gnss::sagnacRange(c.previous_position, q.ecef, &los_before);
     out.residual[k] = c.step_m - (now - before + x[kFirstClock] - x[cloned_clock]);
     out.sigma[k] = out.scale[k] = stepSigma(c, los, p);
