@@ -60,38 +60,48 @@ bool RouteCurve::within(const Interval& i, double s3) const {
   return (i.next == 1 || n[i.next - 1].s3 <= s3) && (i.next + 1 == n.size() || s3 < n[i.next].s3);
 }
 
+RouteCurve::Interval RouteCurve::lookUp(double s3) const {
+  // The segment holding s3; zero-length segments never do.
+  auto it = std::upper_bound(vertex_s3_.begin(), vertex_s3_.end(), s3);
+  std::size_t segment = it == vertex_s3_.begin() ? 0 : (it - vertex_s3_.begin()) - 1;
+  while (segment + 1 < vertex_s3_.size() && vertex_s3_[segment + 1] <= vertex_s3_[segment]) {
+    ++segment;  // s3 at a repeated vertex
+  }
+  if (segment + 1 >= vertex_s3_.size()) {  // the end of the route: its last real segment
+    segment = vertex_s3_.size() - 2;
+    while (segment > 0 && vertex_s3_[segment + 1] <= vertex_s3_[segment]) --segment;
+  }
+  const auto& n = nodes(segment);
+  const auto next = std::upper_bound(n.begin() + 1, n.end() - 1, s3,
+                                     [](double s, const Node& node) { return s < node.s3; });
+  Interval i;
+  i.segment = segment;
+  i.next = static_cast<std::size_t>(next - n.begin());
+  i.tangent = (next->ecef - (next - 1)->ecef).normalized();
+  i.left = (next - 1)->up.cross(i.tangent).normalized();
+  return i;
+}
+
 RouteCurve::Point RouteCurve::at(double s3) const {
   s3 = std::clamp(s3, 0.0, length());
-  if (!last_ || !within(*last_, s3)) {
-    // The segment holding s3; zero-length segments never do.
-    auto it = std::upper_bound(vertex_s3_.begin(), vertex_s3_.end(), s3);
-    std::size_t segment = it == vertex_s3_.begin() ? 0 : (it - vertex_s3_.begin()) - 1;
-    while (segment + 1 < vertex_s3_.size() && vertex_s3_[segment + 1] <= vertex_s3_[segment]) {
-      ++segment;  // s3 at a repeated vertex
+  if (!recent_[0] || !within(*recent_[0], s3)) {
+    if (recent_[1] && within(*recent_[1], s3)) {
+      std::swap(recent_[0], recent_[1]);
+    } else {
+      recent_[1] = recent_[0];
+      recent_[0] = lookUp(s3);
     }
-    if (segment + 1 >= vertex_s3_.size()) {  // the end of the route: its last real segment
-      segment = vertex_s3_.size() - 2;
-      while (segment > 0 && vertex_s3_[segment + 1] <= vertex_s3_[segment]) --segment;
-    }
-    const auto& n = nodes(segment);
-    const auto next = std::upper_bound(n.begin() + 1, n.end() - 1, s3,
-                                       [](double s, const Node& node) { return s < node.s3; });
-    Interval i;
-    i.segment = segment;
-    i.next = static_cast<std::size_t>(next - n.begin());
-    i.tangent = (next->ecef - (next - 1)->ecef).normalized();
-    i.left = (next - 1)->up.cross(i.tangent).normalized();
-    last_ = i;
   }
-  const auto& n = segments_[last_->segment];
-  const Node& a = n[last_->next - 1];
-  const Node& b = n[last_->next];
+  const Interval& i = *recent_[0];
+  const auto& n = segments_[i.segment];
+  const Node& a = n[i.next - 1];
+  const Node& b = n[i.next];
   const double span = b.s3 - a.s3;
   const double f = span > 0.0 ? (s3 - a.s3) / span : 0.0;
   Point p;
   p.ecef = a.ecef + f * (b.ecef - a.ecef);
-  p.tangent = last_->tangent;
-  p.left = last_->left;
+  p.tangent = i.tangent;
+  p.left = i.left;
   return p;
 }
 

@@ -7,6 +7,7 @@
 // p is linear in s between nodes at most kNodeSpacing apart along each segment, computed the
 // first time a segment is visited (a search over a long route visits them all once).
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -43,13 +44,14 @@ class RouteCurve {
     Vec3 up;
   };
   const std::vector<Node>& nodes(std::size_t segment) const;
-  // The node interval of the last at(): the search's cells and the filter's iterates come
-  // in runs within one, which then skip both look-ups and share its tangent and normal.
+  // A node interval that at() found: the search's cells and the filter's iterates come in
+  // runs within one, which then skip both look-ups and share its tangent and normal.
   struct Interval {
     std::size_t segment = 0, next = 0;  // next: the index of its end node
     Vec3 tangent, left;
   };
   bool within(const Interval& i, double s3) const;
+  Interval lookUp(double s3) const;
 
   const geo::Route& route_;
   const geo::Frames& frames_;
@@ -57,7 +59,9 @@ class RouteCurve {
   double antenna_height_m_;
   std::vector<double> vertex_s3_;
   mutable std::vector<std::vector<Node>> segments_;  // filled on first visit
-  mutable std::optional<Interval> last_;
+  // The last two intervals, the latest first: the carrier steps' rows alternate between the
+  // chainage and its clone at the last epoch.
+  mutable std::array<std::optional<Interval>, 2> recent_;
 };
 
 }  // namespace ommgps::engine
