@@ -161,6 +161,8 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   out.sigma.resize(rows);
   out.scale.resize(rows);
   out.H.setZero(rows, x.size());
+  out.columns.resize(rows);
+  const auto bit = [](int column) { return std::uint32_t{1} << column; };
   const RouteCurve::Point p = curve.at(x[kChainage]);
   const Vec3 v_rx = p.tangent * x[kSpeed];
   // Each range and line of sight at p, which its carrier step's row takes again.
@@ -181,6 +183,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.scale[j] = std::sqrt(r.scale_m * r.scale_m + route_var);
     out.H(j, kChainage) = along;
     out.H(j, clock) = 1.0;
+    out.columns[j] = bit(kChainage) | bit(clock);
     if (!r.has_rate) continue;
     const double rate =
         los.dot(r.velocity - v_rx) + sagnacRate(r.position, r.velocity, p.ecef, v_rx);
@@ -188,6 +191,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.sigma[k] = out.scale[k] = r.sigma_rate_mps;
     out.H(k, kSpeed) = along;
     out.H(k, kClockDrift) = 1.0;
+    out.columns[k] = bit(kSpeed) | bit(kClockDrift);
     ++k;
   }
   if (steps_.empty()) return;
@@ -204,6 +208,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.H(k, cloned_s) = los_before.dot(q.tangent);
     out.H(k, kFirstClock) = 1.0;
     out.H(k, cloned_clock) = -1.0;
+    out.columns[k] = bit(kChainage) | bit(cloned_s) | bit(kFirstClock) | bit(cloned_clock);
     ++k;
   }
 }

@@ -25,18 +25,23 @@ using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1
 
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
-// products' work on a state of nine and some seventy rows. The rows' columns are found
-// column by column, along H's storage, as one bit each.
+// products' work on a state of nine and some seventy rows. Where the model does not give
+// the rows' columns, they are found column by column, along H's storage, as one bit each.
+// A column given that is zero adds zeros (the residuals and H are finite where weighted).
 void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatrix& N,
                      StateVector& b) {
   const Eigen::Index n = m.H.cols(), rows = m.H.rows();
   N.setZero(n, n);
   b.setZero(n);
-  thread_local std::vector<std::uint32_t> columns;  // of each row; kept between calls
-  columns.assign(static_cast<std::size_t>(rows), 0);
-  for (Eigen::Index c = 0; c < n; ++c) {
-    for (Eigen::Index j = 0; j < rows; ++j) columns[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
+  thread_local std::vector<std::uint32_t> found;  // kept between calls
+  const bool given = m.columns.size() == static_cast<std::size_t>(rows);
+  if (!given) {
+    found.assign(static_cast<std::size_t>(rows), 0);
+    for (Eigen::Index c = 0; c < n; ++c) {
+      for (Eigen::Index j = 0; j < rows; ++j) found[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
+    }
   }
+  const std::vector<std::uint32_t>& columns = given ? m.columns : found;
   std::array<Eigen::Index, kMaxDimension> nonzero;
   for (Eigen::Index j = 0; j < rows; ++j) {
     if (w[j] == 0.0) continue;  // gated

@@ -18,6 +18,7 @@
 // time-differenced carrier phases relate to the present ones.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -53,6 +54,9 @@ struct Linearisation {
   Eigen::MatrixXd H;         // dh/dx
   Eigen::VectorXd sigma;     // > 0
   Eigen::VectorXd scale;     // > 0, the robust loss's scale of each row; empty: sigma
+  // Each row's columns of H that may be non-zero, bit c for column c: the update's normal
+  // equations visit only these. Empty: found from H.
+  std::vector<std::uint32_t> columns;
 };
 using MeasurementModelFn = std::function<void(const Eigen::VectorXd& x, Linearisation& out)>;
 
