@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/spp_correction.hpp"
 #include "ommgps/gnss/spp_solver.hpp"
@@ -324,6 +326,26 @@ TEST_F(SppSolverTest, MaskIsTakenAtTheAprioriPosition) {
   }
   EXPECT_EQ(s.nsat, above);
   EXPECT_LT(s.nsat, static_cast<int>(epoch.sats.size()));
+}
+
+// The geometry's own condition number, |N|_1 |N^-1|_1 of the converged normal matrix N (the
+// inverse of the covariance), against max_condition on either side of it.
+TEST_F(SppSolverTest, ConditionLimitOnEitherSideOfTheGeometrysCondition) {
+  SppOptions o;
+  const auto epoch = test::observe(nav_, gps(), epochTime(), truth_);
+  const SppAiding a = apriori();
+  const SppSolution good = SppSolver(o).solve(epoch, nav_, &a);
+  ASSERT_TRUE(good.ok()) << good.reason;
+  const auto norm1 = [](const Eigen::MatrixXd& m) {
+    return m.cwiseAbs().colwise().sum().maxCoeff();
+  };
+  const double condition = norm1(good.covariance.inverse()) * norm1(good.covariance);
+  ASSERT_GT(condition, 10.0);
+  o.max_condition = 2.0 * condition;
+  EXPECT_TRUE(SppSolver(o).solve(epoch, nav_, &a).ok());
+  o.max_condition = 0.1 * condition;
+  const SppSolution refused = SppSolver(o).solve(epoch, nav_, &a);
+  EXPECT_EQ(refused.status, SppStatus::SingularGeometry);
 }
 
 TEST_F(SppSolverTest, EmptyEpochSaysWhy) {
