@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
+#include "ldlt_condition.hpp"
+
 namespace ommgps::gnss {
 
 Dops dilutionOfPrecision(const std::vector<AzEl>& directions, double height_weight) {
@@ -17,7 +19,7 @@ Dops dilutionOfPrecision(const std::vector<AzEl>& directions, double height_weig
   }
   normal(2, 2) += height_weight * height_weight;
   const Eigen::LDLT<Eigen::Matrix4d> ldlt(normal);
-  if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return d;
+  if (ldlt.info() != Eigen::Success || !rcondAtLeast(normal, ldlt, 1e-12)) return d;
   const Eigen::Matrix4d q = ldlt.solve(Eigen::Matrix4d::Identity());
   d.gdop = std::sqrt(q.trace());
   d.pdop = std::sqrt(q(0, 0) + q(1, 1) + q(2, 2));

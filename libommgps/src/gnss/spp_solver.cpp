@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "ldlt_condition.hpp"
 #include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_dop.hpp"
@@ -17,36 +18,6 @@ constexpr double kMinAprioriRadius = 1e6;  // m; closer to the geocentre means "
 // farther than this: over 0.1 m of height the slant troposphere changes by about 0.1 mm
 // at 15 deg elevation, and the last iterations and the post-fit pass move far less.
 constexpr double kModelRefreshM = 0.1;
-
-// Unknowns at most: the position and one clock per system.
-constexpr int kMaxUnknowns = 3 + 7;
-
-// ldlt.rcond() >= 1 / max_condition for the normal matrix n it factored, mostly without
-// rcond()'s estimate of |n^-1|_1 (a few solves): the estimate is at most |n^-1|_1 <=
-// sqrt(size) |n^-1|_2 <= sqrt(size) trace(n^-1), where trace(n^-1) = sum_j |row j of
-// L^-1|^2 / d_j from n = P' L D L' P. Where that bound keeps the condition number within
-// half the limit, the estimate does too (its rounding is far below a factor of two).
-bool wellConditioned(const Eigen::MatrixXd& n, const Eigen::LDLT<Eigen::MatrixXd>& ldlt,
-                     double max_condition) {
-  const Eigen::Index size = n.rows();
-  if (size <= kMaxUnknowns) {
-    double norm1 = 0.0;  // |n|_1 of the lower triangle mirrored, as the LDLT reads n
-    for (Eigen::Index c = 0; c < size; ++c) {
-      norm1 = std::max(norm1, n.col(c).tail(size - c).lpNorm<1>() + n.row(c).head(c).lpNorm<1>());
-    }
-    const Eigen::MatrixXd& f = ldlt.matrixLDLT();  // L below the diagonal, D on it
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxUnknowns, kMaxUnknowns> inv =
-        Eigen::MatrixXd::Identity(size, size);  // L^-1, row by row
-    double trace = 0.0;
-    for (Eigen::Index j = 0; j < size; ++j) {
-      for (Eigen::Index k = 0; k < j; ++k)
-        inv.row(j).head(k + 1) -= f(j, k) * inv.row(k).head(k + 1);
-      trace += inv.row(j).head(j + 1).squaredNorm() / f(j, j);
-    }
-    if (norm1 * std::sqrt(static_cast<double>(size)) * trace <= 0.5 * max_condition) return true;
-  }
-  return !(ldlt.rcond() < 1.0 / max_condition);
-}
 
 // One satellite ready for the adjustment: its observation, broadcast state and correction.
 struct Candidate : SppCandidate {
@@ -85,7 +56,7 @@ class Adjustment {
       const Eigen::MatrixXd n = h_.transpose() * w_.asDiagonal() * h_;
       const Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
-          !wellConditioned(n, ldlt, o_.max_condition)) {
+          !rcondAtLeast(n, ldlt, 1.0 / o_.max_condition)) {
         return fail(s, SppStatus::SingularGeometry, "singular geometry");
       }
       const Eigen::VectorXd dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ldlt_condition.hpp"
 #include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/signal_selection.hpp"
 
@@ -61,7 +62,7 @@ std::optional<Fit> fit(const std::vector<RateRow>& rows) {
     b += r.weight * r.h.transpose() * r.y;
   }
   const Eigen::LDLT<Eigen::Matrix4d> ldlt(n);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < kMinRcond) {
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !rcondAtLeast(n, ldlt, kMinRcond)) {
     return std::nullopt;
   }
   Fit f{ldlt.solve(b)};
