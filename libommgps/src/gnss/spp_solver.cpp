@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "ldlt_condition.hpp"
 #include "ommgps/gnss/measurement_model.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_dop.hpp"
@@ -55,7 +56,7 @@ class Adjustment {
       const Eigen::MatrixXd n = h_.transpose() * w_.asDiagonal() * h_;
       const Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
-          ldlt.rcond() < 1.0 / o_.max_condition) {
+          !rcondAtLeast(n, ldlt, 1.0 / o_.max_condition)) {
         return fail(s, SppStatus::SingularGeometry, "singular geometry");
       }
       const Eigen::VectorXd dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
@@ -88,16 +89,12 @@ class Adjustment {
     v_.resize(rows);
     w_.resize(rows);
     const Vec3 rx = x_.head<3>();
-    const Geodetic geo = ecefToGeodetic(rx);
-    const bool remodel = !modelled_at_ || (rx - *modelled_at_).norm() > kModelRefreshM;
-    if (remodel) {
-      modelled_at_ = rx;
-      enu_ = enuRotation(geo.lat, geo.lon);
-    }
+    const bool remodel = !modelled_at_ || (rx - modelled_at_->ecef).norm() > kModelRefreshM;
+    if (remodel) modelled_at_ = model_.receiver(rx, ecefToGeodetic(rx));
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      if (remodel) model(set_[i], rx, geo, u);
+      if (remodel) model(set_[i], rx, u);
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
@@ -109,6 +106,7 @@ class Adjustment {
       u.residual_m = v_[i];
     }
     if (s.height_aided) {
+      const Geodetic geo = remodel ? modelled_at_->geo : ecefToGeodetic(rx);
       const int r = rows - 1;
       h_.row(r).head<3>() << std::cos(geo.lat) * std::cos(geo.lon),
           std::cos(geo.lat) * std::sin(geo.lon), std::sin(geo.lat);
@@ -118,11 +116,11 @@ class Adjustment {
   }
 
   // The satellite's models at rx: the caller's where rx is their a priori position.
-  void model(const Candidate& c, const Vec3& rx, const Geodetic& geo, SppSatellite& u) const {
+  void model(const Candidate& c, const Vec3& rx, SppSatellite& u) const {
     if (c.model_at_apriori && atmosphere_ && aid_ && rx == aid_->apriori_ecef) {
       u = *c.model_at_apriori;
     } else {
-      model_.evaluate(c, t_, rx, geo, enu_, atmosphere_, u);
+      model_.evaluate(c, t_, *modelled_at_, atmosphere_, u);
     }
   }
 
@@ -150,8 +148,8 @@ class Adjustment {
   bool atmosphere_;
   const SppAiding* aid_;
   std::map<System, int> columns_;
-  std::optional<Vec3> modelled_at_;  // where the satellites' models were last evaluated
-  Eigen::Matrix3d enu_;              // the ENU rotation there
+  // Where the satellites' models were last evaluated.
+  std::optional<MeasurementModel::Receiver> modelled_at_;
   Eigen::VectorXd x_, v_, w_;
   Eigen::MatrixXd h_;
 };
@@ -179,7 +177,7 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
 }
 
 // Mask at the a priori position, then the N highest if asked (7.4).
-std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
+std::vector<Candidate> masked(std::vector<Candidate>&& all, const Vec3& apriori,
                               const SppOptions& o) {
   const Geodetic geo = ecefToGeodetic(apriori);
   const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
@@ -189,7 +187,7 @@ std::vector<Candidate> masked(std::vector<Candidate> all, const Vec3& apriori,
         c.model_at_apriori
             ? c.model_at_apriori->azel.elevation
             : azimuthElevation(enu, (c.sat.position - apriori).normalized()).elevation;
-    if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(c);
+    if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(std::move(c));
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {
     std::partial_sort(kept.begin(), kept.begin() + o.max_satellites, kept.end(),
@@ -243,7 +241,7 @@ SppSolution SppSolver::solve(const ObservationEpoch& epoch, const NavigationStor
 SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& satellites,
                              const NavigationStore& nav, const SppAiding* aiding,
                              const PseudorangeCorrections* corrections) const {
-  const std::vector<Candidate> all = corrected(satellites, corrections, aiding);
+  std::vector<Candidate> all = corrected(satellites, corrections, aiding);
   Vec3 apriori = aiding ? aiding->apriori_ecef : Vec3::Zero();
   if (apriori.norm() < kMinAprioriRadius) {
     // Start-up (7.4): no mask, no atmosphere and no height row (its gradient needs a
@@ -252,7 +250,7 @@ SppSolution SppSolver::solve(const GpsTime& t, const std::vector<SppCandidate>& 
     if (!start.ok()) return start;
     apriori = start.position;
   }
-  const std::vector<Candidate> set = masked(all, apriori, options_);
+  const std::vector<Candidate> set = masked(std::move(all), apriori, options_);
   SppSolution s = Adjustment(options_, nav, t, set, true, aiding).run(apriori);
   if (!s.ok() || !(options_.validate || options_.raim_fde)) return s;
   const std::string failure = validationFailure(s, options_);

@@ -117,9 +117,10 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
 void RangeMeasurements::addCarrier(const gnss::SatObservation& obs, const std::string& code,
                                    const gnss::SppCandidate& c, const gnss::SppSatellite& u,
                                    double weak, std::vector<Carrier>& now) {
-  const std::string phase = "L" + code.substr(1);
-  const auto l = std::find_if(obs.signals.begin(), obs.signals.end(),
-                              [&](const auto& s) { return s.code == phase && s.value != 0.0; });
+  const std::array<char, 3> phase = {'L', code[1], code[2]};
+  const auto l = std::find_if(obs.signals.begin(), obs.signals.end(), [&](const auto& s) {
+    return std::equal(phase.begin(), phase.end(), s.code) && s.value != 0.0;
+  });
   if (l == obs.signals.end() || !std::isfinite(l->value)) return;
   const double lambda = kSpeedOfLight / gnss::carrierHz(c.sat);
   const RangeMeasurement& r = ranges_.back();
@@ -162,13 +163,20 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   out.H.setZero(rows, x.size());
   out.offset.setZero(rows);
   out.offset_var.setZero(rows);
+  out.columns.resize(rows);
+  const auto bit = [](int column) { return std::uint32_t{1} << column; };
   const RouteCurve::Point p = curve.at(x[kChainage]);
   const Vec3 v_rx = p.tangent * x[kSpeed];
+  // Each range and line of sight at p, which its carrier step's row takes again.
+  thread_local std::vector<double> ranges_at;
+  thread_local std::vector<Vec3> los_at;
+  ranges_at.resize(n);
+  los_at.resize(n);
   int k = n;
   for (int j = 0; j < n; ++j) {
     const RangeMeasurement& r = ranges_[j];
-    Vec3 los;
-    const double range = gnss::sagnacRange(r.position, p.ecef, &los);
+    const Vec3& los = los_at[j];
+    const double range = ranges_at[j] = gnss::sagnacRange(r.position, p.ecef, &los_at[j]);
     const int clock = kFirstClock + r.clock;
     const double along = -los.dot(p.tangent);
     out.residual[j] = r.pseudorange_m - (range + x[clock]);
@@ -179,6 +187,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.offset_var[j] = route_var;
     out.H(j, kChainage) = along;
     out.H(j, clock) = 1.0;
+    out.columns[j] = bit(kChainage) | bit(clock);
     if (!r.has_rate) continue;
     const double rate =
         los.dot(r.velocity - v_rx) + sagnacRate(r.position, r.velocity, p.ecef, v_rx);
@@ -186,14 +195,16 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.sigma[k] = out.scale[k] = r.sigma_rate_mps;
     out.H(k, kSpeed) = along;
     out.H(k, kClockDrift) = 1.0;
+    out.columns[k] = bit(kSpeed) | bit(kClockDrift);
     ++k;
   }
   if (steps_.empty()) return;
   const int cloned_s = clonedChainageIndex(clocks_), cloned_clock = clonedClockIndex(clocks_);
   const RouteCurve::Point q = curve.at(x[cloned_s]);
   for (const CarrierStep& c : steps_) {
-    Vec3 los, los_before;
-    const double now = gnss::sagnacRange(ranges_[c.range].position, p.ecef, &los);
+    Vec3 los_before;
+    const Vec3& los = los_at[c.range];
+    const double now = ranges_at[c.range];
     const double before = gnss::sagnacRange(c.previous_position, q.ecef, &los_before);
     out.residual[k] = c.step_m - (now - before + x[kFirstClock] - x[cloned_clock]);
     out.sigma[k] = out.scale[k] = stepSigma(c, los, p);
@@ -202,6 +213,7 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
     out.H(k, kFirstClock) = 1.0;
     out.H(k, cloned_clock) = -1.0;
     out.offset[k] = los_before.dot(q.left) - los.dot(p.left);
+    out.columns[k] = bit(kChainage) | bit(cloned_s) | bit(kFirstClock) | bit(cloned_clock);
     ++k;
   }
 }
@@ -298,13 +310,15 @@ double profiledCost(std::vector<std::pair<double, double>>& values, double c) {
 // The speed along the route that the range rates give at tangent t, with the clock drift
 // profiled out (weighted least squares), held at zero or more: a vehicle does not travel its
 // route backwards, which tells a street passed twice apart by the direction of travel.
-double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const RouteCurve::Point& p) {
+// los: each range's unit line of sight.
+double forwardSpeed(const std::vector<RangeMeasurement>& ranges, const std::vector<Vec3>& los,
+                    const RouteCurve::Point& p) {
   double sw = 0, sa = 0, sb = 0, saa = 0, sab = 0;  // rate = a v + d, a = -e't
-  for (const auto& r : ranges) {
+  for (std::size_t j = 0; j < ranges.size(); ++j) {
+    const RangeMeasurement& r = ranges[j];
     if (!r.has_rate) continue;
-    const Vec3 los = (r.position - p.ecef).normalized();
     const double w = 1.0 / (r.sigma_rate_mps * r.sigma_rate_mps);
-    const double a = -los.dot(p.tangent), b = r.range_rate_mps - los.dot(r.velocity);
+    const double a = -los[j].dot(p.tangent), b = r.range_rate_mps - los[j].dot(r.velocity);
     sw += w;
     sa += w * a;
     sb += w * b;
@@ -323,17 +337,23 @@ double RangeMeasurements::searchCost(const RouteCurve& curve, double s) const {
   // Called for every cell of the search: the buffers keep their storage between calls.
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
   thread_local std::vector<std::pair<double, double>> rates;
+  thread_local std::vector<double> range;
+  thread_local std::vector<Vec3> los;  // the speed's and the residuals'
   by_clock.resize(clocks_);
   for (auto& values : by_clock) values.clear();
   rates.clear();
-  const double v = forwardSpeed(ranges_, p);
-  for (const auto& r : ranges_) {
-    Vec3 los;
-    const double range = gnss::sagnacRange(r.position, p.ecef, &los);
-    const double var = r.sigma_m * r.sigma_m + routeSigma2(los, p);
-    by_clock[r.clock].push_back({r.pseudorange_m - range, 1.0 / var});
+  range.resize(ranges_.size());
+  los.resize(ranges_.size());
+  for (std::size_t j = 0; j < ranges_.size(); ++j) {
+    range[j] = gnss::sagnacRange(ranges_[j].position, p.ecef, &los[j]);
+  }
+  const double v = forwardSpeed(ranges_, los, p);
+  for (std::size_t j = 0; j < ranges_.size(); ++j) {
+    const RangeMeasurement& r = ranges_[j];
+    const double var = r.sigma_m * r.sigma_m + routeSigma2(los[j], p);
+    by_clock[r.clock].push_back({r.pseudorange_m - range[j], 1.0 / var});
     if (r.has_rate) {
-      rates.push_back({r.range_rate_mps - los.dot(r.velocity - p.tangent * v),
+      rates.push_back({r.range_rate_mps - los[j].dot(r.velocity - p.tangent * v),
                        1.0 / (r.sigma_rate_mps * r.sigma_rate_mps)});
     }
   }

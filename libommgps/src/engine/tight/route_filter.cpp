@@ -1,7 +1,10 @@
 #include "ommgps/engine/tight/route_filter.hpp"
 
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -12,28 +15,75 @@ namespace {
 // they are, so further iterations would not change the update.
 constexpr double kConverged = 1e-5;
 
+// One clock per system at most (G, R, E, C, J, S, I): within this bound the update's
+// matrices live on the stack, where the heap's allocations cost as much as their small
+// products (a state of nine, an update of five passes).
+constexpr int kMaxClocks = 7;
+constexpr int kMaxDimension = clonedClockIndex(kMaxClocks) + 1;
+using StateMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDimension, kMaxDimension>;
+using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1>;
+
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
-// products' work on a state of nine and some seventy rows.
-void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, Eigen::MatrixXd& N,
-                     Eigen::VectorXd& b) {
-  const Eigen::Index n = m.H.cols();
+// products' work on a state of nine and some seventy rows. Where the model does not give
+// the rows' columns, they are found column by column, along H's storage, as one bit each.
+// A column given that is zero adds zeros (the residuals and H are finite where weighted).
+void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatrix& N,
+                     StateVector& b) {
+  const Eigen::Index n = m.H.cols(), rows = m.H.rows();
   N.setZero(n, n);
   b.setZero(n);
-  std::vector<Eigen::Index> nonzero;
-  nonzero.reserve(static_cast<std::size_t>(n));
-  for (Eigen::Index j = 0; j < m.H.rows(); ++j) {
-    if (w[j] == 0.0) continue;  // gated
-    nonzero.clear();
+  thread_local std::vector<std::uint32_t> found;  // kept between calls
+  const bool given = m.columns.size() == static_cast<std::size_t>(rows);
+  if (!given) {
+    found.assign(static_cast<std::size_t>(rows), 0);
     for (Eigen::Index c = 0; c < n; ++c) {
-      if (m.H(j, c) != 0.0) nonzero.push_back(c);
-    }
-    for (const Eigen::Index a : nonzero) {
-      const double wa = w[j] * m.H(j, a);
-      b[a] += wa * m.residual[j];
-      for (const Eigen::Index c : nonzero) N(a, c) += wa * m.H(j, c);
+      for (Eigen::Index j = 0; j < rows; ++j) found[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
     }
   }
+  const std::vector<std::uint32_t>& columns = given ? m.columns : found;
+  std::array<Eigen::Index, kMaxDimension> nonzero;
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    if (w[j] == 0.0) continue;  // gated
+    int count = 0;
+    for (std::uint32_t bits = columns[j]; bits != 0; bits &= bits - 1) {
+      nonzero[count++] = __builtin_ctz(bits);
+    }
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Index a = nonzero[i];
+      const double wa = w[j] * m.H(j, a);
+      b[a] += wa * m.residual[j];
+      for (int k = 0; k < count; ++k) N(a, nonzero[k]) += wa * m.H(j, nonzero[k]);
+    }
+  }
+}
+
+// e+ = (I - K H) e + K (J offset + v) with the final gain K = P+ H' W, where
+// I - K H = P+ info_pred and K R K' = P+ H' W H P+ (R the rows' variance without the
+// offset's share, times error_factor). With a = info_pred c and g = H' W J:
+//   B+ = P+ (info_pred B info_pred + factor H' W H + a g' + g a' + var g g') P+,
+//   c+ = P+ (a + var g),
+// var the offset's variance.
+void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMatrix& P,
+                 const StateMatrix& info, const StateMatrix& info_pred, double error_factor,
+                 double var, Gaussian& state) {
+  StateMatrix white = info - info_pred;
+  StateVector g = StateVector::Zero(P.rows());
+  if (m.offset.size() > 0) {
+    // Each row's own share of its variance, without the offset's.
+    const Eigen::VectorXd own =
+        (1.0 - m.offset_var.array() / m.sigma.array().square()).max(0.0).matrix();
+    StateVector unused;
+    normalEquations(m, w.cwiseProduct(own), white, unused);
+    g = m.H.transpose() * w.cwiseProduct(m.offset);
+  }
+  const StateVector a = info_pred * state.offset_cov;
+  state.B = P *
+            (info_pred * state.B * info_pred + error_factor * white + a * g.transpose() +
+             g * a.transpose() + var * g * g.transpose()) *
+            P;
+  state.offset_cov = P * (a + var * g);
 }
 
 }  // namespace
@@ -50,6 +100,7 @@ void restartElement(Gaussian& g, int i, double variance) {
 
 RouteFilter::RouteFilter(int clocks, const TightParameters& params, TurnFn turn)
     : clocks_(clocks), p_(params), turn_(std::move(turn)) {
+  if (clocks > kMaxClocks) throw std::invalid_argument("more clocks than systems");
   const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
   state_.x = Eigen::VectorXd::Zero(n);
   state_.P = Eigen::MatrixXd::Identity(n, n);
@@ -138,15 +189,17 @@ double RouteFilter::weight(double u) const {
 
 UpdateResult RouteFilter::update(const MeasurementModelFn& model,
                                  const std::optional<Eigen::VectorXd>& start, double error_factor) {
-  const Eigen::VectorXd& x_pred = state_.x;
-  const Eigen::LDLT<Eigen::MatrixXd> prior(state_.P);
-  const Eigen::MatrixXd info_pred =
-      prior.solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
-  Eigen::VectorXd x = start ? *start : x_pred;
+  const Eigen::Index n = dimension();
+  const StateVector x_pred = state_.x;
+  const StateMatrix identity = StateMatrix::Identity(n, n);
+  Eigen::LDLT<StateMatrix> ldlt(StateMatrix(state_.P));
+  const StateMatrix info_pred = ldlt.solve(identity);
+  Eigen::VectorXd x = start ? *start : state_.x;
   Linearisation m;
   UpdateResult r;
-  Eigen::MatrixXd info;
-  Eigen::VectorXd b, w;
+  StateMatrix info;
+  StateVector b;
+  Eigen::VectorXd w;
   bool converged = false;
   for (int it = 0; it <= p_.irls_iterations; ++it) {
     model(x, m);
@@ -164,48 +217,21 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     // The last pass only refreshes weights and info: after the iterations, or once a step
     // moved no element by more than kConverged.
     if (it == p_.irls_iterations || converged) break;
-    const Eigen::VectorXd step = info.ldlt().solve(b - info_pred * (x - x_pred));
+    const StateVector step = ldlt.compute(info).solve(b - info_pred * (x - x_pred));
     x += step;
     converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
   r.residual = m.residual;
-  const Eigen::MatrixXd P = info.ldlt().solve(Eigen::MatrixXd::Identity(dimension(), dimension()));
+  const StateMatrix P = ldlt.compute(info).solve(identity);
   if (!x.allFinite() || !P.allFinite()) {  // a degenerate update: keep the prediction
     r.weight.setZero();
     r.used.assign(r.used.size(), false);
     return r;
   }
-  updateBound(m, w, P, info, info_pred, error_factor);
+  updateBound(m, w, P, info, info_pred, error_factor, p_.route_sigma_m * p_.route_sigma_m, state_);
   state_.x = x;
   state_.P = P;
   return r;
-}
-
-// e+ = (I - K H) e + K (J offset + v) with the final gain K = P+ H' W, where
-// I - K H = P+ info_pred and K R K' = P+ H' W H P+ (R the rows' variance without the
-// offset's share, times error_factor). With a = info_pred c and g = H' W J:
-//   B+ = P+ (info_pred B info_pred + factor H' W H + a g' + g a' + var g g') P+,
-//   c+ = P+ (a + var g).
-void RouteFilter::updateBound(const Linearisation& m, const Eigen::VectorXd& w,
-                              const Eigen::MatrixXd& P, const Eigen::MatrixXd& info,
-                              const Eigen::MatrixXd& info_pred, double error_factor) {
-  const double var = p_.route_sigma_m * p_.route_sigma_m;
-  Eigen::MatrixXd white = info - info_pred;
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(dimension());
-  if (m.offset.size() > 0) {
-    // Each row's own share of its variance, without the offset's.
-    const Eigen::VectorXd own =
-        (1.0 - m.offset_var.array() / m.sigma.array().square()).max(0.0).matrix();
-    Eigen::VectorXd unused;
-    normalEquations(m, w.cwiseProduct(own), white, unused);
-    g = m.H.transpose() * w.cwiseProduct(m.offset);
-  }
-  const Eigen::VectorXd a = info_pred * state_.offset_cov;
-  state_.B = P *
-             (info_pred * state_.B * info_pred + error_factor * white + a * g.transpose() +
-              g * a.transpose() + var * g * g.transpose()) *
-             P;
-  state_.offset_cov = P * (a + var * g);
 }
 
 }  // namespace ommgps::engine

@@ -18,6 +18,7 @@
 // time-differenced carrier phases relate to the present ones.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -63,6 +64,9 @@ struct Linearisation {
   // offset instead of as new at every epoch); empty: no row sees the line's offset.
   Eigen::VectorXd offset;
   Eigen::VectorXd offset_var;
+  // Each row's columns of H that may be non-zero, bit c for column c: the update's normal
+  // equations visit only these. Empty: found from H.
+  std::vector<std::uint32_t> columns;
 };
 using MeasurementModelFn = std::function<void(const Eigen::VectorXd& x, Linearisation& out)>;
 
@@ -112,9 +116,6 @@ class RouteFilter {
   double weight(double u) const;
   void predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
-  void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const Eigen::MatrixXd& P,
-                   const Eigen::MatrixXd& info, const Eigen::MatrixXd& info_pred,
-                   double error_factor);
 
   int clocks_;
   const TightParameters& p_;
