@@ -68,15 +68,16 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
 void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMatrix& P,
                  const StateMatrix& info, const StateMatrix& info_pred, double error_factor,
                  double var, Gaussian& state) {
-  StateMatrix white = info - info_pred;
+  StateMatrix white;  // H' W H over the rows' own share of their variance
   StateVector g = StateVector::Zero(P.rows());
   if (m.offset.size() > 0) {
-    // Each row's own share of its variance, without the offset's.
     const Eigen::VectorXd own =
         (1.0 - m.offset_var.array() / m.sigma.array().square()).max(0.0).matrix();
     StateVector unused;
     normalEquations(m, w.cwiseProduct(own), white, unused);
     g = m.H.transpose() * w.cwiseProduct(m.offset);
+  } else {
+    white = info - info_pred;  // no row sees the offset: all of it is their own
   }
   const StateVector a = info_pred * state.offset_cov;
   state.B = P *

@@ -392,7 +392,7 @@ void TightEstimator::State::describe(EpochSolution& out, int nsat_used) const {
 
 void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) const {
   if (!sink) return;
-  // The smoothed B, by the filter's gains, may fall below the smoothed P: the bound is
+  // The smoothed B, by the smoother's gains, may fall below the smoothed P: the bound is
   // never tighter than the smoother's own covariance.
   const double along_var =
       std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
