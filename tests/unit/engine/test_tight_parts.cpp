@@ -398,6 +398,37 @@ TEST(ChainageSearch, TellsTheTwoLegsOfAStreetPassedTwiceApartByTheMotion) {
   EXPECT_NEAR(once.peak(120.0, 10.0).mass, 0.5, 0.01);
 }
 
+// A 20 km route at 1 m cells with a robust cost that grows slowly away from the truth, as
+// the pseudoranges' Cauchy cost does. The search takes most blocks' cost once, yet its peak
+// is the one of the posterior computed here cell by cell.
+TEST(ChainageSearch, TakesTheCostCellByCellOnlyNearTheMode) {
+  const double truth = 12345.6;
+  int calls = 0;
+  const auto cost = [&](double s) {
+    ++calls;
+    return 20.0 * std::log1p(std::pow((s - truth) / 3.0, 2));
+  };
+  ChainageSearch search(0.0, 20000.0, 1.0);
+  search.observe(cost);
+  EXPECT_LT(calls, 20000 / 6);
+  double mass = 0.0, mean = 0.0, m2 = 0.0, total = 0.0;
+  const double best = cost(truth - 0.1);  // the cell nearest the truth, centre 12345.5
+  for (int i = 0; i < 20000; ++i) {
+    const double s = i + 0.5, p = std::exp(best - cost(s));
+    total += p;
+    if (std::fabs(s - 12345.5) > 10.0) continue;
+    mass += p;
+    mean += p * s;
+    m2 += p * s * s;
+  }
+  mean /= mass;
+  const auto peak = search.peak(search.mode(), 10.0);
+  EXPECT_DOUBLE_EQ(search.mode(), 12345.5);
+  EXPECT_NEAR(peak.mass, mass / total, 1e-12);
+  EXPECT_NEAR(peak.mean, mean, 1e-9);
+  EXPECT_NEAR(peak.sigma, std::sqrt(m2 / mass - mean * mean + 1.0 / 12.0), 1e-6);
+}
+
 // A random walk observed directly: with a lag longer than the trip the block smoother is
 // the full RTS smoother, computed here by its textbook recursion over the whole series.
 TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {

@@ -48,14 +48,35 @@ void ChainageSearch::move(double ds, double sigma) {
 }
 
 void ChainageSearch::observe(const std::function<double(double s)>& cost) {
+  const std::size_t n = p_.size();
   std::vector<double>& logp = scratch_;
-  logp.resize(p_.size());
+  logp.resize(n);
+  // Coarse: each block's cost at its middle cell stands for all of its cells.
+  block_best_.clear();
   double best = -INFINITY;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    logp[i] = p_[i] > 0.0 ? std::log(p_[i]) - cost(centre(i)) : -INFINITY;
-    best = std::max(best, logp[i]);
+  for (std::size_t b = 0; b < n; b += kBlockCells) {
+    const std::size_t e = std::min(n, b + kBlockCells);
+    double prior = -INFINITY;
+    for (std::size_t i = b; i < e; ++i) {
+      logp[i] = p_[i] > 0.0 ? std::log(p_[i]) : -INFINITY;
+      prior = std::max(prior, logp[i]);
+    }
+    const std::size_t mid = b + (e - b) / 2;
+    const double c = prior > -INFINITY ? cost(centre(mid)) : 0.0;
+    for (std::size_t i = b; i < e; ++i) logp[i] -= c;
+    block_best_.push_back(prior - c);
+    best = std::max(best, prior - c);
   }
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  // Fine: cell by cell in the blocks that may hold the mode or any mass near it.
+  for (std::size_t k = 0; k < block_best_.size(); ++k) {
+    if (!(block_best_[k] >= best - kRefineMargin)) continue;
+    const std::size_t b = k * kBlockCells, e = std::min(n, b + kBlockCells), mid = b + (e - b) / 2;
+    for (std::size_t i = b; i < e; ++i) {
+      if (i != mid && p_[i] > 0.0) logp[i] = std::log(p_[i]) - cost(centre(i));
+    }
+  }
+  best = *std::max_element(logp.begin(), logp.end());
+  for (std::size_t i = 0; i < n; ++i) {
     const double d = logp[i] - best;
     p_[i] = d > -700.0 ? std::exp(d) : 0.0;  // below exp's range: nothing left there
   }

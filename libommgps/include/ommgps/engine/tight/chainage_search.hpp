@@ -5,6 +5,7 @@
 // robust cost at every cell. The filter starts once one mode holds most of the mass; a route
 // that passes the same street twice keeps two modes until the motion tells them apart.
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -19,7 +20,12 @@ class ChainageSearch {
   // The vehicle moved by ds (m) with a sigma (m): shift and Gaussian blur.
   void move(double ds, double sigma);
   // Adds -cost(s) to the log posterior of every cell, s its centre. cost is a negative
-  // log-likelihood (up to a constant).
+  // log-likelihood (up to a constant). It is taken first once per block of kBlockCells, then
+  // cell by cell only in the blocks within kRefineMargin of the best: elsewhere the block's
+  // one cost stands for its cells, whose posterior is then below e^-kRefineMargin of the
+  // mode's, less the cost's spread over a block (2-6 on the sample routes' first epochs).
+  // On a long route that is most blocks: the start-up search of the 154 km benchmark route
+  // refines 60 of its 19276 blocks, and so takes 1 cost in 8.
   void observe(const std::function<double(double s)>& cost);
 
   double mode() const;  // m, the cell of the highest posterior
@@ -34,9 +40,13 @@ class ChainageSearch {
   double centre(std::size_t i) const { return s_min_ + (static_cast<double>(i) + 0.5) * cell_; }
   void normalise();
 
+  static constexpr std::size_t kBlockCells = 8;
+  static constexpr double kRefineMargin = 60.0;  // log-likelihood
+
   double s_min_, cell_;
   std::vector<double> p_;  // probabilities, summing to 1
   std::vector<double> scratch_;
+  std::vector<double> block_best_;  // each block's highest log posterior, from its one cost
   int observations_ = 0;
 };
 
