@@ -15,15 +15,6 @@ namespace {
 // they are, so further iterations would not change the update.
 constexpr double kConverged = 1e-5;
 
-// One clock per system at most (G, R, E, C, J, S, I): within this bound the update's
-// matrices live on the stack, where the heap's allocations cost as much as their small
-// products (a state of nine, an update of five passes).
-constexpr int kMaxClocks = 7;
-constexpr int kMaxDimension = clonedClockIndex(kMaxClocks) + 1;
-using StateMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDimension, kMaxDimension>;
-using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1>;
-
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
 // products' work on a state of nine and some seventy rows. Where the model does not give
@@ -80,17 +71,16 @@ void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMa
     white = info - info_pred;  // no row sees the offset: all of it is their own
   }
   const StateVector a = info_pred * state.offset_cov;
-  state.B = P *
-            (info_pred * state.B * info_pred + error_factor * white + a * g.transpose() +
-             g * a.transpose() + var * g * g.transpose()) *
-            P;
+  const StateMatrix inner = sandwich(info_pred, state.B, info_pred) + error_factor * white +
+                            a * g.transpose() + g * a.transpose() + var * g * g.transpose();
+  state.B = sandwich(P, inner, P);
   state.offset_cov = P * (a + var * g);
 }
 
 }  // namespace
 
 void restartElement(Gaussian& g, int i, double variance) {
-  for (Eigen::MatrixXd* m : {&g.P, &g.B}) {
+  for (StateMatrix* m : {&g.P, &g.B}) {
     if (m->size() == 0) continue;
     m->row(i).setZero();
     m->col(i).setZero();
@@ -103,23 +93,23 @@ RouteFilter::RouteFilter(int clocks, const TightParameters& params, TurnFn turn)
     : clocks_(clocks), p_(params), turn_(std::move(turn)) {
   if (clocks > kMaxClocks) throw std::invalid_argument("more clocks than systems");
   const int n = clocks > 0 ? clonedClockIndex(clocks) + 1 : kClockDrift;
-  state_.x = Eigen::VectorXd::Zero(n);
-  state_.P = Eigen::MatrixXd::Identity(n, n);
+  state_.x = StateVector::Zero(n);
+  state_.P = StateMatrix::Identity(n, n);
   state_.B = state_.P;
-  state_.offset_cov = Eigen::VectorXd::Zero(n);
+  state_.offset_cov = StateVector::Zero(n);
 }
 
 void RouteFilter::reset(const Gaussian& g) {
   state_ = g;
   if (state_.B.size() == 0) state_.B = g.P;
-  if (state_.offset_cov.size() == 0) state_.offset_cov = Eigen::VectorXd::Zero(g.x.size());
+  if (state_.offset_cov.size() == 0) state_.offset_cov = StateVector::Zero(g.x.size());
 }
 
-Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool clone) {
+StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone) {
   const int n = dimension();
   const double from_s = state_.x[kChainage];
-  Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+  StateMatrix F = StateMatrix::Identity(n, n);
+  StateMatrix Q = StateMatrix::Zero(n, n);
   if (dd) {
     // s += scale * dd; the speed is the step's, refined by Doppler.
     F(kChainage, kScale) = *dd;
@@ -147,7 +137,7 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
-  state_.P = F * state_.P * F.transpose() + Q;
+  state_.P = sandwich(F, state_.P, F) + Q;
   const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;
   // At a bend the vehicle drives offset x turn more or less than the line. B counts that
   // exactly; the filter lets the chainage slip by a share of it, so that the pseudoranges
@@ -163,14 +153,14 @@ Eigen::MatrixXd RouteFilter::predict(double dt, std::optional<double> dd, bool c
 // where c = cov(e, offset), G = -turn on the chainage (a vehicle `offset` left of the line
 // drives offset x turn less than it at a left bend) and on the odometer's speed, and
 // phi = exp(-|ds| / route_error_length_m).
-void RouteFilter::predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double turn,
+void RouteFilter::predictBound(const StateMatrix& F, const StateMatrix& Q, double turn,
                                double moved_m, std::optional<double> dd, double dt) {
   const double var = p_.route_sigma_m * p_.route_sigma_m;
-  Eigen::VectorXd G = Eigen::VectorXd::Zero(dimension());
+  StateVector G = StateVector::Zero(dimension());
   G[kChainage] = -turn;
   if (dd) G[kSpeed] = -turn / dt;
-  const Eigen::VectorXd Fc = F * state_.offset_cov;
-  state_.B = F * state_.B * F.transpose() + Q + Fc * G.transpose() + G * Fc.transpose() +
+  const StateVector Fc = F * state_.offset_cov;
+  state_.B = sandwich(F, state_.B, F) + Q + Fc * G.transpose() + G * Fc.transpose() +
              var * G * G.transpose();
   const double phi = std::exp(-moved_m / p_.route_error_length_m);
   state_.offset_cov = phi * (Fc + var * G);
@@ -195,7 +185,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   const StateMatrix identity = StateMatrix::Identity(n, n);
   Eigen::LDLT<StateMatrix> ldlt(StateMatrix(state_.P));
   const StateMatrix info_pred = ldlt.solve(identity);
-  Eigen::VectorXd x = start ? *start : state_.x;
+  Eigen::VectorXd x = start ? *start : Eigen::VectorXd(state_.x);
   Linearisation m;
   UpdateResult r;
   StateMatrix info;

@@ -434,7 +434,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (prev_odometer && in.odometer_m) dd = *in.odometer_m - *prev_odometer;
   out.dd_m = dd;
 
-  Eigen::MatrixXd F;
+  StateMatrix F;
   Gaussian predicted;
   if (running) {
     F = filter.predict(dt, dd, prev_observed);

@@ -33,7 +33,7 @@ class BlockSmoother {
   }
   // The next epoch: F the transition from the previous one, predicted its prediction.
   void add(const GpsTime& t, const Gaussian& filtered, const Gaussian& predicted,
-           const Eigen::MatrixXd& F, Payload payload) {
+           const StateMatrix& F, Payload payload) {
     held_.push_back({t, filtered, predicted, F, {}, std::move(payload)});
     if (held_.back().t - held_.front().t >= 2 * lag_s_) deliver(held_.back().t - lag_s_);
   }
@@ -47,8 +47,8 @@ class BlockSmoother {
   struct Epoch {
     GpsTime t;
     Gaussian filtered, predicted;  // predicted: from the previous epoch (none for the first)
-    Eigen::MatrixXd F;
-    Eigen::MatrixXd G;  // gain towards the next epoch, computed once
+    StateMatrix F;
+    StateMatrix G;  // gain towards the next epoch, computed once
     Payload payload;
   };
 
@@ -61,13 +61,14 @@ class BlockSmoother {
       Epoch& e = held_[k];
       const Epoch& next = held_[k + 1];
       if (e.G.size() == 0) {
-        e.G = next.predicted.P.ldlt().solve(next.F * e.filtered.P).transpose();
+        const StateMatrix FP = next.F.lazyProduct(e.filtered.P);
+        e.G = next.predicted.P.ldlt().solve(FP).transpose();
       }
       Gaussian prev;
       prev.x = e.filtered.x + e.G * (s.x - next.predicted.x);
-      prev.P = e.filtered.P + e.G * (s.P - next.predicted.P) * e.G.transpose();
+      prev.P = e.filtered.P + sandwich(e.G, s.P - next.predicted.P, e.G);
       if (e.filtered.B.size() > 0 && s.B.size() > 0 && next.predicted.B.size() > 0) {
-        prev.B = e.filtered.B + e.G * (s.B - next.predicted.B) * e.G.transpose();
+        prev.B = e.filtered.B + sandwich(e.G, s.B - next.predicted.B, e.G);
       }
       s = std::move(prev);
       smoothed[k] = s;

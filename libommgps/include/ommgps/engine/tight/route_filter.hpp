@@ -36,18 +36,34 @@ constexpr int clonedClockIndex(int clocks) {
   return kFirstClock + clocks + 1;
 }
 
+// One clock per system at most (G, R, E, C, J, S, I). Within this bound the filter's and the
+// smoother's matrices live on the stack, where the heap's allocations would cost as much as
+// their small products (a state of nine).
+constexpr int kMaxClocks = 7;
+constexpr int kMaxDimension = clonedClockIndex(kMaxClocks) + 1;
+using StateMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDimension, kMaxDimension>;
+using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDimension, 1>;
+
+// a m b', coefficient by coefficient: at a state of nine that is quicker than the blocked
+// product Eigen would choose (from 20 rows + columns + depth on), whose packing dominates.
+inline StateMatrix sandwich(const StateMatrix& a, const StateMatrix& m, const StateMatrix& b) {
+  const StateMatrix am = a.lazyProduct(m);
+  return am.lazyProduct(b.transpose());
+}
+
 struct Gaussian {
-  Eigen::VectorXd x;
-  Eigen::MatrixXd P;
+  StateVector x;
+  StateMatrix P;
   // The covariance of x's actual error (consider analysis): the filter's own gains applied to
   // GNSS errors that stay for seconds, which P counts as new at every epoch. bound95_m and
   // sigma_along_m read it; empty where it is P. B also holds the route line's lateral offset
   // from the vehicle's path (a consider parameter, sigma route_sigma_m): a vehicle beside the
   // line drives offset x turn more or less than the line at each bend, and the pseudoranges
   // see the offset across their lines of sight.
-  Eigen::MatrixXd B;
+  StateMatrix B;
   // The covariance of x's actual error with the line's offset here (m^2); empty: zero.
-  Eigen::VectorXd offset_cov;
+  StateVector offset_cov;
 };
 
 // Element i of g starts again, uncorrelated, with the variance given (in P and B).
@@ -98,7 +114,7 @@ class RouteFilter {
   // Advances by dt (s, > 0) with an odometer step dd (m), or at constant speed without one;
   // clone: the epoch left was a GNSS epoch, whose chainage and clock the clones take (else
   // they keep theirs). Returns the transition matrix F it applied.
-  Eigen::MatrixXd predict(double dt, std::optional<double> dd, bool clone = false);
+  StateMatrix predict(double dt, std::optional<double> dd, bool clone = false);
 
   // Forgets the clock biases (and the cloned clock): each becomes sigma_m about its value,
   // uncorrelated. After a receiver clock jump the prediction says nothing of them.
@@ -114,7 +130,7 @@ class RouteFilter {
 
  private:
   double weight(double u) const;
-  void predictBound(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q, double turn, double moved_m,
+  void predictBound(const StateMatrix& F, const StateMatrix& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
 
   int clocks_;
