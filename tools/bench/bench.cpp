@@ -161,9 +161,10 @@ struct Row {
   std::string name;
   long epochs = 0;
   // match: GeoPackage output, match_csv: CSV, both with the default (tight) estimator;
-  // paper_csv: CSV with the paper's loop.
-  // rtk: rnx2rtkp on GPS alone, as our spp; rtk_all: on every system, as tight's systems=auto.
-  Process parse, spp, match, match_csv, paper_csv, rtk, rtk_all;
+  // paper_csv: CSV with the paper's loop; gps_csv: CSV with tight on GPS alone (systems=G).
+  // rtk: rnx2rtkp on GPS alone, as our spp and gps_csv; rtk_all: on every system, as tight's
+  // systems=auto.
+  Process parse, spp, match, match_csv, paper_csv, gps_csv, rtk, rtk_all;
   bool has_match = false, has_paper = false;
 };
 
@@ -175,29 +176,30 @@ double rate(const Settings& s, long epochs, const Process& p) {
 void printHeader() {
   std::printf(
       "%-14s %7s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s %6s | %9s | %7s %7s %7s "
-      "%7s %7s %7s\n",
+      "%7s %7s %7s %7s\n",
       "case", "epochs", "parse/s", "MB", "spp/s", "MB", "match/s", "MB", "csv/s", "MB", "paper/s",
       "MB", "rnx2rtkp/s", "MB", "rtk-all/s", "spp/rtk", "mat/rtk", "csv/rtk", "pap/rtk", "csv/all",
-      "MB m/r");
+      "csvG/rtk", "MB m/r");
 }
 
 void printRow(const Settings& s, const Row& r) {
   const double rtk = rate(s, r.epochs, r.rtk), rtk_all = rate(s, r.epochs, r.rtk_all);
   const double match = r.has_match ? rate(s, r.epochs, r.match) : NAN;
   const double csv = r.has_match ? rate(s, r.epochs, r.match_csv) : NAN;
+  const double gps_csv = r.has_match ? rate(s, r.epochs, r.gps_csv) : NAN;
   const bool has_paper = r.has_paper;
   const double paper = has_paper ? rate(s, r.epochs, r.paper_csv) : NAN;
   std::printf(
       "%-14s %7ld | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f %6.1f | %9.0f "
-      "%6.1f | %9.0f | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f\n",
+      "%6.1f | %9.0f | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f\n",
       r.name.c_str(), r.epochs, rate(s, r.epochs, r.parse), r.parse.peak_mb,
       rate(s, r.epochs, r.spp), r.spp.peak_mb, match, r.has_match ? r.match.peak_mb : NAN, csv,
       r.has_match ? r.match_csv.peak_mb : NAN, paper, has_paper ? r.paper_csv.peak_mb : NAN, rtk,
       r.rtk.peak_mb, rtk_all, rate(s, r.epochs, r.spp) / rtk, match / rtk, csv / rtk, paper / rtk,
-      csv / rtk_all, r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
+      csv / rtk_all, gps_csv / rtk, r.has_match ? r.match.peak_mb / r.rtk.peak_mb : NAN);
   for (const auto* p :
-       {&r.parse, &r.spp, &r.match, &r.match_csv, &r.paper_csv, &r.rtk, &r.rtk_all}) {
-    const bool is_match = p == &r.match || p == &r.match_csv;
+       {&r.parse, &r.spp, &r.match, &r.match_csv, &r.paper_csv, &r.gps_csv, &r.rtk, &r.rtk_all}) {
+    const bool is_match = p == &r.match || p == &r.match_csv || p == &r.gps_csv;
     const bool skipped = (is_match && !r.has_match) || (p == &r.paper_csv && !r.has_paper);
     if (p->exit_code != 0 && !skipped) {
       std::printf("  ^ a child failed (exit %d): see the logs in the work folder\n", p->exit_code);
@@ -258,16 +260,18 @@ std::vector<std::string> sharedMatchOptions(const Settings& s, const fs::path& s
 }
 
 // `match` (an `ommgps match` command line without --out) writing a GeoPackage, then CSV,
-// then CSV with the paper's loop.
+// then CSV with the paper's loop, then CSV on GPS alone.
 void queueMatch(Rounds& rounds, const Settings& s, Row& r, const std::vector<std::string>& match,
                 const fs::path& trip) {
   r.has_match = r.has_paper = true;
   for (auto [into, out] : {std::pair{&r.match, "match.gpkg"},
                            {&r.match_csv, "match.csv"},
-                           {&r.paper_csv, "match-paper.csv"}}) {
+                           {&r.paper_csv, "match-paper.csv"},
+                           {&r.gps_csv, "match-gps.csv"}}) {
     std::vector<std::string> argv = match;
     argv.insert(argv.end(), {"--out", (trip / out).string()});
     if (into == &r.paper_csv) argv.insert(argv.end(), {"--param", "estimator=paper"});
+    if (into == &r.gps_csv) argv.insert(argv.end(), {"--param", "systems=G"});
     rounds.add(*into, std::move(argv), s.work / (r.name + "." + out + ".log"));
   }
 }
@@ -378,8 +382,9 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
   const GpsTime start = firstObservation(sim);
   const fs::path gpkg_list = s.work / (std::string(name) + "-gpkg.csv");
   const fs::path csv_list = s.work / (std::string(name) + "-csv.csv");
-  std::ofstream gpkg(gpkg_list), csv(csv_list);
-  for (auto* list : {&gpkg, &csv}) *list << "id,obs,odometer,truth,beacons,report,out\n";
+  const fs::path gps_list = s.work / (std::string(name) + "-gps.csv");
+  std::ofstream gpkg(gpkg_list), csv(csv_list), gps(gps_list);
+  for (auto* list : {&gpkg, &csv, &gps}) *list << "id,obs,odometer,truth,beacons,report,out\n";
   Rounds rounds;
   std::vector<Row> trips(static_cast<std::size_t>(s.fleet_trips));  // stays put while queued
   for (int k = 0; k < s.fleet_trips; ++k) {
@@ -397,12 +402,14 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
                             "report.json," + t;
     gpkg << row << "match.gpkg\n";
     csv << row << "match.csv\n";
+    gps << row << "match-gps.csv\n";
   }
-  gpkg.close();
-  csv.close();
-  for (auto [into, list] : {std::pair{&r.match, &gpkg_list}, {&r.match_csv, &csv_list}}) {
+  for (auto* list : {&gpkg, &csv, &gps}) list->close();
+  for (auto [into, list] :
+       {std::pair{&r.match, &gpkg_list}, {&r.match_csv, &csv_list}, {&r.gps_csv, &gps_list}}) {
     std::vector<std::string> argv = sharedMatchOptions(s, sim, "batch", pulses_per_metre);
     argv.insert(argv.end(), {"--trips", list->string()});
+    if (into == &r.gps_csv) argv.insert(argv.end(), {"--param", "systems=G"});
     rounds.add(*into, std::move(argv), s.work / (list->stem().string() + ".log"));
   }
   rounds.run(s.repeat);
@@ -462,7 +469,8 @@ int main(int argc, char** argv) {
       "RAIM; match: the whole `ommgps match` (setup, engine, post-processing, truth and beacon\n"
       "evaluation, report) writing a GeoPackage; csv: the same writing CSV tables, the peer of\n"
       "rnx2rtkp's text output; rtk-all and csv/all: rnx2rtkp on every system of the file, as\n"
-      "tight uses them (systems=auto). fleet: the trips matched by one `ommgps batch`; its other\n"
+      "tight uses them (systems=auto); csvG/rtk: tight's CSV on GPS alone (systems=G) against\n"
+      "rnx2rtkp on GPS alone. fleet: the trips matched by one `ommgps batch`; its other\n"
       "columns add up one process per trip.\n"
       "The station is matched as a parked bus (a route through it, a still odometer, its\n"
       "position as truth). Work folder: %s\n",
