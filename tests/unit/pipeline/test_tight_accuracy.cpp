@@ -74,7 +74,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 0.48 m mean, causal 0.77 m, every epoch; 100 % within bound95_m
+  // Measured: smoothed 0.47 m mean, causal 0.76 m, every epoch; 100 % within bound95_m
   // (the default 2 m route error, which the simulated route has not; also 100 % at
   // route_sigma_m=0: the simulator's reflections last less than bound_correlation_s).
   EXPECT_LT(smoothed.total.mean, 0.75);
@@ -109,7 +109,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 0.65 m, causal 0.82 m.
+  // Measured: smoothed 0.55 m, causal 0.79 m.
   EXPECT_LT(run.report.postprocessed.truth->total.mean, 1.0);
   EXPECT_LT(run.report.ommgps.truth->total.mean, 1.25);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
@@ -172,8 +172,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.46 m mean, p95 3.33 m, 1372 of 1373 truth epochs, 98.3 % within
-  // bound95_m (causal 98.5 %); causal 1.76 m; raw-fix error estimate 0.34 m from the true
+  // Measured: smoothed 1.46 m mean, p95 3.33 m, 1372 of 1373 truth epochs, 97.4 % within
+  // bound95_m (causal 98.5 %); causal 1.70 m; raw-fix error estimate 0.34 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
@@ -191,7 +191,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
 // filter's own, whose GNSS errors last bound_correlation_s. Measured 90.1 % causal and
-// 87.6 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
+// 86.7 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
   EXPECT_GT(r.ommgps.truth->within_bound95, 0.85);
@@ -199,11 +199,16 @@ TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   EXPECT_LT(r.postprocessed.truth->total.mean, 2.5);
 }
 
+// The filter starts 10 s into the trip; the smoothed track walks the 49 epochs before it back
+// from the smoothed start at the speed the range rates gave. Measured: smoothed 2.94 m mean
+// (3.57 when they were walked from the causal start at its speed before its first update,
+// 26 m off on those epochs), causal 3.18 m; 97.2 % within bound95_m.
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
-  // Measured: smoothed 3.55 m mean, causal 3.20 m.
-  EXPECT_LT(r.postprocessed.truth->total.mean, 6.0);
-  EXPECT_LT(r.ommgps.truth->total.mean, 6.0);
+  EXPECT_LT(r.postprocessed.truth->total.mean, 3.4);
+  EXPECT_LT(r.postprocessed.truth->total.mean, r.ommgps.truth->total.mean);
+  EXPECT_LT(r.ommgps.truth->total.mean, 4.0);
+  EXPECT_GE(r.postprocessed.truth->within_bound95, 0.90);
 }
 
 }  // namespace

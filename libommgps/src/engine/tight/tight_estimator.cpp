@@ -25,6 +25,12 @@ struct Payload {
   int nsat_used = -1;
 };
 
+// The smoothed B, by the smoother's gains, may fall below the smoothed P: the bound is never
+// tighter than the smoother's own covariance.
+double smoothedAlongVariance(const Gaussian& g) {
+  return std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
+}
+
 // A start far from everything known: the first update's measurements set these.
 constexpr double kUnknownClockSigma_m = 1e5;
 constexpr double kUnknownDriftSigma_mps = 1e3;
@@ -85,9 +91,12 @@ struct TightEstimator::State {
   std::optional<ChainageSearch> search;  // before the start, or while reacquiring
   struct Waiting {
     GpsTime time;
-    std::optional<double> odometer_m;
+    std::optional<double> odometer_m;  // its reading
+    std::optional<double> back_m;      // from the start: the odometer's distance back to it
   };
-  std::vector<Waiting> waiting;  // epochs before the start, walked back from it
+  // The epochs before the start, walked back from its smoothed state once the smoother has
+  // it, and delivered before it.
+  std::vector<Waiting> waiting;
   SmoothedSink sink;
   BlockSmoother<Payload> smoother;
   std::optional<GpsTime> prev_time, prev_gnss_time;
@@ -123,8 +132,8 @@ struct TightEstimator::State {
   geo::RoutePosition positionAt(double s3) const {
     return context.route.atChainage3d(std::clamp(s3, 0.0, curve.length()));
   }
-  void smoothed(const Payload& e, const Gaussian& g) const;
-  void walkBackWaiting();
+  void smoothed(const Payload& e, const Gaussian& g);
+  void walkBackWaiting(const GpsTime& start, const Gaussian& g);
 };
 
 void TightEstimator::State::finishRaw(RawFix raw, EpochSolution& out) const {
@@ -390,32 +399,33 @@ void TightEstimator::State::describe(EpochSolution& out, int nsat_used) const {
   out.estimate = estimateOf(g, boundAlongVariance(), nsat_used);
 }
 
-void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) const {
+void TightEstimator::State::smoothed(const Payload& e, const Gaussian& g) {
   if (!sink) return;
-  // The smoothed B, by the smoother's gains, may fall below the smoothed P: the bound is
-  // never tighter than the smoother's own covariance.
-  const double along_var =
-      std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
-  sink({e.time, positionAt(g.x[kChainage]), e.source, estimateOf(g, along_var, e.nsat_used)});
+  if (!waiting.empty()) walkBackWaiting(e.time, g);
+  sink({e.time, positionAt(g.x[kChainage]), e.source,
+        estimateOf(g, smoothedAlongVariance(g), e.nsat_used)});
 }
 
-// The epochs before the start, placed by walking back from it: by the odometer where both
-// have a reading, else at the start's speed; the walk's sigma grows with its length.
-void TightEstimator::State::walkBackWaiting() {
-  if (sink) {
-    const Gaussian& g = filter.state();
-    const double s0 = g.x[kChainage], v = g.x[kSpeed];
-    for (const auto& w : waiting) {
-      const double back = w.odometer_m && prev_odometer ? *prev_odometer - *w.odometer_m
-                                                        : v * (*prev_time - w.time);
-      Gaussian at = g;
-      at.x[kChainage] = s0 - back;
-      const double walk_var = std::pow(tp.scale_init_sigma * back, 2);
-      at.P(kChainage, kChainage) += walk_var;
-      const double along_var = boundAlongVariance() + walk_var;
-      sink({w.time, positionAt(at.x[kChainage]), PositionSource::odometer,
-            estimateOf(at, along_var, 0)});
+// The epochs before the start, placed by walking back from its smoothed state g, as a linear
+// function of it: s - scale x the odometer's distance where both have a reading, else
+// s - speed x dt with the acceleration's noise over dt.
+void TightEstimator::State::walkBackWaiting(const GpsTime& start, const Gaussian& g) {
+  const double q = tp.accel_sigma_mps2 * tp.accel_sigma_mps2;
+  for (const auto& w : waiting) {
+    const double dt = start - w.time;
+    StateVector J = StateVector::Unit(g.x.size(), kChainage);
+    if (w.back_m) {
+      J[kScale] = -*w.back_m;
+    } else {
+      J[kSpeed] = -dt;
     }
+    const double noise = w.back_m ? 0.0 : q * dt * dt * dt / 3.0;
+    Gaussian at = g;
+    at.x[kChainage] = J.dot(g.x);
+    at.P(kChainage, kChainage) = J.dot(g.P * J) + noise;
+    if (at.B.size() > 0) at.B(kChainage, kChainage) = J.dot(g.B * J) + noise;
+    sink({w.time, positionAt(at.x[kChainage]), PositionSource::odometer,
+          estimateOf(at, smoothedAlongVariance(at), 0)});
   }
   waiting.clear();
 }
@@ -453,12 +463,17 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (gnss_epoch) prev_gnss_time = in.time;
   prev_odometer = in.odometer_m;
   if (!running) {
-    waiting.push_back({in.time, in.odometer_m});
+    waiting.push_back({in.time, in.odometer_m, std::nullopt});
     return out;
   }
-  if (!was_running) walkBackWaiting();
   if (was_running) reacquire(dd, dt, m, correlation);
   const int used = update(m, correlation, error_factor, out);
+  if (!was_running) {  // the start: how far back each epoch before it is by the odometer
+    if (!sink) waiting.clear();
+    for (auto& w : waiting) {
+      if (w.odometer_m && in.odometer_m) w.back_m = *in.odometer_m - *w.odometer_m;
+    }
+  }
   out.source = used > 0 ? PositionSource::gps : PositionSource::odometer;
   describe(out, used);
   const Payload payload{in.time, out.source, used};
