@@ -2,6 +2,7 @@
 // Private to geo: the state of a Route, shared by route.cpp (chainage, walking) and
 // route_snap.cpp (projection onto the line).
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,11 @@ struct Route::Impl {
 
   std::size_t segments() const { return v.size() - 1; }
   Vec2 leftNormal(std::size_t k) const { return {-tangent[k].y(), tangent[k].x()}; }
+  double distance(std::size_t k, const Vec2& p) const {  // of p from non-zero segment k
+    const Vec2 d = v[k + 1] - v[k];
+    const double u = std::clamp((p - v[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (p - (v[k] + u * d)).norm();
+  }
 };
 
 }  // namespace ommgps::geo

@@ -99,4 +99,25 @@ Snap Route::snap(const Vec2& p, const ChainageWindow& window, std::optional<doub
   return out;
 }
 
+// A pass: a run of consecutive segments within reach of p (zero-length ones join it); the
+// nearest point of each is a candidate.
+Snap Route::snapHeading(const Vec2& p, const Vec2& heading, double street_m) const {
+  const Snap nearest = snap(p);
+  if (!(heading.squaredNorm() > 0.0)) return nearest;
+  const Impl& m = *impl_;
+  const Vec2 along = heading.normalized();
+  const double reach = nearest.distance + street_m;
+  const auto within = [&](std::size_t k) { return m.l2[k] == 0.0 || m.distance(k, p) <= reach; };
+  Snap best = nearest;
+  for (std::size_t k = 0; k < m.segments(); ++k) {
+    if (m.l2[k] == 0.0 || !within(k)) continue;
+    std::size_t end = k;
+    while (end + 1 < m.segments() && within(end + 1)) ++end;
+    const Snap pass = snap(p, {m.s2[k], m.s2[end + 1]});
+    if (pass.tangent.dot(along) > best.tangent.dot(along)) best = pass;
+    k = end;
+  }
+  return best;
+}
+
 }  // namespace ommgps::geo

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <memory>
 
 #include "ommgps/core/input_error.hpp"
@@ -73,18 +74,47 @@ class TruthFollower {
  private:
   void pull() {
     io::TruthSample s;
-    if (!reader_.next(s)) {
+    if (!next(s)) {
       ended_ = true;
       return;
     }
     any_ = true;
-    const geo::Snap snap = route_.snap(
-        s.position, s_pred_ ? rp_.windowAround(*s_pred_) : geo::ChainageWindow{}, s_pred_);
+    const geo::Snap snap =
+        s_pred_ ? route_.snap(s.position, rp_.windowAround(*s_pred_), s_pred_) : firstSnap(s);
     s_pred_ = snap.at.s2;
     evaluator_.addTruth({s.time, s.position, snap.at.s2, snap.tangent});
   }
 
+  bool next(io::TruthSample& s) {
+    if (ahead_.empty()) return reader_.next(s);
+    s = ahead_.front();
+    ahead_.pop_front();
+    return true;
+  }
+
+  // Where the route passes the first sample more than once (out and back along a street, a
+  // loop that ends on its first street), the pass its travel follows: towards the first
+  // later sample kHeadingBaseline_m away, read ahead (at most kMaxLookAhead).
+  geo::Snap firstSnap(const io::TruthSample& s) {
+    for (std::size_t i = 0;; ++i) {
+      if (i == ahead_.size()) {
+        io::TruthSample n;
+        if (ahead_.size() >= kMaxLookAhead || !reader_.next(n)) return route_.snap(s.position);
+        ahead_.push_back(n);
+      }
+      const Vec2 heading = ahead_[i].position - s.position;
+      if (heading.norm() >= kHeadingBaseline_m) {
+        return route_.snapHeading(s.position, heading, kStreetWidth_m);
+      }
+    }
+  }
+
+  static constexpr double kHeadingBaseline_m = 2.0;
+  static constexpr double kStreetWidth_m = 10.0;  // passes this much farther are other streets
+  static constexpr std::size_t kMaxLookAhead = 10000;
+
   io::TruthCsvReader reader_;
+  std::deque<io::TruthSample> ahead_;  // read, not yet taken
   const geo::Route& route_;
   const geo::RouteParameters& rp_;
   evaluation::TrajectoryEvaluator evaluator_;

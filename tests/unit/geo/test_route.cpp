@@ -121,6 +121,22 @@ TEST(Route, DoublingBackSnapsToTheLegOfTheWindow) {
   EXPECT_NEAR(two_way.snap({100, 4}, {2000, 3000}).at.s2, two_way.length2d(), 1e-9);
 }
 
+// Out along y = 0 and back along y = 10 (chainage 510 + 400 at x = 100): a point at y = 6
+// is nearest the way back, 4 m off it, and 6 m off the way out.
+TEST(Route, TheHeadingChoosesBetweenTheTwoPassesOfAStreet) {
+  const Route two_way({{0, 0}, {500, 0}, {500, 10}, {0, 10}});
+  const Vec2 p(100, 6);
+  EXPECT_NEAR(two_way.snapHeading(p, {1, 0.1}, 10.0).at.s2, 100.0, 1e-9);
+  EXPECT_NEAR(two_way.snapHeading(p, {1, 0.1}, 10.0).distance, 6.0, 1e-9);
+  EXPECT_NEAR(two_way.snapHeading(p, {-3, 0}, 10.0).at.s2, 910.0, 1e-9);
+  EXPECT_NEAR(two_way.snapHeading(p, {0, 0}, 10.0).at.s2, 910.0, 1e-9);  // nearest
+  // Beyond street_m of the nearest pass the other is not a pass here.
+  EXPECT_NEAR(two_way.snapHeading(p, {1, 0}, 1.0).at.s2, 910.0, 1e-9);
+  // At the turn all three segments are within reach: one pass, whose nearest point stands
+  // even against a heading that follows the way out.
+  EXPECT_NEAR(two_way.snapHeading({497, 5}, {1, 0}, 10.0).at.s2, 505.0, 1e-9);
+}
+
 TEST(Route, SpatialIndexFindsTheSameNearestAsBruteForce) {
   std::mt19937 rng(42);
   std::normal_distribution<double> step(0.0, 1.0);

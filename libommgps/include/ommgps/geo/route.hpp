@@ -92,6 +92,11 @@ class Route {
   // A window that misses the route is clamped to its nearest end.
   Snap snap(const Vec2& p, const ChainageWindow& window = {},
             std::optional<double> s_pred = std::nullopt) const;
+  // The first position of a track moving along heading: where the route passes within
+  // street_m of its nearest pass more than once (out and back along one street, a loop that
+  // ends on its first street), the pass whose direction of travel is nearest heading's. A zero
+  // heading gives snap(p).
+  Snap snapHeading(const Vec2& p, const Vec2& heading, double street_m) const;
 
   RoutePosition at(std::size_t segment, double u) const;
   RoutePosition atChainage2d(double s2) const;                   // clamped to [0, length2d]
