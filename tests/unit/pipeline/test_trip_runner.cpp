@@ -147,13 +147,14 @@ class TripRunnerTest : public ::testing::Test {
            std::to_string(p.y()) + "\n";
   }
 
-  static TripResult run(const std::string& beacons_csv, const io::RunParameters& params = {}) {
+  static TripResult run(const std::string& beacons_csv, const io::RunParameters& params = {},
+                        const fs::path& truth = *dir_ / Files::kTruth) {
     pipeline::TripRunOptions o;
     o.streams.observations = (*dir_ / Files::kObservations).string();
     o.streams.odometer = (*dir_ / Files::kOdometer).string();
     o.streams.pulses_per_metre = 4.0;  // the simulator's odometer
     o.beacons = beacons_csv;
-    o.truth = (*dir_ / Files::kTruth).string();
+    o.truth = truth.string();
     TripResult r;
     o.on_postprocessed = [&](const engine::SmoothedEpoch& s, auto) {
       r.postprocessed.push_back(
@@ -243,6 +244,28 @@ TEST_F(TripRunnerTest, ABeaconFarFromTheRouteIsAnInputError) {
               std::string::npos)
         << e.problem();
   }
+}
+
+// The truth written 15 m south: along the outbound leg it is then nearer the return line
+// (13 m) than its own (15 m). Its first sample goes on the leg its travel follows, east, so
+// the along errors stay the bus's on its leg, not the route's length between the two legs,
+// and across every epoch is 15 m off.
+TEST_F(TripRunnerTest, TheTruthStartsOnTheLegItTravels) {
+  const fs::path south = *dir_ / "truth-south.csv";
+  {
+    io::TruthCsvReader reader((*dir_ / Files::kTruth).string());
+    std::ofstream out(south);
+    out << std::fixed << "time,x,y\n";
+    for (io::TruthSample s; reader.next(s);) {
+      out << s.time.iso() << "," << s.position.x() << "," << s.position.y() - 15.0 << "\n";
+    }
+  }
+  const TripResult r = run((*dir_ / Files::kBeacons).string(), {}, south);
+  const TrajectoryErrors& truth = *r.report.ommgps.truth;
+  EXPECT_GT(truth.matched, 100u);
+  EXPECT_LT(truth.p95_abs_along_m, 10.0);
+  EXPECT_GT(truth.p95_abs_cross_m, 14.0);
+  EXPECT_LT(truth.p95_abs_cross_m, 17.0);
 }
 
 // The fraction done is the odometer file's share read: it rises with each epoch and is the
