@@ -457,8 +457,8 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
     xs[k] = xf[k] + g * (xs[k + 1] - xp[k + 1]);
     ps[k] = pf[k] + g * g * (ps[k + 1] - pp[k + 1]);
   }
-  // The bound's covariance, kept at three times P by the filter, smooths by the same gains
-  // to three times the smoothed P.
+  // The bound's covariance, kept at three times P by the filter: its lasting two thirds stay
+  // as filtered beside the smoothed P.
   std::vector<double> got_x, got_p, got_b;
   BlockSmoother<int> smoother(1e6, [&](const int&, const Gaussian& s) {
     got_x.push_back(s.x[0]);
@@ -482,7 +482,7 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
   for (int k = 0; k < n; ++k) {
     EXPECT_NEAR(got_x[k], xs[k], 1e-12) << k;
     EXPECT_NEAR(got_p[k], ps[k], 1e-12) << k;
-    EXPECT_NEAR(got_b[k], 3.0 * ps[k], 1e-11) << k;
+    EXPECT_NEAR(got_b[k], ps[k] + 2.0 * pf[k], 1e-11) << k;
   }
 }
 

@@ -172,7 +172,7 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 1.46 m mean, p95 3.33 m, 1372 of 1373 truth epochs, 97.4 % within
+  // Measured: smoothed 1.46 m mean, p95 3.33 m, 1372 of 1373 truth epochs, 98.5 % within
   // bound95_m (causal 98.5 %); causal 1.70 m; raw-fix error estimate 0.34 m from the true
   // one (median).
   EXPECT_LT(smoothed.total.mean, 2.5);
@@ -191,18 +191,19 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
 // filter's own, whose GNSS errors last bound_correlation_s. Measured 90.1 % causal and
-// 86.7 % smoothed within it; 37 % and 38 % before the bound counted errors that last.
+// 94.1 % smoothed within it (86.7 % when the smoother also averaged B's lasting errors);
+// 37 % and 38 % before the bound counted errors that last.
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
   EXPECT_GT(r.ommgps.truth->within_bound95, 0.85);
-  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.78);
+  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.90);
   EXPECT_LT(r.postprocessed.truth->total.mean, 2.5);
 }
 
 // The filter starts 10 s into the trip; the smoothed track walks the 49 epochs before it back
 // from the smoothed start at the speed the range rates gave. Measured: smoothed 2.94 m mean
 // (3.57 when they were walked from the causal start at its speed before its first update,
-// 26 m off on those epochs), causal 3.18 m; 97.2 % within bound95_m.
+// 26 m off on those epochs), causal 3.18 m; 97.7 % within bound95_m.
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
   EXPECT_LT(r.postprocessed.truth->total.mean, 3.4);

@@ -25,8 +25,7 @@ struct Payload {
   int nsat_used = -1;
 };
 
-// The smoothed B, by the smoother's gains, may fall below the smoothed P: the bound is never
-// tighter than the smoother's own covariance.
+// The bound is never tighter than the smoother's own covariance.
 double smoothedAlongVariance(const Gaussian& g) {
   return std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
 }

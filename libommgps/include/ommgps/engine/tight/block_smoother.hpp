@@ -4,7 +4,10 @@
 //   x_k|N = x_k|k + G_k (x_k+1|N - x_k+1|k),   P_k|N = P_k|k + G_k (P_k+1|N - P_k+1|k) G_k',
 //   G_k = P_k|k F_k+1' P_k+1|k^-1,
 //
-// and the bound's covariance B (where the filter keeps one) by the same gains, as P.
+// The bound's covariance B (where the filter keeps one) is P's share smoothed and the rest
+// as filtered, B_k|N = P_k|N + (B_k|k - P_k|k): smoothing averages the errors P counts as new
+// at each epoch, not those that last longer than the data it averages over (GNSS errors of
+// bound_correlation_s, the route line's offset), which the forward and backward data share.
 //
 // Filtered epochs are held until they span twice the lag; then one backward pass runs from
 // the newest and the older half is delivered, each epoch smoothed by at least `lag` seconds
@@ -67,9 +70,7 @@ class BlockSmoother {
       Gaussian prev;
       prev.x = e.filtered.x + e.G * (s.x - next.predicted.x);
       prev.P = e.filtered.P + sandwich(e.G, s.P - next.predicted.P, e.G);
-      if (e.filtered.B.size() > 0 && s.B.size() > 0 && next.predicted.B.size() > 0) {
-        prev.B = e.filtered.B + sandwich(e.G, s.B - next.predicted.B, e.G);
-      }
+      if (e.filtered.B.size() > 0) prev.B = prev.P + (e.filtered.B - e.filtered.P);
       s = std::move(prev);
       smoothed[k] = s;
     }
