@@ -34,18 +34,24 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
     }
   }
   const std::vector<std::uint32_t>& columns = given ? m.columns : found;
+  // The row's columns and values, in locals the stores into N cannot alias: the compiler
+  // then keeps them in registers instead of reloading H's through its stride.
   std::array<Eigen::Index, kMaxDimension> nonzero;
+  std::array<double, kMaxDimension> h;
   for (Eigen::Index j = 0; j < rows; ++j) {
     if (w[j] == 0.0) continue;  // gated
     int count = 0;
     for (std::uint32_t bits = columns[j]; bits != 0; bits &= bits - 1) {
-      nonzero[count++] = __builtin_ctz(bits);
+      nonzero[count] = __builtin_ctz(bits);
+      h[count] = m.H(j, nonzero[count]);
+      ++count;
     }
+    const double wj = w[j], rj = m.residual[j];
     for (int i = 0; i < count; ++i) {
-      const Eigen::Index a = nonzero[i];
-      const double wa = w[j] * m.H(j, a);
-      b[a] += wa * m.residual[j];
-      for (int k = 0; k < count; ++k) N(a, nonzero[k]) += wa * m.H(j, nonzero[k]);
+      const double wa = wj * h[i];
+      double* row = N.data() + nonzero[i];  // N(a, c) = row[c * stride], a = nonzero[i]
+      b[nonzero[i]] += wa * rj;
+      for (int k = 0; k < count; ++k) row[nonzero[k] * N.outerStride()] += wa * h[k];
     }
   }
 }
