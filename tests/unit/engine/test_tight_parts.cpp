@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "ommgps/core/geodesy.hpp"
@@ -427,6 +428,27 @@ TEST(ChainageSearch, TakesTheCostCellByCellOnlyNearTheMode) {
   EXPECT_NEAR(peak.mass, mass / total, 1e-12);
   EXPECT_NEAR(peak.mean, mean, 1e-9);
   EXPECT_NEAR(peak.sigma, std::sqrt(m2 / mass - mean * mean + 1.0 / 12.0), 1e-6);
+}
+
+// The sparse transition products against the dense ones, coefficient for coefficient and
+// to the last bit: the prediction's F with two clocks, by odometer and cloning, and at
+// constant speed without, on a dense covariance.
+TEST(RouteFilter, TransitionProductsEqualTheDenseProductsExactly) {
+  TightParameters p;
+  for (const bool odometer : {true, false}) {
+    RouteFilter f(2, p);
+    const StateMatrix F =
+        f.predict(0.5, odometer ? std::optional<double>(6.25) : std::nullopt, odometer);
+    const Eigen::Index n = F.rows();
+    EXPECT_EQ(n, 8);
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
+    const StateMatrix m = a * a.transpose() + Eigen::MatrixXd::Identity(n, n);
+    const StateMatrix fm = transitionProduct(F, m), fmf = transitionSandwich(F, m);
+    const StateMatrix dense_fm = F.lazyProduct(m), dense_fmf = sandwich(F, m, F);
+    EXPECT_TRUE(fm.cwiseEqual(dense_fm).all()) << "odometer " << odometer;
+    EXPECT_TRUE(fmf.cwiseEqual(dense_fmf).all()) << "odometer " << odometer;
+    EXPECT_NEAR((fmf - F * m * F.transpose()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  }
 }
 
 // A random walk observed directly: with a lag longer than the trip the block smoother is

@@ -85,6 +85,32 @@ void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMa
 
 }  // namespace
 
+StateMatrix transitionProduct(const StateMatrix& F, const StateMatrix& m) {
+  const Eigen::Index n = F.rows();
+  std::array<std::array<Eigen::Index, kMaxDimension>, kMaxDimension> nonzero;  // by row
+  std::array<int, kMaxDimension> count{};
+  for (Eigen::Index k = 0; k < F.cols(); ++k) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (F(i, k) != 0.0) nonzero[i][count[i]++] = k;
+    }
+  }
+  StateMatrix out(n, m.cols());
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (int c = 0; c < count[i]; ++c) sum += F(i, nonzero[i][c]) * m(nonzero[i][c], j);
+      out(i, j) = sum;
+    }
+  }
+  return out;
+}
+
+// (F m) F' as F (F m)', transposed: the same products, summed in the same order.
+StateMatrix transitionSandwich(const StateMatrix& F, const StateMatrix& m) {
+  const StateMatrix fm_t = transitionProduct(F, m).transpose();
+  return transitionProduct(F, fm_t).transpose();
+}
+
 void restartElement(Gaussian& g, int i, double variance) {
   for (StateMatrix* m : {&g.P, &g.B}) {
     if (m->size() == 0) continue;
@@ -143,7 +169,7 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
-  state_.P = sandwich(F, state_.P, F) + Q;
+  state_.P = transitionSandwich(F, state_.P) + Q;
   const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;
   // At a bend the vehicle drives offset x turn more or less than the line. B counts that
   // exactly; the filter lets the chainage slip by a share of it, so that the pseudoranges
@@ -166,7 +192,7 @@ void RouteFilter::predictBound(const StateMatrix& F, const StateMatrix& Q, doubl
   G[kChainage] = -turn;
   if (dd) G[kSpeed] = -turn / dt;
   const StateVector Fc = F * state_.offset_cov;
-  state_.B = sandwich(F, state_.B, F) + Q + Fc * G.transpose() + G * Fc.transpose() +
+  state_.B = transitionSandwich(F, state_.B) + Q + Fc * G.transpose() + G * Fc.transpose() +
              var * G * G.transpose();
   const double phi = std::exp(-moved_m / p_.route_error_length_m);
   state_.offset_cov = phi * (Fc + var * G);

@@ -52,6 +52,12 @@ inline StateMatrix sandwich(const StateMatrix& a, const StateMatrix& m, const St
   return am.lazyProduct(b.transpose());
 }
 
+// F m and F m F' for a transition F that is mostly zeros (the identity, rates, clone rows):
+// each coefficient sums only F's non-zero terms, in the order of the dense products above,
+// so the results are theirs (but the sign of a zero sum). Some 15 terms instead of 81 a row.
+StateMatrix transitionProduct(const StateMatrix& F, const StateMatrix& m);
+StateMatrix transitionSandwich(const StateMatrix& F, const StateMatrix& m);
+
 struct Gaussian {
   StateVector x;
   StateMatrix P;
