@@ -67,7 +67,8 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
   steps_.clear();
   step_dt_ = epoch.time - carriers_time_;
   if (!(step_dt_ > 0.0 && step_dt_ <= p_.tdcp_max_gap_s)) carriers_.clear();  // arcs broken
-  std::vector<Carrier> carriers;
+  std::vector<Carrier>& carriers = next_carriers_;  // the last epoch's but one: its storage
+  carriers.clear();
   const double mask = model_.options().elevation_mask_deg * kDegToRad;
   for (std::size_t i = 0; i < sats.size(); ++i) {
     const gnss::SppCandidate& c = sats[i];
@@ -108,7 +109,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     ranges_.push_back(r);
     if (p_.tdcp) addCarrier(*obs, c.code, c, u, weak, carriers);
   }
-  carriers_ = std::move(carriers);
+  carriers_.swap(carriers);
   carriers_time_ = epoch.time;
 }
 
@@ -227,7 +228,8 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
   const Eigen::Index first = m.residual.size() - ns;
   Eigen::Vector2d d = Eigen::Vector2d::Zero();
   if (ns < 2) return d;
-  std::vector<std::pair<double, double>> offsets;
+  thread_local std::vector<std::pair<double, double>> offsets;  // its storage kept
+  offsets.clear();
   for (int j = 0; j < ns; ++j) offsets.push_back({m.residual[first + j], 1.0});
   d[1] = weightedMedian(offsets);
   constexpr double kWidest_m = 1.0;
@@ -257,7 +259,10 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
 
 Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
                                                       Eigen::VectorXd x) const {
-  Linearisation m;
+  // Once an epoch: the buffers keep their storage between calls.
+  thread_local Linearisation m;
+  thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
+  thread_local std::vector<std::pair<double, double>> rates;
   if (steps_.size() >= 2) {
     linearise(curve, x, m);
     const Eigen::Vector2d d = carrierStepStart(m);
@@ -265,8 +270,9 @@ Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
     x[kFirstClock] += d[1];
   }
   linearise(curve, x, m);
-  std::vector<std::vector<std::pair<double, double>>> by_clock(clocks_);
-  std::vector<std::pair<double, double>> rates;
+  by_clock.resize(clocks_);
+  for (auto& values : by_clock) values.clear();
+  rates.clear();
   const int n = static_cast<int>(ranges_.size());
   int k = n;
   for (int j = 0; j < n; ++j) {

@@ -107,7 +107,8 @@ class RangeMeasurements {
   const gnss::MeasurementModel& model_;
   std::vector<RangeMeasurement> ranges_;
   std::vector<CarrierStep> steps_;
-  std::vector<Carrier> carriers_;  // of the last GNSS epoch
+  std::vector<Carrier> carriers_;       // of the last GNSS epoch
+  std::vector<Carrier> next_carriers_;  // build()'s buffer for this epoch's, swapped in
   GpsTime carriers_time_;
   double step_dt_ = 0.0;  // s, since the last GNSS epoch
   int clocks_ = 0;
