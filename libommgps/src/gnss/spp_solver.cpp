@@ -51,15 +51,19 @@ class Adjustment {
     }
     x_ = Eigen::VectorXd::Zero(unknowns);
     x_.head<3>() = start;
+    // Declared once: each iteration's products and factorisation reuse their storage.
+    Eigen::MatrixXd n;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    Eigen::VectorXd dx;
     for (s.iterations = 1; s.iterations <= o_.max_iterations; ++s.iterations) {
       linearise(s);
-      const Eigen::MatrixXd n = h_.transpose() * w_.asDiagonal() * h_;
-      const Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
+      n.noalias() = h_.transpose() * w_.asDiagonal() * h_;
+      ldlt.compute(n);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
           !rcondAtLeast(n, ldlt, 1.0 / o_.max_condition)) {
         return fail(s, SppStatus::SingularGeometry, "singular geometry");
       }
-      const Eigen::VectorXd dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
+      dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
       x_ += dx;
       if (dx.norm() < o_.convergence_m) {
         s.covariance = ldlt.solve(Eigen::MatrixXd::Identity(unknowns, unknowns));
@@ -179,14 +183,20 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
 // Mask at the a priori position, then the N highest if asked (7.4).
 std::vector<Candidate> masked(std::vector<Candidate>&& all, const Vec3& apriori,
                               const SppOptions& o) {
-  const Geodetic geo = ecefToGeodetic(apriori);
-  const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
+  // The caller's models give the elevations; the local frame is needed only without them.
+  std::optional<Eigen::Matrix3d> enu;
+  const auto elevation = [&](const Candidate& c) {
+    if (c.model_at_apriori) return c.model_at_apriori->azel.elevation;
+    if (!enu) {
+      const Geodetic geo = ecefToGeodetic(apriori);
+      enu = enuRotation(geo.lat, geo.lon);
+    }
+    return azimuthElevation(*enu, (c.sat.position - apriori).normalized()).elevation;
+  };
   std::vector<Candidate> kept;
+  kept.reserve(all.size());
   for (auto& c : all) {
-    c.elevation_at_apriori =
-        c.model_at_apriori
-            ? c.model_at_apriori->azel.elevation
-            : azimuthElevation(enu, (c.sat.position - apriori).normalized()).elevation;
+    c.elevation_at_apriori = elevation(c);
     if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(std::move(c));
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {
