@@ -443,7 +443,8 @@ TEST(RouteFilter, TransitionProductsEqualTheDenseProductsExactly) {
     EXPECT_EQ(n, 8);
     const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
     const StateMatrix m = a * a.transpose() + Eigen::MatrixXd::Identity(n, n);
-    const StateMatrix fm = transitionProduct(F, m), fmf = transitionSandwich(F, m);
+    const SparseTransition sparse(F);
+    const StateMatrix fm = sparse.times(m), fmf = sparse.sandwich(m);
     const StateMatrix dense_fm = F.lazyProduct(m), dense_fmf = sandwich(F, m, F);
     EXPECT_TRUE(fm.cwiseEqual(dense_fm).all()) << "odometer " << odometer;
     EXPECT_TRUE(fmf.cwiseEqual(dense_fmf).all()) << "odometer " << odometer;

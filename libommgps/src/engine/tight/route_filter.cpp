@@ -85,30 +85,37 @@ void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMa
 
 }  // namespace
 
-StateMatrix transitionProduct(const StateMatrix& F, const StateMatrix& m) {
-  const Eigen::Index n = F.rows();
-  std::array<std::array<Eigen::Index, kMaxDimension>, kMaxDimension> nonzero;  // by row
-  std::array<int, kMaxDimension> count{};
+SparseTransition::SparseTransition(const StateMatrix& F) : F_(F) {
   for (Eigen::Index k = 0; k < F.cols(); ++k) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (F(i, k) != 0.0) nonzero[i][count[i]++] = k;
+    for (Eigen::Index i = 0; i < F.rows(); ++i) {
+      if (F(i, k) != 0.0) column_[i][count_[i]++] = k;
     }
   }
-  StateMatrix out(n, m.cols());
+}
+
+StateMatrix SparseTransition::times(const StateMatrix& m) const {
+  StateMatrix out(F_.rows(), m.cols());
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < F_.rows(); ++i) {
       double sum = 0.0;
-      for (int c = 0; c < count[i]; ++c) sum += F(i, nonzero[i][c]) * m(nonzero[i][c], j);
+      for (int c = 0; c < count_[i]; ++c) sum += F_(i, column_[i][c]) * m(column_[i][c], j);
       out(i, j) = sum;
     }
   }
   return out;
 }
 
-// (F m) F' as F (F m)', transposed: the same products, summed in the same order.
-StateMatrix transitionSandwich(const StateMatrix& F, const StateMatrix& m) {
-  const StateMatrix fm_t = transitionProduct(F, m).transpose();
-  return transitionProduct(F, fm_t).transpose();
+StateMatrix SparseTransition::sandwich(const StateMatrix& m) const {
+  const StateMatrix fm = times(m);
+  StateMatrix out(fm.rows(), F_.rows());
+  for (Eigen::Index j = 0; j < F_.rows(); ++j) {  // column j of (F m) F' takes F's row j
+    for (Eigen::Index i = 0; i < fm.rows(); ++i) {
+      double sum = 0.0;
+      for (int c = 0; c < count_[j]; ++c) sum += fm(i, column_[j][c]) * F_(j, column_[j][c]);
+      out(i, j) = sum;
+    }
+  }
+  return out;
 }
 
 void restartElement(Gaussian& g, int i, double variance) {
@@ -169,14 +176,15 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
-  state_.P = transitionSandwich(F, state_.P) + Q;
+  const SparseTransition sparse(F);
+  state_.P = sparse.sandwich(state_.P) + Q;
   const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;
   // At a bend the vehicle drives offset x turn more or less than the line. B counts that
   // exactly; the filter lets the chainage slip by a share of it, so that the pseudoranges
   // can take up what the odometer and the carriers cannot know.
   const double slip = p_.bend_slip_share * p_.route_sigma_m * turn;
   state_.P(kChainage, kChainage) += slip * slip;
-  predictBound(F, Q, turn, std::fabs(state_.x[kChainage] - from_s), dd, dt);
+  predictBound(sparse, Q, turn, std::fabs(state_.x[kChainage] - from_s), dd, dt);
   return F;
 }
 
@@ -185,15 +193,15 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
 // where c = cov(e, offset), G = -turn on the chainage (a vehicle `offset` left of the line
 // drives offset x turn less than it at a left bend) and on the odometer's speed, and
 // phi = exp(-|ds| / route_error_length_m).
-void RouteFilter::predictBound(const StateMatrix& F, const StateMatrix& Q, double turn,
+void RouteFilter::predictBound(const SparseTransition& F, const StateMatrix& Q, double turn,
                                double moved_m, std::optional<double> dd, double dt) {
   const double var = p_.route_sigma_m * p_.route_sigma_m;
   StateVector G = StateVector::Zero(dimension());
   G[kChainage] = -turn;
   if (dd) G[kSpeed] = -turn / dt;
-  const StateVector Fc = F * state_.offset_cov;
-  state_.B = transitionSandwich(F, state_.B) + Q + Fc * G.transpose() + G * Fc.transpose() +
-             var * G * G.transpose();
+  const StateVector Fc = F.matrix() * state_.offset_cov;
+  state_.B =
+      F.sandwich(state_.B) + Q + Fc * G.transpose() + G * Fc.transpose() + var * G * G.transpose();
   const double phi = std::exp(-moved_m / p_.route_error_length_m);
   state_.offset_cov = phi * (Fc + var * G);
 }

@@ -61,7 +61,7 @@ class BlockSmoother {
       Epoch& e = held_[k];
       const Epoch& next = held_[k + 1];
       if (e.G.size() == 0) {
-        const StateMatrix FP = transitionProduct(next.F, e.filtered.P);
+        const StateMatrix FP = SparseTransition(next.F).times(e.filtered.P);
         e.G = next.predicted.P.ldlt().solve(FP).transpose();
       }
       Gaussian prev;

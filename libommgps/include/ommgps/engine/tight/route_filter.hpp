@@ -18,6 +18,7 @@
 // time-differenced carrier phases relate to the present ones.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -52,11 +53,22 @@ inline StateMatrix sandwich(const StateMatrix& a, const StateMatrix& m, const St
   return am.lazyProduct(b.transpose());
 }
 
-// F m and F m F' for a transition F that is mostly zeros (the identity, rates, clone rows):
-// each coefficient sums only F's non-zero terms, in the order of the dense products above,
-// so the results are theirs (but the sign of a zero sum). Some 15 terms instead of 81 a row.
-StateMatrix transitionProduct(const StateMatrix& F, const StateMatrix& m);
-StateMatrix transitionSandwich(const StateMatrix& F, const StateMatrix& m);
+// A transition F that is mostly zeros (the identity, rates, clone rows), by its non-zero
+// coefficients: F m and F m F' sum only those terms, in the order of the dense products
+// above, so the results are theirs (but the sign of a zero sum). Some 15 terms a row of 81.
+// It refers to F, which must outlive it (one prediction, or one smoother step).
+class SparseTransition {
+ public:
+  explicit SparseTransition(const StateMatrix& F);
+  const StateMatrix& matrix() const { return F_; }
+  StateMatrix times(const StateMatrix& m) const;     // F m
+  StateMatrix sandwich(const StateMatrix& m) const;  // F m F'
+
+ private:
+  const StateMatrix& F_;
+  std::array<std::array<Eigen::Index, kMaxDimension>, kMaxDimension> column_;  // by row
+  std::array<int, kMaxDimension> count_{};
+};
 
 struct Gaussian {
   StateVector x;
@@ -136,7 +148,7 @@ class RouteFilter {
 
  private:
   double weight(double u) const;
-  void predictBound(const StateMatrix& F, const StateMatrix& Q, double turn, double moved_m,
+  void predictBound(const SparseTransition& F, const StateMatrix& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
 
   int clocks_;
