@@ -54,9 +54,10 @@ class BlockSmoother {
 
   // One backward pass; delivers and drops the epochs at or before `until`.
   void deliver(const GpsTime& until) {
-    Gaussian s = held_.back().filtered;
+    // Each epoch is smoothed in place, from the next one's smoothed state: a Gaussian's
+    // matrices live in it, so every copy saved is a few kilobytes.
     std::vector<Gaussian> smoothed(held_.size());
-    smoothed.back() = s;
+    smoothed.back() = held_.back().filtered;
     for (std::size_t k = held_.size() - 1; k-- > 0;) {
       Epoch& e = held_[k];
       const Epoch& next = held_[k + 1];
@@ -64,14 +65,13 @@ class BlockSmoother {
         const StateMatrix FP = SparseTransition(next.F).times(e.filtered.P);
         e.G = next.predicted.P.ldlt().solve(FP).transpose();
       }
-      Gaussian prev;
+      const Gaussian& s = smoothed[k + 1];
+      Gaussian& prev = smoothed[k];
       prev.x = e.filtered.x + e.G * (s.x - next.predicted.x);
       prev.P = e.filtered.P + sandwich(e.G, s.P - next.predicted.P, e.G);
       if (e.filtered.B.size() > 0 && s.B.size() > 0 && next.predicted.B.size() > 0) {
         prev.B = e.filtered.B + sandwich(e.G, s.B - next.predicted.B, e.G);
       }
-      s = std::move(prev);
-      smoothed[k] = s;
     }
     std::size_t n = 0;
     while (n < held_.size() && held_[n].t <= until) {
