@@ -56,6 +56,14 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
   }
 }
 
+// The robust weight loss'(u) / u of a normalised residual u. Here, not a member: with internal
+// linkage the compiler inlines it into the update's loop over rows and iterations.
+double robustWeight(double u, const TightParameters& p) {
+  const double a = std::fabs(u) / p.robust_c;
+  if (p.robust_loss == RobustLoss::huber) return a <= 1.0 ? 1.0 : 1.0 / a;
+  return 1.0 / (1.0 + a * a);
+}
+
 // e+ = (I - K H) e + K (J offset + v) with the final gain K = P+ H' W, where
 // I - K H = P+ info_pred and K R K' = P+ H' W H P+ (R the rows' variance without the
 // offset's share, times error_factor). With a = info_pred c and g = H' W J:
@@ -212,12 +220,6 @@ void RouteFilter::releaseClocks(double sigma_m) {
   }
 }
 
-double RouteFilter::weight(double u) const {
-  const double a = std::fabs(u) / p_.robust_c;
-  if (p_.robust_loss == RobustLoss::huber) return a <= 1.0 ? 1.0 : 1.0 / a;
-  return 1.0 / (1.0 + a * a);
-}
-
 UpdateResult RouteFilter::update(const MeasurementModelFn& model,
                                  const std::optional<Eigen::VectorXd>& start, double error_factor) {
   const Eigen::Index n = dimension();
@@ -239,8 +241,9 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     r.used.assign(rows, false);
     for (Eigen::Index j = 0; j < rows; ++j) {
       const double u = m.residual[j] / (m.scale.size() > 0 ? m.scale[j] : m.sigma[j]);
-      r.used[j] = std::fabs(u) <= p_.gate_sigmas;
-      r.weight[j] = r.used[j] ? weight(u) : 0.0;
+      const bool used = std::fabs(u) <= p_.gate_sigmas;
+      r.used[j] = used;
+      r.weight[j] = used ? robustWeight(u, p_) : 0.0;
     }
     w = r.weight.array() / m.sigma.array().square();
     normalEquations(m, w, info, b);

@@ -147,7 +147,6 @@ class RouteFilter {
                       double error_factor = 1.0);
 
  private:
-  double weight(double u) const;
   void predictBound(const SparseTransition& F, const StateMatrix& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
 
