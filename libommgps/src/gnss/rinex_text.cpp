@@ -64,24 +64,26 @@ bool parseFixed(std::string_view field, double& out) {
   const bool negative = field[0] == '-';
   if (field[0] == '-' || field[0] == '+') i = 1;
   long long mantissa = 0;
-  int decimals = -1, digits = 0;
+  size_t dot = field.size();  // the first '.', if any
+  // One test per digit: a RINEX value is some 12 digits and a point, and this runs for every
+  // observation of the file.
   for (; i < field.size(); ++i) {
-    const char c = field[i];
-    if (c == '.' && decimals < 0) {
-      decimals = 0;
-    } else if (c >= '0' && c <= '9') {
-      mantissa = mantissa * 10 + (c - '0');
-      ++digits;
-      if (decimals >= 0) ++decimals;
-    } else {
+    const unsigned digit = static_cast<unsigned char>(field[i]) - unsigned{'0'};
+    if (digit < 10) {
+      mantissa = mantissa * 10 + digit;
+    } else if (field[i] != '.' || dot != field.size()) {
       return false;
+    } else {
+      dot = i;
     }
   }
+  const size_t decimals = dot == field.size() ? 0 : field.size() - dot - 1;
+  const size_t digits = field.size() - (negative || field[0] == '+') - (dot != field.size());
   if (digits == 0) return false;
   static const double kPow10[] = {1,   1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7, 1e8,
                                   1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16};
   // Both operands are exact doubles (mantissa < 2^53), so the quotient is correctly rounded.
-  const double value = static_cast<double>(mantissa) / kPow10[decimals < 0 ? 0 : decimals];
+  const double value = static_cast<double>(mantissa) / kPow10[decimals];
   out = negative ? -value : value;
   return true;
 }
