@@ -35,6 +35,8 @@ class Adjustment {
     for (const auto& c : set_) columns_.emplace(clockSystem(c.sat.sat.system), 0);
     int i = 3;
     for (auto& [sys, col] : columns_) col = i++;
+    column_of_.reserve(set_.size());
+    for (const auto& c : set_) column_of_.push_back(columns_.at(clockSystem(c.sat.sat.system)));
   }
 
   SppSolution run(const Vec3& start) {
@@ -102,7 +104,7 @@ class Adjustment {
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
-      const int col = columns_.at(clockSystem(u.sat.system));
+      const int col = column_of_[i];
       h_.row(i).head<3>() = -los.transpose();
       h_(i, col) = 1.0;
       v_[i] = u.corrected_pseudorange_m + u.correction_m - (range + x_[col]);
@@ -152,6 +154,7 @@ class Adjustment {
   bool atmosphere_;
   const SppAiding* aid_;
   std::map<System, int> columns_;
+  std::vector<int> column_of_;  // each satellite's clock column, looked up once
   // Where the satellites' models were last evaluated.
   std::optional<MeasurementModel::Receiver> modelled_at_;
   Eigen::VectorXd x_, v_, w_;
