@@ -156,8 +156,13 @@ double RangeMeasurements::routeSigma2(const Vec3& los, const RouteCurve::Point& 
 
 void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd& x,
                                   Linearisation& out) const {
+  linearise(curve, x, true, out);
+}
+
+void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd& x,
+                                  bool range_rows, Linearisation& out) const {
   const int n = static_cast<int>(ranges_.size());
-  const int rows = n + rateCount() + static_cast<int>(steps_.size());
+  const int rows = (range_rows ? n + rateCount() : 0) + static_cast<int>(steps_.size());
   out.residual.resize(rows);
   out.sigma.resize(rows);
   out.scale.resize(rows);
@@ -173,11 +178,12 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   thread_local std::vector<Vec3> los_at;
   ranges_at.resize(n);
   los_at.resize(n);
-  int k = n;
+  int k = range_rows ? n : 0;
   for (int j = 0; j < n; ++j) {
     const RangeMeasurement& r = ranges_[j];
     const Vec3& los = los_at[j];
     const double range = ranges_at[j] = gnss::sagnacRange(r.position, p.ecef, &los_at[j]);
+    if (!range_rows) continue;
     const int clock = kFirstClock + r.clock;
     const double along = -los.dot(p.tangent);
     out.residual[j] = r.pseudorange_m - (range + x[clock]);
@@ -264,7 +270,7 @@ Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
   thread_local std::vector<std::pair<double, double>> rates;
   if (steps_.size() >= 2) {
-    linearise(curve, x, m);
+    linearise(curve, x, false, m);
     const Eigen::Vector2d d = carrierStepStart(m);
     x[kChainage] += d[0];
     x[kFirstClock] += d[1];

@@ -100,6 +100,10 @@ class RangeMeasurements {
                   const gnss::SppCandidate& c, const gnss::SppSatellite& u, double weak,
                   std::vector<Carrier>& now);
   double stepSigma(const CarrierStep& c, const Vec3& los, const RouteCurve::Point& p) const;
+  // range_rows false: the carrier step rows alone, all that carrierStepStart reads (each
+  // range and line of sight is still computed: the steps take them).
+  void linearise(const RouteCurve& curve, const Eigen::VectorXd& x, bool range_rows,
+                 Linearisation& out) const;
   Eigen::Vector2d carrierStepStart(const Linearisation& m) const;
 
   std::vector<int> clock_of_system_;  // by System letter
