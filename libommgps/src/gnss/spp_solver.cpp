@@ -35,6 +35,8 @@ class Adjustment {
     for (const auto& c : set_) columns_.emplace(clockSystem(c.sat.sat.system), 0);
     int i = 3;
     for (auto& [sys, col] : columns_) col = i++;
+    column_of_.reserve(set_.size());
+    for (const auto& c : set_) column_of_.push_back(columns_.at(clockSystem(c.sat.sat.system)));
   }
 
   SppSolution run(const Vec3& start) {
@@ -51,15 +53,19 @@ class Adjustment {
     }
     x_ = Eigen::VectorXd::Zero(unknowns);
     x_.head<3>() = start;
+    // Declared once: each iteration's products and factorisation reuse their storage.
+    Eigen::MatrixXd n;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    Eigen::VectorXd dx;
     for (s.iterations = 1; s.iterations <= o_.max_iterations; ++s.iterations) {
       linearise(s);
-      const Eigen::MatrixXd n = h_.transpose() * w_.asDiagonal() * h_;
-      const Eigen::LDLT<Eigen::MatrixXd> ldlt(n);
+      n.noalias() = h_.transpose() * w_.asDiagonal() * h_;
+      ldlt.compute(n);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
           !rcondAtLeast(n, ldlt, 1.0 / o_.max_condition)) {
         return fail(s, SppStatus::SingularGeometry, "singular geometry");
       }
-      const Eigen::VectorXd dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
+      dx = ldlt.solve(h_.transpose() * (w_.asDiagonal() * v_));
       x_ += dx;
       if (dx.norm() < o_.convergence_m) {
         s.covariance = ldlt.solve(Eigen::MatrixXd::Identity(unknowns, unknowns));
@@ -98,7 +104,7 @@ class Adjustment {
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
-      const int col = columns_.at(clockSystem(u.sat.system));
+      const int col = column_of_[i];
       h_.row(i).head<3>() = -los.transpose();
       h_(i, col) = 1.0;
       v_[i] = u.corrected_pseudorange_m + u.correction_m - (range + x_[col]);
@@ -148,6 +154,7 @@ class Adjustment {
   bool atmosphere_;
   const SppAiding* aid_;
   std::map<System, int> columns_;
+  std::vector<int> column_of_;  // each satellite's clock column, looked up once
   // Where the satellites' models were last evaluated.
   std::optional<MeasurementModel::Receiver> modelled_at_;
   Eigen::VectorXd x_, v_, w_;
@@ -179,14 +186,20 @@ std::vector<Candidate> corrected(const std::vector<SppCandidate>& all,
 // Mask at the a priori position, then the N highest if asked (7.4).
 std::vector<Candidate> masked(std::vector<Candidate>&& all, const Vec3& apriori,
                               const SppOptions& o) {
-  const Geodetic geo = ecefToGeodetic(apriori);
-  const Eigen::Matrix3d enu = enuRotation(geo.lat, geo.lon);
+  // The caller's models give the elevations; the local frame is needed only without them.
+  std::optional<Eigen::Matrix3d> enu;
+  const auto elevation = [&](const Candidate& c) {
+    if (c.model_at_apriori) return c.model_at_apriori->azel.elevation;
+    if (!enu) {
+      const Geodetic geo = ecefToGeodetic(apriori);
+      enu = enuRotation(geo.lat, geo.lon);
+    }
+    return azimuthElevation(*enu, (c.sat.position - apriori).normalized()).elevation;
+  };
   std::vector<Candidate> kept;
+  kept.reserve(all.size());
   for (auto& c : all) {
-    c.elevation_at_apriori =
-        c.model_at_apriori
-            ? c.model_at_apriori->azel.elevation
-            : azimuthElevation(enu, (c.sat.position - apriori).normalized()).elevation;
+    c.elevation_at_apriori = elevation(c);
     if (c.elevation_at_apriori >= o.elevation_mask_deg * kDegToRad) kept.push_back(std::move(c));
   }
   if (o.max_satellites > 0 && static_cast<int>(kept.size()) > o.max_satellites) {

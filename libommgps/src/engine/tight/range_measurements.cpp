@@ -67,7 +67,8 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
   steps_.clear();
   step_dt_ = epoch.time - carriers_time_;
   if (!(step_dt_ > 0.0 && step_dt_ <= p_.tdcp_max_gap_s)) carriers_.clear();  // arcs broken
-  std::vector<Carrier> carriers;
+  std::vector<Carrier>& carriers = next_carriers_;  // the last epoch's but one: its storage
+  carriers.clear();
   const double mask = model_.options().elevation_mask_deg * kDegToRad;
   for (std::size_t i = 0; i < sats.size(); ++i) {
     const gnss::SppCandidate& c = sats[i];
@@ -108,7 +109,7 @@ void RangeMeasurements::build(const gnss::ObservationEpoch& epoch,
     ranges_.push_back(r);
     if (p_.tdcp) addCarrier(*obs, c.code, c, u, weak, carriers);
   }
-  carriers_ = std::move(carriers);
+  carriers_.swap(carriers);
   carriers_time_ = epoch.time;
 }
 
@@ -155,8 +156,13 @@ double RangeMeasurements::routeSigma2(const Vec3& los, const RouteCurve::Point& 
 
 void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd& x,
                                   Linearisation& out) const {
+  linearise(curve, x, true, out);
+}
+
+void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd& x,
+                                  bool range_rows, Linearisation& out) const {
   const int n = static_cast<int>(ranges_.size());
-  const int rows = n + rateCount() + static_cast<int>(steps_.size());
+  const int rows = (range_rows ? n + rateCount() : 0) + static_cast<int>(steps_.size());
   out.residual.resize(rows);
   out.sigma.resize(rows);
   out.scale.resize(rows);
@@ -172,11 +178,12 @@ void RangeMeasurements::linearise(const RouteCurve& curve, const Eigen::VectorXd
   thread_local std::vector<Vec3> los_at;
   ranges_at.resize(n);
   los_at.resize(n);
-  int k = n;
+  int k = range_rows ? n : 0;
   for (int j = 0; j < n; ++j) {
     const RangeMeasurement& r = ranges_[j];
     const Vec3& los = los_at[j];
     const double range = ranges_at[j] = gnss::sagnacRange(r.position, p.ecef, &los_at[j]);
+    if (!range_rows) continue;
     const int clock = kFirstClock + r.clock;
     const double along = -los.dot(p.tangent);
     out.residual[j] = r.pseudorange_m - (range + x[clock]);
@@ -227,7 +234,8 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
   const Eigen::Index first = m.residual.size() - ns;
   Eigen::Vector2d d = Eigen::Vector2d::Zero();
   if (ns < 2) return d;
-  std::vector<std::pair<double, double>> offsets;
+  thread_local std::vector<std::pair<double, double>> offsets;  // its storage kept
+  offsets.clear();
   for (int j = 0; j < ns; ++j) offsets.push_back({m.residual[first + j], 1.0});
   d[1] = weightedMedian(offsets);
   constexpr double kWidest_m = 1.0;
@@ -257,16 +265,20 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
 
 Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
                                                       Eigen::VectorXd x) const {
-  Linearisation m;
+  // Once an epoch: the buffers keep their storage between calls.
+  thread_local Linearisation m;
+  thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
+  thread_local std::vector<std::pair<double, double>> rates;
   if (steps_.size() >= 2) {
-    linearise(curve, x, m);
+    linearise(curve, x, false, m);
     const Eigen::Vector2d d = carrierStepStart(m);
     x[kChainage] += d[0];
     x[kFirstClock] += d[1];
   }
   linearise(curve, x, m);
-  std::vector<std::vector<std::pair<double, double>>> by_clock(clocks_);
-  std::vector<std::pair<double, double>> rates;
+  by_clock.resize(clocks_);
+  for (auto& values : by_clock) values.clear();
+  rates.clear();
   const int n = static_cast<int>(ranges_.size());
   int k = n;
   for (int j = 0; j < n; ++j) {

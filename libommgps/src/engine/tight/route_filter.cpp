@@ -34,20 +34,34 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
     }
   }
   const std::vector<std::uint32_t>& columns = given ? m.columns : found;
+  // The row's columns and values, in locals the stores into N cannot alias: the compiler
+  // then keeps them in registers instead of reloading H's through its stride.
   std::array<Eigen::Index, kMaxDimension> nonzero;
+  std::array<double, kMaxDimension> h;
   for (Eigen::Index j = 0; j < rows; ++j) {
     if (w[j] == 0.0) continue;  // gated
     int count = 0;
     for (std::uint32_t bits = columns[j]; bits != 0; bits &= bits - 1) {
-      nonzero[count++] = __builtin_ctz(bits);
+      nonzero[count] = __builtin_ctz(bits);
+      h[count] = m.H(j, nonzero[count]);
+      ++count;
     }
+    const double wj = w[j], rj = m.residual[j];
     for (int i = 0; i < count; ++i) {
-      const Eigen::Index a = nonzero[i];
-      const double wa = w[j] * m.H(j, a);
-      b[a] += wa * m.residual[j];
-      for (int k = 0; k < count; ++k) N(a, nonzero[k]) += wa * m.H(j, nonzero[k]);
+      const double wa = wj * h[i];
+      double* row = N.data() + nonzero[i];  // N(a, c) = row[c * stride], a = nonzero[i]
+      b[nonzero[i]] += wa * rj;
+      for (int k = 0; k < count; ++k) row[nonzero[k] * N.outerStride()] += wa * h[k];
     }
   }
+}
+
+// The robust weight loss'(u) / u of a normalised residual u. Here, not a member: with internal
+// linkage the compiler inlines it into the update's loop over rows and iterations.
+double robustWeight(double u, const TightParameters& p) {
+  const double a = std::fabs(u) / p.robust_c;
+  if (p.robust_loss == RobustLoss::huber) return a <= 1.0 ? 1.0 : 1.0 / a;
+  return 1.0 / (1.0 + a * a);
 }
 
 // e+ = (I - K H) e + K (J offset + v) with the final gain K = P+ H' W, where
@@ -78,6 +92,39 @@ void updateBound(const Linearisation& m, const Eigen::VectorXd& w, const StateMa
 }
 
 }  // namespace
+
+SparseTransition::SparseTransition(const StateMatrix& F) : F_(F) {
+  for (Eigen::Index k = 0; k < F.cols(); ++k) {
+    for (Eigen::Index i = 0; i < F.rows(); ++i) {
+      if (F(i, k) != 0.0) column_[i][count_[i]++] = k;
+    }
+  }
+}
+
+StateMatrix SparseTransition::times(const StateMatrix& m) const {
+  StateMatrix out(F_.rows(), m.cols());
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < F_.rows(); ++i) {
+      double sum = 0.0;
+      for (int c = 0; c < count_[i]; ++c) sum += F_(i, column_[i][c]) * m(column_[i][c], j);
+      out(i, j) = sum;
+    }
+  }
+  return out;
+}
+
+StateMatrix SparseTransition::sandwich(const StateMatrix& m) const {
+  const StateMatrix fm = times(m);
+  StateMatrix out(fm.rows(), F_.rows());
+  for (Eigen::Index j = 0; j < F_.rows(); ++j) {  // column j of (F m) F' takes F's row j
+    for (Eigen::Index i = 0; i < fm.rows(); ++i) {
+      double sum = 0.0;
+      for (int c = 0; c < count_[j]; ++c) sum += fm(i, column_[j][c]) * F_(j, column_[j][c]);
+      out(i, j) = sum;
+    }
+  }
+  return out;
+}
 
 void restartElement(Gaussian& g, int i, double variance) {
   for (StateMatrix* m : {&g.P, &g.B}) {
@@ -137,14 +184,15 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
-  state_.P = sandwich(F, state_.P, F) + Q;
+  const SparseTransition sparse(F);
+  state_.P = sparse.sandwich(state_.P) + Q;
   const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;
   // At a bend the vehicle drives offset x turn more or less than the line. B counts that
   // exactly; the filter lets the chainage slip by a share of it, so that the pseudoranges
   // can take up what the odometer and the carriers cannot know.
   const double slip = p_.bend_slip_share * p_.route_sigma_m * turn;
   state_.P(kChainage, kChainage) += slip * slip;
-  predictBound(F, Q, turn, std::fabs(state_.x[kChainage] - from_s), dd, dt);
+  predictBound(sparse, Q, turn, std::fabs(state_.x[kChainage] - from_s), dd, dt);
   return F;
 }
 
@@ -153,15 +201,15 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
 // where c = cov(e, offset), G = -turn on the chainage (a vehicle `offset` left of the line
 // drives offset x turn less than it at a left bend) and on the odometer's speed, and
 // phi = exp(-|ds| / route_error_length_m).
-void RouteFilter::predictBound(const StateMatrix& F, const StateMatrix& Q, double turn,
+void RouteFilter::predictBound(const SparseTransition& F, const StateMatrix& Q, double turn,
                                double moved_m, std::optional<double> dd, double dt) {
   const double var = p_.route_sigma_m * p_.route_sigma_m;
   StateVector G = StateVector::Zero(dimension());
   G[kChainage] = -turn;
   if (dd) G[kSpeed] = -turn / dt;
-  const StateVector Fc = F * state_.offset_cov;
-  state_.B = sandwich(F, state_.B, F) + Q + Fc * G.transpose() + G * Fc.transpose() +
-             var * G * G.transpose();
+  const StateVector Fc = F.matrix() * state_.offset_cov;
+  state_.B =
+      F.sandwich(state_.B) + Q + Fc * G.transpose() + G * Fc.transpose() + var * G * G.transpose();
   const double phi = std::exp(-moved_m / p_.route_error_length_m);
   state_.offset_cov = phi * (Fc + var * G);
 }
@@ -170,12 +218,6 @@ void RouteFilter::releaseClocks(double sigma_m) {
   for (int c = kFirstClock; c < dimension(); ++c) {
     if (c != clonedChainage()) restartElement(state_, c, sigma_m * sigma_m);
   }
-}
-
-double RouteFilter::weight(double u) const {
-  const double a = std::fabs(u) / p_.robust_c;
-  if (p_.robust_loss == RobustLoss::huber) return a <= 1.0 ? 1.0 : 1.0 / a;
-  return 1.0 / (1.0 + a * a);
 }
 
 UpdateResult RouteFilter::update(const MeasurementModelFn& model,
@@ -199,8 +241,9 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     r.used.assign(rows, false);
     for (Eigen::Index j = 0; j < rows; ++j) {
       const double u = m.residual[j] / (m.scale.size() > 0 ? m.scale[j] : m.sigma[j]);
-      r.used[j] = std::fabs(u) <= p_.gate_sigmas;
-      r.weight[j] = r.used[j] ? weight(u) : 0.0;
+      const bool used = std::fabs(u) <= p_.gate_sigmas;
+      r.used[j] = used;
+      r.weight[j] = used ? robustWeight(u, p_) : 0.0;
     }
     w = r.weight.array() / m.sigma.array().square();
     normalEquations(m, w, info, b);

@@ -18,6 +18,7 @@
 // time-differenced carrier phases relate to the present ones.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -51,6 +52,23 @@ inline StateMatrix sandwich(const StateMatrix& a, const StateMatrix& m, const St
   const StateMatrix am = a.lazyProduct(m);
   return am.lazyProduct(b.transpose());
 }
+
+// A transition F that is mostly zeros (the identity, rates, clone rows), by its non-zero
+// coefficients: F m and F m F' sum only those terms, in the order of the dense products
+// above, so the results are theirs (but the sign of a zero sum). Some 15 terms a row of 81.
+// It refers to F, which must outlive it (one prediction, or one smoother step).
+class SparseTransition {
+ public:
+  explicit SparseTransition(const StateMatrix& F);
+  const StateMatrix& matrix() const { return F_; }
+  StateMatrix times(const StateMatrix& m) const;     // F m
+  StateMatrix sandwich(const StateMatrix& m) const;  // F m F'
+
+ private:
+  const StateMatrix& F_;
+  std::array<std::array<Eigen::Index, kMaxDimension>, kMaxDimension> column_;  // by row
+  std::array<int, kMaxDimension> count_{};
+};
 
 struct Gaussian {
   StateVector x;
@@ -129,8 +147,7 @@ class RouteFilter {
                       double error_factor = 1.0);
 
  private:
-  double weight(double u) const;
-  void predictBound(const StateMatrix& F, const StateMatrix& Q, double turn, double moved_m,
+  void predictBound(const SparseTransition& F, const StateMatrix& Q, double turn, double moved_m,
                     std::optional<double> dd, double dt);
 
   int clocks_;
