@@ -22,11 +22,16 @@ struct Route::Impl {
 
   std::size_t segments() const { return v.size() - 1; }
   Vec2 leftNormal(std::size_t k) const { return {-tangent[k].y(), tangent[k].x()}; }
-  double distance(std::size_t k, const Vec2& p) const {  // of p from non-zero segment k
+  // On non-zero segment k: the fraction u in [0, 1] of p's foot point, p's distance from the
+  // point at u, and from the foot.
+  double foot(std::size_t k, const Vec2& p) const {
     const Vec2 d = v[k + 1] - v[k];
-    const double u = std::clamp((p - v[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    return (p - (v[k] + u * d)).norm();
+    return std::clamp((p - v[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
   }
+  double distanceAt(std::size_t k, double u, const Vec2& p) const {
+    return (p - (v[k] + u * (v[k + 1] - v[k]))).norm();
+  }
+  double distance(std::size_t k, const Vec2& p) const { return distanceAt(k, foot(k, p), p); }
 };
 
 }  // namespace ommgps::geo

@@ -46,15 +46,13 @@ Snap Route::snap(const Vec2& p, const ChainageWindow& window, std::optional<doub
   Candidate best;
   const auto consider = [&](std::size_t k) {
     if (k < k_first || k > k_hi || m.l2[k] == 0.0) return best.distance;
-    const Vec2 d = m.v[k + 1] - m.v[k];
     Candidate c;
     c.k = k;
-    c.u = std::clamp((p - m.v[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
     // Only the part of the segment inside the window counts.
     const double u_lo = std::max(0.0, (lo - m.s2[k]) / m.l2[k]);
     const double u_hi = std::min(1.0, (hi - m.s2[k]) / m.l2[k]);
-    c.u = std::clamp(c.u, u_lo, std::max(u_lo, u_hi));
-    c.distance = (p - (m.v[k] + c.u * d)).norm();
+    c.u = std::clamp(m.foot(k, p), u_lo, std::max(u_lo, u_hi));
+    c.distance = m.distanceAt(k, c.u, p);
     c.s2 = m.s2[k] + c.u * m.l2[k];
     const bool tie = std::fabs(c.distance - best.distance) <= kTie;
     if ((!tie && c.distance < best.distance) || (tie && preferred(c.s2, best.s2))) {
