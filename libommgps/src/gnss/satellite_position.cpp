@@ -17,7 +17,7 @@ constexpr int kClockIterations = 2;  // 7.3: the clock changes t_tx by < 1 ms, t
 constexpr double kMaxClockOffset_s = 1.0;
 
 template <typename ClockFn>
-std::optional<GpsTime> transmissionTime(const GpsTime& signal_time, ClockFn clock) {
+std::optional<GpsTime> iterateTransmissionTime(const GpsTime& signal_time, ClockFn clock) {
   double dt = 0.0;
   for (int i = 0; i <= kClockIterations; ++i) {
     dt = clock(signal_time - dt);
@@ -26,22 +26,18 @@ std::optional<GpsTime> transmissionTime(const GpsTime& signal_time, ClockFn cloc
   return signal_time - dt;
 }
 
-std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
-                                                  const GpsTime& signal_time,
+std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph, const GpsTime& t,
                                                   const SatelliteModel& model) {
   // 0 m (old RINEX 2 files) is covered by URA index 0; negative (Galileo NAPA) and a SISA
   // beyond the index table are unknown.
   const double broadcast = broadcastSigma(eph);
   const double sigma = broadcast > 0.0 ? broadcast : model.unknown_accuracy_sigma_m;
   if (sigma <= 0.0) return std::nullopt;
+  const auto state = keplerState(eph, t);
+  if (!state) return std::nullopt;
   SatelliteAtTransmission s;
   s.sat = eph.sat;
-  const auto t_tx = transmissionTime(
-      signal_time, [&](const GpsTime& t) { return keplerClockPolynomial(eph, t); });
-  if (!t_tx) return std::nullopt;
-  s.transmission_time = *t_tx;
-  const auto state = keplerState(eph, s.transmission_time);
-  if (!state) return std::nullopt;
+  s.transmission_time = t;
   s.position = state->position;
   s.velocity = state->velocity;
   s.clock_drift = state->clock_drift;
@@ -51,16 +47,12 @@ std::optional<SatelliteAtTransmission> fromKepler(const KeplerEphemeris& eph,
   return s;
 }
 
-std::optional<SatelliteAtTransmission> fromGlonass(const GlonassEphemeris& eph,
-                                                   const GpsTime& signal_time,
-                                                   const SatelliteModel& model) {
+SatelliteAtTransmission fromGlonass(const GlonassEphemeris& eph, const GpsTime& t,
+                                    const SatelliteModel& model) {
   SatelliteAtTransmission s;
   s.sat = eph.sat;
-  const auto t_tx =
-      transmissionTime(signal_time, [&](const GpsTime& t) { return glonassClock(eph, t); });
-  if (!t_tx) return std::nullopt;
-  s.transmission_time = *t_tx;
-  const EphemerisState state = glonassState(eph, s.transmission_time);
+  s.transmission_time = t;
+  const EphemerisState state = glonassState(eph, t);
   s.position = state.position;
   s.velocity = state.velocity;
   s.clock_s = state.clock_s;
@@ -82,20 +74,38 @@ double nominalUra(double accuracy_m) {
   return 0.0;
 }
 
+BroadcastRecord broadcastRecord(const NavigationStore& nav, const SatId& sat,
+                                const GpsTime& signal_time) {
+  if (sat.system == System::Glonass) return {nullptr, nav.glonass(sat, signal_time)};
+  return {nav.kepler(sat, signal_time), nullptr};
+}
+
+std::optional<GpsTime> transmissionTime(const BroadcastRecord& record, const GpsTime& signal_time) {
+  if (record.glonass) {
+    return iterateTransmissionTime(
+        signal_time, [&](const GpsTime& t) { return glonassClock(*record.glonass, t); });
+  }
+  return iterateTransmissionTime(
+      signal_time, [&](const GpsTime& t) { return keplerClockPolynomial(*record.kepler, t); });
+}
+
+std::optional<SatelliteAtTransmission> satelliteAt(const BroadcastRecord& record, const GpsTime& t,
+                                                   const SatelliteModel& model) {
+  if (record.glonass) return fromGlonass(*record.glonass, t, model);
+  return fromKepler(*record.kepler, t, model);
+}
+
 std::optional<SatelliteAtTransmission> satelliteAtTransmission(const NavigationStore& nav,
                                                                const SatId& sat,
                                                                const GpsTime& receive_time,
                                                                double pseudorange_m,
                                                                const SatelliteModel& model) {
   const GpsTime signal_time = receive_time - pseudorange_m / kSpeedOfLight;
-  if (sat.system == System::Glonass) {
-    const auto* g = nav.glonass(sat, signal_time);
-    if (!g) return std::nullopt;
-    return fromGlonass(*g, signal_time, model);
-  }
-  const auto* e = nav.kepler(sat, signal_time);
-  if (!e) return std::nullopt;
-  return fromKepler(*e, signal_time, model);
+  const BroadcastRecord record = broadcastRecord(nav, sat, signal_time);
+  if (!record) return std::nullopt;
+  const auto t_tx = transmissionTime(record, signal_time);
+  if (!t_tx) return std::nullopt;
+  return satelliteAt(record, *t_tx, model);
 }
 
 double sagnacRange(const Vec3& satellite, const Vec3& receiver, Vec3* unit_los) {

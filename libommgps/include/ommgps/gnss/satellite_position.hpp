@@ -37,6 +37,26 @@ std::optional<SatelliteAtTransmission> satelliteAtTransmission(const NavigationS
                                                                double pseudorange_m,
                                                                const SatelliteModel& model = {});
 
+// The steps of satelliteAtTransmission, for who evaluates the record elsewhere than at t_tx
+// (orbit_cache.hpp). The record that serves a signal sent at signal_time = t_rx - P/c, a
+// Kepler or a GLONASS one; neither where the store has none.
+struct BroadcastRecord {
+  const KeplerEphemeris* kepler = nullptr;
+  const GlonassEphemeris* glonass = nullptr;
+  explicit operator bool() const { return kepler != nullptr || glonass != nullptr; }
+  bool operator==(const BroadcastRecord& o) const {
+    return kepler == o.kepler && glonass == o.glonass;
+  }
+};
+BroadcastRecord broadcastRecord(const NavigationStore& nav, const SatId& sat,
+                                const GpsTime& signal_time);
+// t_tx of a signal sent at signal_time by the record's clock (7.3); nullopt: no clock.
+std::optional<GpsTime> transmissionTime(const BroadcastRecord& record, const GpsTime& signal_time);
+// The record's state at GPST t (a transmission time); nullopt where satelliteAtTransmission
+// would give none.
+std::optional<SatelliteAtTransmission> satelliteAt(const BroadcastRecord& record, const GpsTime& t,
+                                                   const SatelliteModel& model = {});
+
 // Nominal URA (m) of the index that covers a broadcast accuracy value (IS-GPS-200
 // 20.3.3.3.1.3); 0 where the value is beyond index 14 ("use at own risk").
 double nominalUra(double accuracy_m);
