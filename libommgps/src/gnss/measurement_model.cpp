@@ -44,8 +44,9 @@ std::vector<SppCandidate> MeasurementModel::candidates(const ObservationEpoch& e
     seen.push_back(obs.sat);
     const auto sig = selectPseudorange(obs, o_.precision_code_first);
     if (!sig || !plausible(obs.sat, sig->pseudorange_m, o_)) continue;
-    const auto sat =
-        satelliteAtTransmission(nav_, obs.sat, epoch.time, sig->pseudorange_m, o_.satellite);
+    const auto sat = orbits_ ? orbits_->atTransmission(obs.sat, epoch.time, sig->pseudorange_m)
+                             : satelliteAtTransmission(nav_, obs.sat, epoch.time,
+                                                       sig->pseudorange_m, o_.satellite);
     if (sat) out.push_back({*sat, sig->pseudorange_m, sig->snr_dbhz.value_or(0.0), sig->code});
   }
   return out;

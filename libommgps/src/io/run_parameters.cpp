@@ -458,6 +458,9 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.tdcp_max_gap_s), 0.0);
   t.real("tdcp_doppler_gate_m", "m", "a carrier step this far from the Doppler's is not used",
          FIELD(engine.tight.tdcp_doppler_gate_m), 0.0);
+  t.real("orbit_node_spacing_s", "s",
+         "broadcast orbits exact at nodes this far apart, interpolated between (0: every epoch)",
+         FIELD(engine.tight.orbit_node_spacing_s), 0.0);
   t.real("fix_sigma_m", "m", "along-route sigma of a GPS-derived fix",
          FIELD(engine.tight.fix_sigma_m), 1e-3);
   t.choice<RobustLoss>("robust_loss", "per-satellite robust weighting",

@@ -12,6 +12,7 @@
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/gnss/observation.hpp"
+#include "ommgps/gnss/orbit_cache.hpp"
 #include "ommgps/gnss/satellite_position.hpp"
 #include "ommgps/gnss/spp_options.hpp"
 #include "ommgps/gnss/spp_solution.hpp"
@@ -32,8 +33,11 @@ double carrierHz(const SatelliteAtTransmission& sat);
 
 class MeasurementModel {
  public:
-  MeasurementModel(const SppOptions& options, const NavigationStore& nav)
-      : o_(options), nav_(nav) {}
+  // orbits: where given, the candidates' broadcast states come from it (which must outlive
+  // the model) instead of each record's exact evaluation.
+  MeasurementModel(const SppOptions& options, const NavigationStore& nav,
+                   OrbitCache* orbits = nullptr)
+      : o_(options), nav_(nav), orbits_(orbits) {}
 
   // The epoch's satellites of the selected systems with a plausible pseudorange (the
   // signal_selection.hpp choice) and a usable broadcast record; duplicates keep the first.
@@ -76,6 +80,7 @@ class MeasurementModel {
 
   const SppOptions& o_;
   const NavigationStore& nav_;
+  OrbitCache* orbits_;
 };
 
 }  // namespace ommgps::gnss

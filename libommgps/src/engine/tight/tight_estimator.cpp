@@ -71,7 +71,10 @@ struct TightEstimator::State {
         smoother(tp.smoother_lag_s,
                  [this](const Payload& e, const Gaussian& g) { smoothed(e, g); }) {
     if (c.navigation) {
-      model.emplace(spp, *c.navigation);
+      if (tp.orbit_node_spacing_s > 0.0) {
+        orbits.emplace(*c.navigation, spp.satellite, tp.orbit_node_spacing_s);
+      }
+      model.emplace(spp, *c.navigation, orbits ? &*orbits : nullptr);
       ranges.emplace(clocks, tp, *model);
     }
   }
@@ -83,6 +86,7 @@ struct TightEstimator::State {
   RouteCurve curve;
   gnss::SppSolver solver;
   std::vector<gnss::System> clocks;
+  std::optional<gnss::OrbitCache> orbits;
   std::optional<gnss::MeasurementModel> model;
   std::optional<RangeMeasurements> ranges;
   RouteFilter filter;

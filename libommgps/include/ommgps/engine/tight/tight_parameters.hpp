@@ -41,6 +41,10 @@ struct TightParameters {
   // m: a carrier step further than this from the Doppler's (the mean range rate times the
   // spacing) is a slip or a reflection's path change, and is not used.
   double tdcp_doppler_gate_m = 0.3;
+  // s: the broadcast orbits and clocks are evaluated exactly at nodes this far apart and
+  // interpolated between (gnss/orbit_cache.hpp: 0.2 mm at most at 30 s); 0: exactly at
+  // every epoch, as the paper's loop and the SPP do.
+  double orbit_node_spacing_s = 30.0;
   double fix_sigma_m = 5.0;  // m, along-route sigma of a GPS-derived fix (--fixes)
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
