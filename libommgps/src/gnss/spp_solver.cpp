@@ -142,6 +142,7 @@ class Adjustment {
       s.sigma0 = std::sqrt(vv / dof);
     }
     std::vector<AzEl> dirs;
+    dirs.reserve(s.satellites.size());
     for (const auto& u : s.satellites) dirs.push_back(u.azel);
     s.dop = dilutionOfPrecision(dirs);
     if (s.height_aided) s.aided_dop = dilutionOfPrecision(dirs, o_.sigma_uere_m / aid_->sigma_h_m);

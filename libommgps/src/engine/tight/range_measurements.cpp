@@ -265,13 +265,13 @@ Eigen::Vector2d RangeMeasurements::carrierStepStart(const Linearisation& m) cons
 
 Eigen::VectorXd RangeMeasurements::withProfiledClocks(const RouteCurve& curve,
                                                       Eigen::VectorXd x) const {
-  // Once an epoch: the buffers keep their storage between calls.
-  thread_local Linearisation m;
+  // Once an epoch: the buffers keep their storage between calls, one for each size.
+  thread_local Linearisation steps, m;
   thread_local std::vector<std::vector<std::pair<double, double>>> by_clock;
   thread_local std::vector<std::pair<double, double>> rates;
   if (steps_.size() >= 2) {
-    linearise(curve, x, false, m);
-    const Eigen::Vector2d d = carrierStepStart(m);
+    linearise(curve, x, false, steps);
+    const Eigen::Vector2d d = carrierStepStart(steps);
     x[kChainage] += d[0];
     x[kFirstClock] += d[1];
   }

@@ -56,6 +56,27 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
   }
 }
 
+// Solves with a covariance or information matrix: Cholesky, the quickest factorisation of a
+// positive definite one, and LDLT's pivoting where rounding has left one only semidefinite.
+class SymmetricSolver {
+ public:
+  explicit SymmetricSolver(const StateMatrix& m) { compute(m); }
+  SymmetricSolver& compute(const StateMatrix& m) {
+    pivoted_ = llt_.compute(m).info() != Eigen::Success;
+    if (pivoted_) ldlt_.compute(m);
+    return *this;
+  }
+  template <typename Plain>  // StateMatrix or StateVector
+  Plain solve(const Plain& b) const {
+    return pivoted_ ? Plain(ldlt_.solve(b)) : Plain(llt_.solve(b));
+  }
+
+ private:
+  Eigen::LLT<StateMatrix> llt_;
+  Eigen::LDLT<StateMatrix> ldlt_;
+  bool pivoted_ = false;
+};
+
 // The robust weight loss'(u) / u of a normalised residual u. Here, not a member: with internal
 // linkage the compiler inlines it into the update's loop over rows and iterations.
 double robustWeight(double u, const TightParameters& p) {
@@ -225,10 +246,10 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   const Eigen::Index n = dimension();
   const StateVector x_pred = state_.x;
   const StateMatrix identity = StateMatrix::Identity(n, n);
-  Eigen::LDLT<StateMatrix> ldlt(StateMatrix(state_.P));
-  const StateMatrix info_pred = ldlt.solve(identity);
+  SymmetricSolver solver(state_.P);
+  const StateMatrix info_pred = solver.solve(identity);
   Eigen::VectorXd x = start ? *start : Eigen::VectorXd(state_.x);
-  Linearisation m;
+  Linearisation& m = linearisation_;
   UpdateResult r;
   StateMatrix info;
   StateVector b;
@@ -251,12 +272,12 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     // The last pass only refreshes weights and info: after the iterations, or once a step
     // moved no element by more than kConverged.
     if (it == p_.irls_iterations || converged) break;
-    const StateVector step = ldlt.compute(info).solve(b - info_pred * (x - x_pred));
+    const StateVector step = solver.compute(info).solve(StateVector(b - info_pred * (x - x_pred)));
     x += step;
     converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
   r.residual = m.residual;
-  const StateMatrix P = ldlt.compute(info).solve(identity);
+  const StateMatrix P = solver.compute(info).solve(identity);
   if (!x.allFinite() || !P.allFinite()) {  // a degenerate update: keep the prediction
     r.weight.setZero();
     r.used.assign(r.used.size(), false);

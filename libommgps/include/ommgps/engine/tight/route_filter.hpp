@@ -154,6 +154,7 @@ class RouteFilter {
   const TightParameters& p_;
   TurnFn turn_;
   Gaussian state_;
+  Linearisation linearisation_;  // update()'s, kept: its storage outlives the epoch
 };
 
 }  // namespace ommgps::engine
