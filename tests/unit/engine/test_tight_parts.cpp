@@ -93,6 +93,38 @@ TEST(RouteFilter, VotesDownOneReflectedRange) {
   for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
 }
 
+// The covariance and information matrices are positive definite by construction, and the
+// update factorises them by Cholesky. Where rounding leaves one only semidefinite (here the
+// chainage and its clone exactly equal, prior sigma 1000 m) it still updates, and the pair
+// moves together as their correlation of 1 says: one range of sigma 1 m on the chainage
+// gives both the Kalman value 1e6 / (1e6 + 1), and both its variance 1e6 / (1e6 + 1).
+TEST(RouteFilter, UpdatesFromASemidefiniteCovariance) {
+  TightParameters p;
+  RouteFilter f(1, p);
+  Gaussian g;
+  const int n = f.dimension(), s = kChainage, clone = f.clonedChainage();
+  g.x = Eigen::VectorXd::Zero(n);
+  g.P = Eigen::MatrixXd::Identity(n, n) * 1e6;
+  g.P(s, clone) = g.P(clone, s) = 1e6;
+  f.reset(g);
+  const UpdateResult r = f.update([&](const Eigen::VectorXd& x, Linearisation& m) {
+    m.residual = Eigen::VectorXd::Constant(1, 1.0 - x[s]);
+    m.sigma = Eigen::VectorXd::Ones(1);
+    m.H = Eigen::MatrixXd::Zero(1, x.size());
+    m.H(0, s) = 1.0;
+  });
+  EXPECT_TRUE(r.used[0]);
+  const double kalman = 1e6 / (1e6 + 1.0);
+  const Gaussian& post = f.state();
+  EXPECT_NEAR(post.x[s], kalman, 1e-9);
+  EXPECT_NEAR(post.x[clone], kalman, 1e-6);
+  EXPECT_NEAR(post.P(s, s), kalman, 1e-6);
+  // The jitter of 1e-9 adds 1e6 x 1e-9 to the clone's own variance.
+  EXPECT_NEAR(post.P(clone, clone), kalman, 3e-3);
+  EXPECT_NEAR(post.P(s, clone), kalman, 1e-6);
+  EXPECT_TRUE(post.P.allFinite());
+}
+
 // Street reflections come weak: three of the eight ranges are 30 m long at a C/N0 whose
 // factor puts their sigma at 20 m, ten times the code's 2 m. With the loss's scale that
 // sigma, each is within 1.5 sigmas and keeps a Cauchy weight near 1/(1 + (1.5/2)^2) = 0.64:

@@ -56,25 +56,32 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
   }
 }
 
-// Solves with a covariance or information matrix: Cholesky, the quickest factorisation of a
-// positive definite one, and LDLT's pivoting where rounding has left one only semidefinite.
+// The relative jitter of a diagonal that rounding has left only semidefinite.
+constexpr double kJitter = 1e-9;
+
+// Solves with a covariance or information matrix by Cholesky, the quickest factorisation of
+// a positive definite one. Where rounding has left one only semidefinite (an element and its
+// clone equal), each diagonal element grown by kJitter of itself makes it definite again:
+// the pair then moves together, as its correlation says, where LDLT's pivoting would drop
+// the direction it lost.
 class SymmetricSolver {
  public:
   explicit SymmetricSolver(const StateMatrix& m) { compute(m); }
   SymmetricSolver& compute(const StateMatrix& m) {
-    pivoted_ = llt_.compute(m).info() != Eigen::Success;
-    if (pivoted_) ldlt_.compute(m);
+    if (llt_.compute(m).info() != Eigen::Success) {
+      StateMatrix jittered = m;
+      jittered.diagonal() *= 1.0 + kJitter;
+      llt_.compute(jittered);  // where it fails too, the update's results are not finite
+    }
     return *this;
   }
   template <typename Plain>  // StateMatrix or StateVector
   Plain solve(const Plain& b) const {
-    return pivoted_ ? Plain(ldlt_.solve(b)) : Plain(llt_.solve(b));
+    return llt_.solve(b);
   }
 
  private:
   Eigen::LLT<StateMatrix> llt_;
-  Eigen::LDLT<StateMatrix> ldlt_;
-  bool pivoted_ = false;
 };
 
 // The robust weight loss'(u) / u of a normalised residual u. Here, not a member: with internal
