@@ -42,8 +42,9 @@ struct TightParameters {
   // spacing) is a slip or a reflection's path change, and is not used.
   double tdcp_doppler_gate_m = 0.3;
   // s: the broadcast orbits and clocks are evaluated exactly at nodes this far apart and
-  // interpolated between (gnss/orbit_cache.hpp: 0.2 mm at most at 30 s); 0: exactly at
-  // every epoch, as the paper's loop and the SPP do.
+  // interpolated between (gnss/orbit_cache.hpp: at 30 s, 0.13 mm at most by the curve's
+  // bound, 0.055 mm measured over a real day of every system); 0: exactly at every epoch,
+  // as the paper's loop and the SPP do.
   double orbit_node_spacing_s = 30.0;
   double fix_sigma_m = 5.0;  // m, along-route sigma of a GPS-derived fix (--fixes)
   RobustLoss robust_loss = RobustLoss::cauchy;
