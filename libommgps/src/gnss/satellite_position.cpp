@@ -19,7 +19,7 @@ constexpr double kMaxClockOffset_s = 1.0;
 template <typename ClockFn>
 std::optional<GpsTime> iterateTransmissionTime(const GpsTime& signal_time, ClockFn clock) {
   double dt = 0.0;
-  for (int i = 0; i <= kClockIterations; ++i) {
+  for (int i = 0; i < kClockIterations; ++i) {
     dt = clock(signal_time - dt);
     if (!(std::fabs(dt) <= kMaxClockOffset_s)) return std::nullopt;  // NaN too
   }
