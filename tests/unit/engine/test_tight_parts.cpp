@@ -93,6 +93,16 @@ TEST(RouteFilter, VotesDownOneReflectedRange) {
   for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
 }
 
+// One range z = s of sigma 1 m on the chainage.
+MeasurementModelFn rangeOnTheChainage(double z) {
+  return [z](const Eigen::VectorXd& x, Linearisation& m) {
+    m.residual = Eigen::VectorXd::Constant(1, z - x[kChainage]);
+    m.sigma = Eigen::VectorXd::Ones(1);
+    m.H = Eigen::MatrixXd::Zero(1, x.size());
+    m.H(0, kChainage) = 1.0;
+  };
+}
+
 // The covariance and information matrices are positive definite by construction, and the
 // update factorises them by Cholesky. Where rounding leaves one only semidefinite (here the
 // chainage and its clone exactly equal, prior sigma 1000 m) it still updates, and the pair
@@ -107,12 +117,7 @@ TEST(RouteFilter, UpdatesFromASemidefiniteCovariance) {
   g.P = Eigen::MatrixXd::Identity(n, n) * 1e6;
   g.P(s, clone) = g.P(clone, s) = 1e6;
   f.reset(g);
-  const UpdateResult r = f.update([&](const Eigen::VectorXd& x, Linearisation& m) {
-    m.residual = Eigen::VectorXd::Constant(1, 1.0 - x[s]);
-    m.sigma = Eigen::VectorXd::Ones(1);
-    m.H = Eigen::MatrixXd::Zero(1, x.size());
-    m.H(0, s) = 1.0;
-  });
+  const UpdateResult r = f.update(rangeOnTheChainage(1.0));
   EXPECT_TRUE(r.used[0]);
   const double kalman = 1e6 / (1e6 + 1.0);
   const Gaussian& post = f.state();
@@ -123,6 +128,24 @@ TEST(RouteFilter, UpdatesFromASemidefiniteCovariance) {
   EXPECT_NEAR(post.P(clone, clone), kalman, 3e-3);
   EXPECT_NEAR(post.P(s, clone), kalman, 1e-6);
   EXPECT_TRUE(post.P.allFinite());
+}
+
+// A covariance no jitter makes definite (a negative variance: a broken state, not rounding)
+// gives no update at all: the prediction stays, and no measurement is used.
+TEST(RouteFilter, KeepsThePredictionWhereTheCovarianceIsIndefinite) {
+  TightParameters p;
+  RouteFilter f(1, p);
+  Gaussian g;
+  const int n = f.dimension();
+  g.x = Eigen::VectorXd::Constant(n, 3.0);
+  g.P = Eigen::MatrixXd::Identity(n, n);
+  g.P(kChainage, kChainage) = -1.0;
+  f.reset(g);
+  const UpdateResult r = f.update(rangeOnTheChainage(10.0));
+  EXPECT_FALSE(r.used[0]);
+  EXPECT_EQ(r.weight[0], 0.0);
+  EXPECT_EQ(f.state().x, g.x);
+  EXPECT_EQ(f.state().P, g.P);
 }
 
 // Street reflections come weak: three of the eight ranges are 30 m long at a C/N0 whose

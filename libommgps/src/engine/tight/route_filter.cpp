@@ -71,7 +71,7 @@ class SymmetricSolver {
     if (llt_.compute(m).info() != Eigen::Success) {
       StateMatrix jittered = m;
       jittered.diagonal() *= 1.0 + kJitter;
-      llt_.compute(jittered);  // where it fails too, the update's results are not finite
+      failed_ = failed_ || llt_.compute(jittered).info() != Eigen::Success;
     }
     return *this;
   }
@@ -79,9 +79,13 @@ class SymmetricSolver {
   Plain solve(const Plain& b) const {
     return llt_.solve(b);
   }
+  // A matrix was indefinite even jittered: the solutions since are not to be used (a failed
+  // Cholesky solves with a partial factor, to finite numbers).
+  bool failed() const { return failed_; }
 
  private:
   Eigen::LLT<StateMatrix> llt_;
+  bool failed_ = false;
 };
 
 // The robust weight loss'(u) / u of a normalised residual u. Here, not a member: with internal
@@ -285,7 +289,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   }
   r.residual = m.residual;
   const StateMatrix P = solver.compute(info).solve(identity);
-  if (!x.allFinite() || !P.allFinite()) {  // a degenerate update: keep the prediction
+  if (solver.failed() || !x.allFinite() || !P.allFinite()) {  // degenerate: keep the prediction
     r.weight.setZero();
     r.used.assign(r.used.size(), false);
     return r;
