@@ -95,12 +95,16 @@ class Adjustment {
     v_.resize(rows);
     w_.resize(rows);
     const Vec3 rx = x_.head<3>();
-    const bool remodel = !modelled_at_ || (rx - modelled_at_->ecef).norm() > kModelRefreshM;
-    if (remodel) modelled_at_ = model_.receiver(rx, ecefToGeodetic(rx));
+    const bool apriori = aprioriModelsServe(rx);
+    const Vec3 at = apriori ? aid_->apriori_ecef : rx;
+    const bool remodel =
+        !modelled_at_ ||
+        (apriori ? modelled_at_->ecef != at : (rx - modelled_at_->ecef).norm() > kModelRefreshM);
+    if (remodel) modelled_at_ = model_.receiver(at, ecefToGeodetic(at));
     s.satellites.resize(set_.size());
     for (std::size_t i = 0; i < set_.size(); ++i) {
       SppSatellite& u = s.satellites[i];
-      if (remodel) model(set_[i], rx, u);
+      if (remodel) model(set_[i], apriori, u);
       u.correction_m = set_[i].correction_m;
       Vec3 los;
       const double range = sagnacRange(u.position, rx, &los);
@@ -112,7 +116,7 @@ class Adjustment {
       u.residual_m = v_[i];
     }
     if (s.height_aided) {
-      const Geodetic geo = remodel ? modelled_at_->geo : ecefToGeodetic(rx);
+      const Geodetic geo = remodel && at == rx ? modelled_at_->geo : ecefToGeodetic(rx);
       const int r = rows - 1;
       h_.row(r).head<3>() << std::cos(geo.lat) * std::cos(geo.lon),
           std::cos(geo.lat) * std::sin(geo.lon), std::sin(geo.lat);
@@ -121,9 +125,15 @@ class Adjustment {
     }
   }
 
-  // The satellite's models at rx: the caller's where rx is their a priori position.
-  void model(const Candidate& c, const Vec3& rx, SppSatellite& u) const {
-    if (c.model_at_apriori && atmosphere_ && aid_ && rx == aid_->apriori_ecef) {
+  // Whether the caller's models at its a priori position serve the iterate rx.
+  bool aprioriModelsServe(const Vec3& rx) const {
+    return aid_ && aid_->apriori_models && atmosphere_ &&
+           (rx - aid_->apriori_ecef).norm() <= aid_->apriori_models_radius_m;
+  }
+
+  // The satellite's models at modelled_at_: the caller's where they serve.
+  void model(const Candidate& c, bool apriori, SppSatellite& u) const {
+    if (apriori && c.model_at_apriori) {
       u = *c.model_at_apriori;
     } else {
       model_.evaluate(c, t_, *modelled_at_, atmosphere_, u);

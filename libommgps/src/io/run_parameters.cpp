@@ -461,6 +461,9 @@ void addEstimator(TableBuilder& t) {
   t.real("orbit_node_spacing_s", "s",
          "broadcast orbits exact at nodes this far apart, interpolated between (0: every epoch)",
          FIELD(engine.tight.orbit_node_spacing_s), 0.0);
+  t.real("raw_fix_model_radius_m", "m",
+         "the raw fix keeps the satellites' models of the prediction within this distance of it",
+         FIELD(engine.tight.raw_fix_model_radius_m), 0.0);
   t.real("fix_sigma_m", "m", "along-route sigma of a GPS-derived fix",
          FIELD(engine.tight.fix_sigma_m), 1e-3);
   t.choice<RobustLoss>("robust_loss", "per-satellite robust weighting",

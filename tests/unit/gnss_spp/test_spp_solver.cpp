@@ -110,6 +110,40 @@ TEST_F(SppSolverTest, CallersModelsAtTheAprioriGiveTheSameFix) {
   EXPECT_LT((shared.position - truth_.position).norm(), 1e-3);
 }
 
+// Within their radius the caller's models serve every iterate: the fix then keeps the
+// atmosphere of the a priori, 7.5 m from the truth, which moves it by millimetres (at most
+// about 1 mm of slant troposphere per metre, at 15 deg). Beyond the radius the solver evaluates
+// its own, as at radius 0.
+TEST_F(SppSolverTest, CallersModelsServeTheIteratesWithinTheirRadius) {
+  truth_.atmosphere = true;
+  const auto epoch = test::observe(nav_, sats_, epochTime(), truth_);
+  const SppOptions o;
+  const auto candidates = MeasurementModel(o, nav_).candidates(epoch);
+  SppAiding a = apriori(5.0);
+  const SppSolution own = SppSolver(o).solve(epochTime(), candidates, nav_, &a);
+  const auto models =
+      MeasurementModel(o, nav_).evaluateAll(candidates, epochTime(), a.apriori_ecef);
+  a.apriori_models = &models;
+  a.apriori_models_radius_m = 10.0;
+  const SppSolution kept = SppSolver(o).solve(epochTime(), candidates, nav_, &a);
+  ASSERT_TRUE(own.ok()) << own.reason;
+  ASSERT_TRUE(kept.ok()) << kept.reason;
+  ASSERT_EQ(kept.satellites.size(), models.size());
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    EXPECT_EQ(kept.satellites[i].tropo_m, models[i].tropo_m) << models[i].sat.str();
+    EXPECT_EQ(kept.satellites[i].iono_m, models[i].iono_m) << models[i].sat.str();
+  }
+  const double lag = (kept.position - truth_.position).norm();
+  EXPECT_GT(lag, 1e-4);  // 3.1 mm measured
+  EXPECT_LT(lag, 0.01);
+
+  a.apriori_models_radius_m = 5.0;  // the fix is 7.5 m from the a priori
+  const SppSolution beyond = SppSolver(o).solve(epochTime(), candidates, nav_, &a);
+  ASSERT_TRUE(beyond.ok()) << beyond.reason;
+  EXPECT_EQ(beyond.position, own.position);
+  EXPECT_EQ(beyond.iterations, own.iterations);
+}
+
 TEST_F(SppSolverTest, HeightAidingWithThreeSatellitesIsExact) {
   SppOptions o;
   o.use_ionosphere = o.use_troposphere = false;

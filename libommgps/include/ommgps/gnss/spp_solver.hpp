@@ -26,6 +26,10 @@ struct SppAiding {
   // for index with the candidates solve() is given. A caller that evaluated them already
   // (the tight estimator, whose prediction is the a priori) saves the solver doing it again.
   const std::vector<SppSatellite>* apriori_models = nullptr;
+  // m: apriori_models serve every iterate within this distance of apriori_ecef, not only
+  // apriori_ecef itself (0). Their atmosphere and weights then lag the iterate by at most
+  // this distance: per metre, about 1 mm of slant troposphere at 15 deg elevation.
+  double apriori_models_radius_m = 0.0;
 };
 
 // Metres added to the model-corrected pseudorange of each satellite (virtual DGPS, 2.6).

@@ -189,6 +189,7 @@ bool TightEstimator::State::measureRanges(const EpochInput& in, double correlati
     // The raw fix is solved at the epoch's time, which an odometer reading it was merged
     // with may have moved off the observations' own: then these are not its models.
     if (in.time == epoch.time) aid.apriori_models = &models;
+    aid.apriori_models_radius_m = tp.raw_fix_model_radius_m;
   }
   const bool raw = rawFromObservations(in, sats, aid, out);
   if (!running) {

@@ -46,6 +46,11 @@ struct TightParameters {
   // bound, 0.055 mm measured over a real day of every system); 0: exactly at every epoch,
   // as the paper's loop and the SPP do.
   double orbit_node_spacing_s = 30.0;
+  // m: the raw fix's iterates within this distance of the prediction keep the satellites'
+  // models evaluated there (troposphere, ionosphere, elevations and weights) rather than
+  // evaluating them again. They lag by at most this distance: about 1 mm of slant
+  // troposphere per metre at 15 deg elevation, far below the raw fix's own error.
+  double raw_fix_model_radius_m = 10.0;
   double fix_sigma_m = 5.0;  // m, along-route sigma of a GPS-derived fix (--fixes)
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
