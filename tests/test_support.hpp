@@ -15,9 +15,15 @@ inline std::filesystem::path sharedData() {
   return OMMGPS_SHARED_DATA;
 }
 
-inline std::filesystem::path testData() { return OMMGPS_TEST_DATA; }
-inline std::filesystem::path sourceDir() { return OMMGPS_SOURCE_DIR; }
-inline std::filesystem::path binaryDir() { return OMMGPS_BINARY_DIR; }
+inline std::filesystem::path testData() {
+  return OMMGPS_TEST_DATA;
+}
+inline std::filesystem::path sourceDir() {
+  return OMMGPS_SOURCE_DIR;
+}
+inline std::filesystem::path binaryDir() {
+  return OMMGPS_BINARY_DIR;
+}
 
 // A fresh, empty folder for one test's outputs.
 inline std::filesystem::path scratchDir(const std::string& name) {
@@ -30,9 +36,9 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 }  // namespace ommgps::test
 
 // Skips the current test where a file of ../shared/data is missing.
-#define OMMGPS_REQUIRE_SHARED(relative)                                                   \
-  do {                                                                                    \
-    if (!std::filesystem::exists(::ommgps::test::sharedData() / (relative)))              \
+#define OMMGPS_REQUIRE_SHARED(relative)                                                       \
+  do {                                                                                        \
+    if (!std::filesystem::exists(::ommgps::test::sharedData() / (relative)))                  \
       GTEST_SKIP() << "real data set absent: " << (::ommgps::test::sharedData() / (relative)) \
-                   << " (see ../shared/data/README.md)";                                  \
+                   << " (see ../shared/data/README.md)";                                      \
   } while (0)

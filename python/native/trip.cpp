@@ -185,7 +185,7 @@ class Engine {
 
  private:
   io::RunParameters params_;
-  std::unique_ptr<pipeline::TripSetup> setup_;  // the estimator keeps references into it
+  std::unique_ptr<pipeline::TripSetup> setup_;    // the estimator keeps references into it
   std::unique_ptr<engine::Estimator> estimator_;  // causal: each epoch final when pushed
   std::vector<io::FieldDef> fields_ = io::fieldsOf(io::positionColumns());
   std::vector<io::FieldValue> row_;

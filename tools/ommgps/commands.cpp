@@ -11,7 +11,9 @@ std::vector<Command>& registry() {
 }
 }  // namespace
 
-const std::vector<Command>& commands() { return registry(); }
+const std::vector<Command>& commands() {
+  return registry();
+}
 
 CommandRegistrar::CommandRegistrar(Command command) {
   auto& table = registry();

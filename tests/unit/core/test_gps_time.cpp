@@ -26,15 +26,15 @@ TEST(GpsTime, CalendarRoundTripKeepsFraction) {
 
 TEST(GpsTime, UtcAppliesLeapSeconds) {
   // IERS: GPST - UTC = 18 s from 2017-01-01, 17 s before it, 13 s in 2005.
-  EXPECT_DOUBLE_EQ(GpsTime::fromUtc({2017, 1, 1, 0, 0, 0.0}) -
-                       GpsTime::fromCalendar({2017, 1, 1, 0, 0, 0.0}),
-                   18.0);
+  EXPECT_DOUBLE_EQ(
+      GpsTime::fromUtc({2017, 1, 1, 0, 0, 0.0}) - GpsTime::fromCalendar({2017, 1, 1, 0, 0, 0.0}),
+      18.0);
   EXPECT_DOUBLE_EQ(GpsTime::fromUtc({2016, 12, 31, 23, 59, 59.0}) -
                        GpsTime::fromCalendar({2016, 12, 31, 23, 59, 59.0}),
                    17.0);
-  EXPECT_DOUBLE_EQ(GpsTime::fromUtc({2005, 6, 1, 0, 0, 0.0}) -
-                       GpsTime::fromCalendar({2005, 6, 1, 0, 0, 0.0}),
-                   13.0);
+  EXPECT_DOUBLE_EQ(
+      GpsTime::fromUtc({2005, 6, 1, 0, 0, 0.0}) - GpsTime::fromCalendar({2005, 6, 1, 0, 0, 0.0}),
+      13.0);
   const CalendarTime u = GpsTime::fromCalendar({2020, 6, 25, 0, 0, 18.0}).utcCalendar();
   EXPECT_EQ(u.hour, 0);
   EXPECT_NEAR(u.second, 0.0, 1e-9);
@@ -57,8 +57,7 @@ TEST(GpsTime, ParsesIsoWithAndWithoutZone) {
 }
 
 TEST(GpsTime, IsoFormatRoundsOnce) {
-  EXPECT_EQ(GpsTime::fromCalendar({2016, 6, 6, 10, 0, 59.9996}).iso(3),
-            "2016-06-06T10:01:00.000");
+  EXPECT_EQ(GpsTime::fromCalendar({2016, 6, 6, 10, 0, 59.9996}).iso(3), "2016-06-06T10:01:00.000");
   EXPECT_EQ(GpsTime::fromCalendar({2016, 6, 6, 10, 0, 1.25}).iso(2), "2016-06-06T10:00:01.25");
   EXPECT_EQ(GpsTime::fromCalendar({2016, 6, 6, 10, 0, 1.25}).iso(0), "2016-06-06T10:00:01");
 }

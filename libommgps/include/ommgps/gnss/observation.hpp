@@ -44,8 +44,8 @@ struct SatObservation {
 };
 
 struct ObservationEpoch {
-  GpsTime time;      // receiver time tag, GPS time scale
-  int flag = 0;      // RINEX epoch flag (0 OK, 1 power failure, 6 cycle slips ...)
+  GpsTime time;  // receiver time tag, GPS time scale
+  int flag = 0;  // RINEX epoch flag (0 OK, 1 power failure, 6 cycle slips ...)
   double receiver_clock_offset = 0.0;  // s, where the file gives one
   std::vector<SatObservation> sats;
 };
