@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs the whole suite;
+# The README's test command: installs what is missing, checks the C++ sources are as
+# clang-format writes them (tools/check-format.sh), builds, and runs the whole suite;
 # then the Python suite (pytest); builds the Debian package and checks it
 # (tools/check-package.sh: lintian, then the demo and qgis_process from an unpacked scratch
 # root); then the same suite under ASan+UBSan (tools/sanitize.sh) and a bounded fuzz run of
@@ -19,6 +20,7 @@ step() {
   return "$rc"
 }
 step bootstrap "$root/tools/bootstrap.sh"
+step format "$root/tools/check-format.sh"
 step build "$root/tools/build.sh"
 step ctest ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)"
 # The Python suite (tests/python) against the same build, with Debian's python3 (a pyenv one
