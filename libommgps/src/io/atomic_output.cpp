@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
-#include <regex>
+#include <cctype>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -13,9 +15,31 @@ std::atomic<unsigned> g_sequence{0};  // distinct temporaries for several output
 
 constexpr const char* kSidecars[] = {"", "-journal", "-wal", "-shm"};  // SQLite's, for a .gpkg
 
-std::string regexQuoted(const std::string& text) {
-  static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
-  return std::regex_replace(text, special, R"(\$&)");
+// Takes `prefix` off the front of `text`; false where text does not start with it.
+bool consume(std::string_view& text, std::string_view prefix) {
+  if (text.substr(0, prefix.size()) != prefix) return false;
+  text.remove_prefix(prefix.size());
+  return true;
+}
+
+// Takes one or more decimal digits off the front of `text`.
+bool consumeDigits(std::string_view& text) {
+  std::size_t n = 0;
+  while (n < text.size() && std::isdigit(static_cast<unsigned char>(text[n]))) ++n;
+  text.remove_prefix(n);
+  return n > 0;
+}
+
+// Whether `name` is one the constructor gives for `final_path`,
+// ".<name>.<pid>-<n>.tmp<ext>", with one of SQLite's sidecar suffixes or none.
+bool isTemporaryOf(std::string_view name, const std::filesystem::path& final_path) {
+  const std::string head = "." + final_path.filename().string() + ".";
+  const std::string tail = ".tmp" + final_path.extension().string();
+  if (!consume(name, head) || !consumeDigits(name) || !consume(name, "-") || !consumeDigits(name) ||
+      !consume(name, tail)) {
+    return false;
+  }
+  return std::find(std::begin(kSidecars), std::end(kSidecars), name) != std::end(kSidecars);
 }
 }  // namespace
 
@@ -47,15 +71,10 @@ void AtomicOutput::commit() {
 int AtomicOutput::removeStrayTemporaries(const std::filesystem::path& final_path) {
   const auto dir =
       final_path.parent_path().empty() ? std::filesystem::path(".") : final_path.parent_path();
-  // The names the constructor gives: ".<name>.<pid>-<n>.tmp<ext>", then a sidecar suffix.
-  const std::regex temporary(
-      R"(\.)" + regexQuoted(final_path.filename().string()) + R"(\.[0-9]+-[0-9]+\.tmp)" +
-      regexQuoted(final_path.extension().string()) + "(-journal|-wal|-shm)?");
   std::error_code error;
   std::vector<std::filesystem::path> stray;
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    if (std::regex_match(entry.path().filename().string(), temporary))
-      stray.push_back(entry.path());
+    if (isTemporaryOf(entry.path().filename().string(), final_path)) stray.push_back(entry.path());
   }
   for (const auto& p : stray) std::filesystem::remove(p, error);
   return static_cast<int>(stray.size());

@@ -60,12 +60,13 @@ TEST(AtomicOutput, RemovesTheStrayTemporariesOfAPathOnly) {
     std::ofstream(dir / name) << "partial";
   }
   const char* kept[] = {".trip10.gpkg.4242-1.tmp.gpkg", "trip1.gpkg.4242-0.tmp.gpkg",
-                        ".trip1.gpkg.x-0.tmp.gpkg"};
+                        ".trip1.gpkg.x-0.tmp.gpkg", ".trip1.gpkg.4242-.tmp.gpkg",
+                        ".trip1.gpkg.4242-0.tmp.gpkg-other"};
   for (const char* name : kept) std::ofstream(dir / name) << "other";
   EXPECT_EQ(AtomicOutput::removeStrayTemporaries(final_path), 3);
   EXPECT_EQ(slurp(final_path), "whole\n");
   for (const char* name : kept) EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 4);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 6);
   EXPECT_EQ(AtomicOutput::removeStrayTemporaries(dir / "absent" / "x.csv"), 0);  // no folder
 }
 
