@@ -10,12 +10,10 @@ else  # a tree without its history: the sources' folders, not build outputs
   mapfile -t files < <(find libommgps plugin python tests tools ui -type f \
     \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.cc' \) 2>/dev/null | sort)
 fi
-bad=()
-for f in "${files[@]}"; do
-  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
-if [ "${#bad[@]}" -gt 0 ]; then
-  printf 'check-format: not as clang-format writes it: %s\n' "${bad[@]}" >&2
+# One clang-format for every file: it names each line it would change, and fails.
+if ! report=$(clang-format --dry-run --Werror "${files[@]}" 2>&1); then
+  grep -o '^[^:]*:[0-9]*:[0-9]*: error' <<<"$report" | cut -d: -f1 | sort -u |
+    sed 's/^/check-format: not as clang-format writes it: /' >&2
   exit 1
 fi
 echo "check-format: ${#files[@]} files as clang-format writes them"
