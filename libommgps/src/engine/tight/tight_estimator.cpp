@@ -188,8 +188,10 @@ bool TightEstimator::State::measureRanges(const EpochInput& in, double correlati
     models = model->evaluateAll(sats, epoch.time, aid.apriori_ecef);
     // The raw fix is solved at the epoch's time, which an odometer reading it was merged
     // with may have moved off the observations' own: then these are not its models.
-    if (in.time == epoch.time) aid.apriori_models = &models;
-    aid.apriori_models_radius_m = tp.raw_fix_model_radius_m;
+    if (in.time == epoch.time) {
+      aid.apriori_models = &models;
+      aid.apriori_models_radius_m = tp.raw_fix_model_radius_m;
+    }
   }
   const bool raw = rawFromObservations(in, sats, aid, out);
   if (!running) {
