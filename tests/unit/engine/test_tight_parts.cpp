@@ -564,6 +564,67 @@ TEST(BlockSmoother, EqualsTheFullRtsSmootherWhenTheLagCoversTheTrip) {
   }
 }
 
+// A receiver clock jump of 1 ms (299792.458 m) at epoch 10 of 20: the filter releases its
+// clock there, and the smoother joins the epochs through the released prediction. Each
+// epoch a direct chainage reading and a range (chainage + clock), both of sigma 1 m. The
+// smoothed clock before the jump stays within a metre of the truth instead of being drawn
+// after the jump, and no smoothed chainage variance exceeds its filtered one.
+TEST(BlockSmoother, DoesNotCarryAClockJumpBack) {
+  TightParameters p;
+  p.robust_loss = RobustLoss::huber;
+  p.robust_c = 100.0;  // every weight 1
+  RouteFilter f(1, p);
+  const auto clockAt = [](int k) { return 100.0 + 0.5 * k - (k >= 10 ? 299792.458 : 0.0); };
+  struct Out {
+    double s, clock, p_smoothed;
+  };
+  std::vector<Out> got;
+  std::vector<double> p_filtered;
+  BlockSmoother<int> smoother(1e6, [&](const int&, const Gaussian& g) {
+    got.push_back({g.x[kChainage], g.x[kFirstClock], g.P(kChainage, kChainage)});
+  });
+  const GpsTime t0 = GpsTime::fromCalendar({2024, 3, 12, 9, 0, 0.0});
+  for (int k = 0; k < 20; ++k) {
+    const double noise = (k % 3 - 1) * 0.3;
+    const double z_s = 10.0 * k + noise, z_range = 10.0 * k + clockAt(k) - noise;
+    PredictionLink link;
+    if (k == 0) {
+      Gaussian g;
+      g.x = Eigen::VectorXd::Zero(f.dimension());
+      g.x[kScale] = 1.0;
+      g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 1e4;
+      f.reset(g);
+    } else {
+      link.F = f.predict(1.0, 10.0, false);
+      link.predicted = f.state();
+    }
+    if (k == 10) f.releaseClocks(1e5, link);
+    Eigen::VectorXd start = f.state().x;
+    start[kFirstClock] = z_range - z_s;  // the clock the range gives, as the estimator profiles it
+    f.update(
+        [&](const Eigen::VectorXd& x, Linearisation& m) {
+          m.residual = Eigen::Vector2d(z_s - x[kChainage], z_range - x[kChainage] - x[kFirstClock]);
+          m.H = Eigen::MatrixXd::Zero(2, x.size());
+          m.H(0, kChainage) = m.H(1, kChainage) = m.H(1, kFirstClock) = 1.0;
+          m.sigma = Eigen::VectorXd::Ones(2);
+        },
+        start, 1.0);
+    p_filtered.push_back(f.state().P(kChainage, kChainage));
+    if (k == 0) {
+      smoother.start(t0, f.state(), k);
+    } else {
+      smoother.add(t0 + double(k), f.state(), link.predicted, link.F, k);
+    }
+  }
+  smoother.flush();
+  ASSERT_EQ(got.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    EXPECT_NEAR(got[k].s, 10.0 * k, 1.0) << k;
+    EXPECT_NEAR(got[k].clock, clockAt(k), 1.0) << k;
+    EXPECT_LE(got[k].p_smoothed, p_filtered[k] + 1e-9) << k;
+  }
+}
+
 // With a short lag every epoch is delivered once, in time order, and only once at least the
 // lag of later epochs has been seen: memory is bounded by the lag, not the trip.
 TEST(BlockSmoother, AShortLagDeliversEveryEpochInOrder) {

@@ -246,9 +246,14 @@ void RouteFilter::predictBound(const SparseTransition& F, const StateMatrix& Q, 
   state_.offset_cov = phi * (Fc + var * G);
 }
 
-void RouteFilter::releaseClocks(double sigma_m) {
+void RouteFilter::releaseClocks(double sigma_m, PredictionLink& link) {
+  const bool linked = link.F.size() > 0;
   for (int c = kFirstClock; c < dimension(); ++c) {
-    if (c != clonedChainage()) restartElement(state_, c, sigma_m * sigma_m);
+    if (c == clonedChainage()) continue;
+    restartElement(state_, c, sigma_m * sigma_m);
+    if (!linked) continue;
+    restartElement(link.predicted, c, sigma_m * sigma_m);
+    link.F.row(c).setZero();
   }
 }
 

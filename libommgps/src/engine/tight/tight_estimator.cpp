@@ -105,6 +105,7 @@ struct TightEstimator::State {
   std::optional<GpsTime> prev_time, prev_gnss_time;
   std::optional<double> prev_odometer;
   bool prev_observed = false;  // the last epoch had observations: the clones take its state
+  PredictionLink link;         // this epoch's prediction, as the smoother will join it
   int inconsistent = 0;        // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
 
   EpochSolution push(const EpochInput& in);
@@ -306,7 +307,7 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
   }
   if (!m.ranges) return 0;
   const auto start_x = ranges->withProfiledClocks(curve, filter.state().x);
-  if (clockJumped(start_x)) filter.releaseClocks(kUnknownClockSigma_m);
+  if (clockJumped(start_x)) filter.releaseClocks(kUnknownClockSigma_m, link);
   const UpdateResult r = filter.update(
       [&](const Eigen::VectorXd& x, Linearisation& l) { ranges->linearise(curve, x, l); }, start_x,
       error_factor);
@@ -450,11 +451,10 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (prev_odometer && in.odometer_m) dd = *in.odometer_m - *prev_odometer;
   out.dd_m = dd;
 
-  StateMatrix F;
-  Gaussian predicted;
+  link = {};
   if (running) {
-    F = filter.predict(dt, dd, prev_observed);
-    predicted = filter.state();
+    link.F = filter.predict(dt, dd, prev_observed);
+    link.predicted = filter.state();
   }
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
@@ -484,10 +484,10 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   describe(out, used);
   const Payload payload{in.time, out.source, used};
   if (!sink) return out;
-  if (!was_running || F.size() == 0) {
+  if (!was_running || link.F.size() == 0) {
     smoother.start(in.time, filter.state(), payload);
   } else {
-    smoother.add(in.time, filter.state(), predicted, F, payload);
+    smoother.add(in.time, filter.state(), link.predicted, link.F, payload);
   }
   return out;
 }

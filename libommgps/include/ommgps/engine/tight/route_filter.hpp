@@ -87,6 +87,13 @@ struct Gaussian {
 // Element i of g starts again, uncorrelated, with the variance given (in P and B).
 void restartElement(Gaussian& g, int i, double variance);
 
+// A prediction as the smoother joins an epoch to the one before: its transition and the
+// Gaussian it gave (both empty at a chain's first epoch).
+struct PredictionLink {
+  StateMatrix F;
+  Gaussian predicted;
+};
+
 // The measurements of one update at one iterate of the state.
 struct Linearisation {
   Eigen::VectorXd residual;  // z - h(x)
@@ -135,8 +142,10 @@ class RouteFilter {
   StateMatrix predict(double dt, std::optional<double> dd, bool clone = false);
 
   // Forgets the clock biases (and the cloned clock): each becomes sigma_m about its value,
-  // uncorrelated. After a receiver clock jump the prediction says nothing of them.
-  void releaseClocks(double sigma_m);
+  // uncorrelated. After a receiver clock jump the prediction says nothing of them. So does
+  // `link`, this epoch's prediction, where F then carries no clock over: a smoother joining
+  // the epochs through it neither carries the jump back nor mixes sigma_m^2 into the rest.
+  void releaseClocks(double sigma_m, PredictionLink& link);
 
   // Robust update from the model; start: the first iterate (nullopt: the prediction).
   // error_factor: the variance of the measurements' actual error over the model's, as the
