@@ -358,6 +358,18 @@ TEST(RouteFilter, BoundCovarianceIsTheActualErrorOfItsGains) {
   }
 }
 
+// Steps of 10 m by an odometer of scale 1 from chainage 0, without an update.
+Gaussian driveOdometerSteps(RouteFilter& f, int steps) {
+  Gaussian g;
+  g.x = Eigen::VectorXd::Zero(f.dimension());
+  g.x[kScale] = 1.0;
+  g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 0.01;
+  f.reset(g);
+  for (int step = 0; step < steps; ++step) f.predict(1.0, 10.0);
+  EXPECT_NEAR(f.state().x[kChainage], 10.0 * steps, 1e-9);  // the estimate is the odometer's
+  return f.state();
+}
+
 // The route line's lateral offset as a consider parameter. Odometer steps of 10 m along a
 // line that turns 90 degrees left at 100 m and back right at 150 m: a vehicle `offset` left
 // of the line drives offset x pi/2 less than the line at the first bend and as much more at
@@ -375,14 +387,7 @@ TEST(RouteFilter, ABendCarriesTheLinesOffsetAlongAndTheBendBackUndoesIt) {
     RouteFilter f(0, p, [&](double a, double b) {
       return (crosses(a, b, 100.0) ? theta : 0.0) - (crosses(a, b, 150.0) ? theta : 0.0);
     });
-    Gaussian g;
-    g.x = Eigen::VectorXd::Zero(f.dimension());
-    g.x[kScale] = 1.0;
-    g.P = Eigen::MatrixXd::Identity(f.dimension(), f.dimension()) * 0.01;
-    f.reset(g);
-    for (int step = 0; step < steps; ++step) f.predict(1.0, 10.0);
-    EXPECT_NEAR(f.state().x[kChainage], 10.0 * steps, 1e-9);  // the estimate is the odometer's
-    return f.state();
+    return driveOdometerSteps(f, steps);
   };
   const double var = TightParameters{}.route_sigma_m * TightParameters{}.route_sigma_m;
   const double slip = 0.5 * 0.5 * var * theta * theta;
@@ -399,6 +404,24 @@ TEST(RouteFilter, ABendCarriesTheLinesOffsetAlongAndTheBendBackUndoesIt) {
                 1e-9);
     EXPECT_NEAR(slipping.B(kChainage, kChainage), plain.B(kChainage, kChainage), 1e-9);
   }
+}
+
+// The line's along error in the motion model. Ten odometer steps of 10 m along a straight
+// line: against a line taken as exact (route_sigma_m 0), P and B of the chainage have grown
+// by the Gauss-Markov increments' variance alone, 2 x 2^2 x (1 - exp(-10 / 200)) = 0.39016
+// m^2 a step at route_sigma_m 2 m and route_error_length_m 200 m.
+TEST(RouteFilter, TheLinesAlongErrorLoosensEachOdometerStep) {
+  const auto drive = [](double route_sigma_m) {
+    TightParameters p;
+    p.route_sigma_m = route_sigma_m;
+    RouteFilter f(0, p);
+    return driveOdometerSteps(f, 10);
+  };
+  const Gaussian exact = drive(0.0), off = drive(2.0);
+  const double grown = 10 * 0.390164;
+  EXPECT_NEAR(off.P(kChainage, kChainage) - exact.P(kChainage, kChainage), grown, 1e-5);
+  EXPECT_NEAR(off.B(kChainage, kChainage) - exact.B(kChainage, kChainage), grown, 1e-5);
+  EXPECT_NEAR(lineStepVariance(10.0, TightParameters{}), 0.390164, 1e-6);
 }
 
 // A measurement that sees the line's offset (J = 0.5 m per m of offset) counts it as the

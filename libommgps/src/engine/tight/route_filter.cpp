@@ -178,6 +178,16 @@ RouteFilter::RouteFilter(int clocks, const TightParameters& params, TurnFn turn)
   state_.offset_cov = StateVector::Zero(n);
 }
 
+// The line's own along error is a Gauss-Markov process too (route_sigma_m over
+// route_error_length_m): between two chainages the line's length departs from the distance
+// driven by the difference of its values there, of variance 2 var (1 - exp(-|ds| / L)). A
+// moved or simplified line is longer or shorter than the path by metres over its bends and
+// curves, which the odometer and the carriers would otherwise carry on as exact.
+double lineStepVariance(double moved_m, const TightParameters& p) {
+  const double var = p.route_sigma_m * p.route_sigma_m;
+  return 2.0 * var * -std::expm1(-moved_m / p.route_error_length_m);
+}
+
 void RouteFilter::reset(const Gaussian& g) {
   state_ = g;
   if (state_.B.size() == 0) state_.B = g.P;
@@ -216,6 +226,7 @@ StateMatrix RouteFilter::predict(double dt, std::optional<double> dd, bool clone
     }
   }
   state_.x = F * state_.x;  // the model is linear in the state
+  Q(kChainage, kChainage) += lineStepVariance(std::fabs(state_.x[kChainage] - from_s), p_);
   const SparseTransition sparse(F);
   state_.P = sparse.sandwich(state_.P) + Q;
   const double turn = turn_ ? turn_(from_s, state_.x[kChainage]) : 0.0;

@@ -94,6 +94,10 @@ struct PredictionLink {
   Gaussian predicted;
 };
 
+// m^2: how far the route line's length over moved_m may depart from the distance driven
+// there, from its along error (route_sigma_m, Gauss-Markov over route_error_length_m).
+double lineStepVariance(double moved_m, const TightParameters& p);
+
 // The measurements of one update at one iterate of the state.
 struct Linearisation {
   Eigen::VectorXd residual;  // z - h(x)

@@ -76,9 +76,11 @@ struct TightParameters {
   double clock_jump_m = 100.0;
 
   double route_sigma_m = 2.0;  // m, error of the route line (cross-track and along) [D]
-  // m: the distance over which the line's lateral error stays (a Gauss-Markov process along
-  // the route), for bound95_m: a vehicle beside the line drives offset x turn more or less
-  // than the line at each bend, which the odometer and the carrier steps carry on.
+  // m: the distance over which the line's error stays (a Gauss-Markov process along the
+  // route). Across, for bound95_m: a vehicle beside the line drives offset x turn more or
+  // less than the line at each bend, which the odometer and the carrier steps carry on.
+  // Along, in the motion model: the line's length between two epochs departs from the
+  // distance driven by 2 route_sigma_m^2 (1 - exp(-ds / this)) in variance, 0.2 m^2 over 5 m.
   double route_error_length_m = 200.0;
   // The share of route_sigma_m x turn by which the filter lets the chainage slip at a bend
   // (its process noise; the bound counts the whole, correlated from bend to bend). 0.5 was
