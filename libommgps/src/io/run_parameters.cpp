@@ -495,7 +495,8 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.clock_jump_m), 1.0);
   t.real("route_sigma_m", "m", "error of the route line itself (cross-track and along)",
          FIELD(engine.tight.route_sigma_m), 0.0);
-  t.real("route_error_length_m", "m", "distance over which the route line's error stays",
+  t.real("route_error_length_m", "m",
+         "distance over which the route line's error (across, along) stays",
          FIELD(engine.tight.route_error_length_m), 1.0);
   t.real("bend_slip_share", "", "share of route_sigma_m x turn the chainage may slip at a bend",
          FIELD(engine.tight.bend_slip_share), 0.0);
