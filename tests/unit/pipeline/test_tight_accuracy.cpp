@@ -86,7 +86,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.3);  // measured 0.11 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
-  // the run-in): measured 0.29 %.
+  // the run-in): measured 0.21 %.
   io::CsvTable truth(o.truth), smoothed_rows((dir / "tight-postprocessed.csv").string());
   std::map<std::string, double> true_scale;
   const auto ts = truth.require("time", "time"), tk = truth.require("odometer_scale", "scale");
@@ -109,7 +109,7 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 0.85 m, causal 0.76 m.
+  // Measured: smoothed 0.93 m, causal 0.87 m (0.61 and 0.70 m told the line is exact).
   EXPECT_LT(run.report.postprocessed.truth->total.mean, 1.0);
   EXPECT_LT(run.report.ommgps.truth->total.mean, 1.25);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);
@@ -173,10 +173,10 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 2.11 m mean, p95 4.71 m, 1372 of 1373 truth epochs, 98.5 % within
-  // bound95_m (causal 98.9 %); causal 2.34 m; raw-fix error estimate 0.49 m from the true
+  // Measured: smoothed 2.06 m mean, p95 4.71 m, 1372 of 1373 truth epochs, 98.5 % within
+  // bound95_m (causal 98.9 %); causal 2.30 m; raw-fix error estimate 0.42 m from the true
   // one (median). The default route_sigma_m of 2 m describes a real map, which this route,
-  // the reference path itself, is not: told so (below) it gives 1.47 m.
+  // the reference path itself, is not: told so (below) it gives 1.42 m.
   EXPECT_LT(smoothed.total.mean, 2.5);
   EXPECT_LT(smoothed.p95_total_m, 6.0);
   EXPECT_GE(smoothed.matched + smoothed.unmatched, 1370u);
@@ -192,8 +192,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 }
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
-// filter's own, whose GNSS errors last bound_correlation_s. Measured 90.1 % causal and
-// 94.1 % smoothed within it (86.7 % when the smoother also averaged B's lasting errors);
+// filter's own, whose GNSS errors last bound_correlation_s. Measured 93.0 % causal and
+// 94.8 % smoothed within it (86.7 % when the smoother also averaged B's lasting errors);
 // 37 % and 38 % before the bound counted errors that last.
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
@@ -216,8 +216,8 @@ TEST_F(SmartLocTight, WithoutAnOdometer) {
 
 // The route moved 2 m to the left and simplified by 2 m (Douglas-Peucker), as a real map is
 // off: the along-track error stays within 0.5 m of the unmoved route's, and the causal bound
-// holds 90-99 % of the epochs. Measured: along mean causal -0.55 m against -0.57 m, smoothed
-// 0.27 against 0.15 m; 93.2 % causal and 89.7 % smoothed within bound95_m. Before the line's
+// holds 90-99 % of the epochs. Measured: along mean causal -0.54 m against -0.52 m, smoothed
+// 0.27 against 0.23 m; 93.2 % causal and 89.7 % smoothed within bound95_m. Before the line's
 // own along error was in the motion model: -1.40 against -0.58 m causal, 72.6 % and 83.4 %.
 TEST_F(SmartLocTight, OnARouteMovedAndSimplifiedTheAlongErrorStays) {
   const auto moved = run(true, {}, "route-moved.geojson"), on = run(true);

@@ -64,9 +64,13 @@ struct TightParameters {
   double odo_sigma_m = 0.05;       // m, a
   double odo_sigma_frac = 0.01;    // b
   double scale_init_sigma = 0.03;  // odometer scale factor's first sigma around 1
-  double scale_rw = 1e-4;          // 1/sqrt(s), random walk of the scale factor
-  double speed_rw_mps = 0.3;       // m/s per sqrt(s), speed beyond the odometer's step speed
-  double accel_sigma_mps2 = 1.5;   // m/s^2, without an odometer
+  // 1/sqrt(s), random walk of the scale factor. A wheel's scale follows its load, pressure,
+  // slip and the side of the bend it is on: smartLoc's ranges 0.986-0.998 over stretches of
+  // 100-400 m in 275 s, the simulator's drifts 0.7 % in 450 s (seed 7), both beyond what 1e-4
+  // allowed (0.17 % in 275 s).
+  double scale_rw = 3e-4;
+  double speed_rw_mps = 0.3;      // m/s per sqrt(s), speed beyond the odometer's step speed
+  double accel_sigma_mps2 = 1.5;  // m/s^2, without an odometer
   // Receiver clock: bias a random walk around the drift, drift a random walk.
   double clock_rw_m = 30.0;         // m per sqrt(s): nearly free, so a clock jump is no outlier
   double clock_drift_rw_mps = 1.0;  // m/s per sqrt(s)
