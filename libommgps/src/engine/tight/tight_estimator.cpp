@@ -105,7 +105,6 @@ struct TightEstimator::State {
   std::optional<GpsTime> prev_time, prev_gnss_time;
   std::optional<double> prev_odometer;
   bool prev_observed = false;  // the last epoch had observations: the clones take its state
-  PredictionLink link;         // this epoch's prediction, as the smoother will join it
   int inconsistent = 0;        // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
 
   EpochSolution push(const EpochInput& in);
@@ -125,7 +124,10 @@ struct TightEstimator::State {
   Measured measure(const EpochInput& in, double correlation, EpochSolution& out);
   void searchStep(const Measured& m, std::optional<double> dd, double dt, double correlation);
   void start(const ChainageSearch::Peak& peak, std::optional<double> dd, double dt);
-  int update(const Measured& m, double correlation, double error_factor, EpochSolution& out);
+  // link: this epoch's prediction, as the smoother will join it (a clock jump restarts its
+  // clocks too).
+  int update(const Measured& m, double correlation, double error_factor, PredictionLink& link,
+             EpochSolution& out);
   bool clockJumped(const Eigen::VectorXd& profiled) const;
   void watchConsistency(const UpdateResult& r);
   void reacquire(std::optional<double> dd, double dt, const Measured& m, double correlation);
@@ -292,7 +294,7 @@ void TightEstimator::State::start(const ChainageSearch::Peak& peak, std::optiona
 
 // The robust update; returns the satellites (or fix) used.
 int TightEstimator::State::update(const Measured& m, double correlation, double error_factor,
-                                  EpochSolution& out) {
+                                  PredictionLink& link, EpochSolution& out) {
   if (m.fix_snap) {
     const double s_meas = m.fix_snap->at.s3, sigma = tp.fix_sigma_m * std::sqrt(correlation);
     const auto r = filter.update(
@@ -451,7 +453,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (prev_odometer && in.odometer_m) dd = *in.odometer_m - *prev_odometer;
   out.dd_m = dd;
 
-  link = {};
+  PredictionLink link;
   if (running) {
     link.F = filter.predict(dt, dd, prev_observed);
     link.predicted = filter.state();
@@ -473,7 +475,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
     return out;
   }
   if (was_running) reacquire(dd, dt, m, correlation);
-  const int used = update(m, correlation, error_factor, out);
+  const int used = update(m, correlation, error_factor, link, out);
   if (!was_running) {  // the start: how far back each epoch before it is by the odometer
     if (!sink) waiting.clear();
     for (auto& w : waiting) {
