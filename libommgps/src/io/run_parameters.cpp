@@ -500,7 +500,16 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.route_error_length_m), 1.0);
   t.real("bend_slip_share", "", "share of route_sigma_m x turn the chainage may slip at a bend",
          FIELD(engine.tight.bend_slip_share), 0.0);
-  t.real("bound_correlation_s", "s", "how long GNSS errors stay, for the bound and sigma_along",
+  t.real("bound_level_scale", "",
+         "the bound takes the code's measured long-run error level times this",
+         FIELD(engine.tight.bound_level_scale), 0.0);
+  t.real("bound_level_lag_s", "s",
+         "how far back a satellite's residuals count in the code's long-run error level",
+         FIELD(engine.tight.bound_level_lag_s), 1e-3);
+  t.real("bound_level_window_s", "s", "the memory of the code's measured error level",
+         FIELD(engine.tight.bound_level_window_s), 0.0);
+  t.real("bound_correlation_s", "s",
+         "at least this long the bound takes GNSS errors to stay (bound and sigma_along)",
          FIELD(engine.tight.bound_correlation_s), 0.0);
   t.real("init_grid_m", "m", "cell of the chainage search", FIELD(engine.tight.init_grid_m), 0.05,
          100.0);

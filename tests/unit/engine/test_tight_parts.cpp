@@ -93,6 +93,16 @@ TEST(RouteFilter, VotesDownOneReflectedRange) {
   for (int j : {0, 1, 2, 4, 5, 6, 7}) EXPECT_GT(r.weight[j], 0.9) << j;
 }
 
+// A state of zeros, of unit variances but the chainage's.
+Gaussian unitPrior(const RouteFilter& f, double chainage_var) {
+  Gaussian g;
+  const int n = f.dimension();
+  g.x = Eigen::VectorXd::Zero(n);
+  g.P = Eigen::MatrixXd::Identity(n, n);
+  g.P(kChainage, kChainage) = chainage_var;
+  return g;
+}
+
 // One range z = s of sigma 1 m on the chainage.
 MeasurementModelFn rangeOnTheChainage(double z) {
   return [z](const Eigen::VectorXd& x, Linearisation& m) {
@@ -128,6 +138,22 @@ TEST(RouteFilter, UpdatesFromASemidefiniteCovariance) {
   EXPECT_NEAR(post.P(clone, clone), kalman, 3e-3);
   EXPECT_NEAR(post.P(s, clone), kalman, 1e-6);
   EXPECT_TRUE(post.P.allFinite());
+}
+
+// A row's leverage, the share of its own residual the state took: with one range of sigma
+// 1 m on a chainage of prior variance 4 m^2, P+ = 4 / 5 and the leverage P+ / sigma^2 = 0.8,
+// times its robust weight (a residual of 0.5 m after the update: Cauchy at scale 2, 0.94).
+TEST(RouteFilter, ReportsEachRowsLeverage) {
+  TightParameters p;
+  RouteFilter f(0, p);
+  f.reset(unitPrior(f, 4.0));
+  const UpdateResult r = f.update(rangeOnTheChainage(2.5));
+  ASSERT_TRUE(r.used[0]);
+  const double w = r.weight[0];
+  EXPECT_NEAR(r.residual[0], 2.5 / (1.0 + 4.0 * w), 1e-4);  // the weighted Kalman residual
+  EXPECT_NEAR(w, 1.0 / (1.0 + std::pow(r.residual[0] / 2.0, 2)), 1e-6);
+  EXPECT_NEAR(r.leverage[0], w * 4.0 / (1.0 + 4.0 * w), 1e-9);
+  EXPECT_NEAR(r.sigma[0], 1.0, 0.0);
 }
 
 // A covariance no jitter makes definite (a negative variance: a broken state, not rounding)
@@ -268,12 +294,8 @@ TEST(RouteFilter, SolvesChainageAndClockFromTwoSatellitesOnACurvedRoute) {
 TEST(RouteFilter, ClonesLetACarrierStepPinTheChainageStep) {
   TightParameters p;
   RouteFilter f(1, p);
-  Gaussian g;
-  const int n = f.dimension();
-  g.x = Eigen::VectorXd::Zero(n);
-  g.P = Eigen::MatrixXd::Identity(n, n);
+  Gaussian g = unitPrior(f, 4.0);
   g.x[kChainage] = 100.0;
-  g.P(kChainage, kChainage) = 4.0;
   g.x[kScale] = 1.0;
   g.P(kScale, kScale) = p.scale_init_sigma * p.scale_init_sigma;
   g.x[kFirstClock] = 50.0;

@@ -41,8 +41,10 @@ struct CanyonRun {
   pipeline::TripRunReport report;
 };
 
-// published_error_m: the sigma of the route line's lateral error as written (0: exact).
-CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.0) {
+// published_error_m: the sigma of the route line's lateral error as written (0: exact);
+// assignments: tight's parameters beside the defaults.
+CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.0,
+                    const std::vector<std::string>& assignments = {}) {
   const fs::path data = test::sourceDir() / "data";
   CanyonRun run;
   run.scenario = sim::presetParameters("london-canyon");
@@ -54,7 +56,7 @@ CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.
   so.route = (dir / Files::kRoute).string();
   so.dtm = (dir / Files::kDtm).string();
   so.navigation = {(dir / Files::kNavigation).string()};
-  const io::RunParameters params = tight();
+  const io::RunParameters params = tight(assignments);
   const pipeline::TripSetup setup(so, params.engine.route);
   pipeline::TripRunOptions& o = run.options;
   o.streams.observations = (dir / Files::kObservations).string();
@@ -75,8 +77,8 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
   // Measured: smoothed 0.41 m mean, causal 0.51 m, every epoch; 100 % within bound95_m
-  // (the default 2 m route error, which the simulated route has not; also 100 % at
-  // route_sigma_m=0: the simulator's reflections last less than bound_correlation_s).
+  // (the default 2 m route error across the line, which the simulated route has not; told
+  // the line is exact, below, 93.6 %).
   EXPECT_LT(smoothed.total.mean, 0.75);
   EXPECT_LT(causal.total.mean, 1.2);
   EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
@@ -104,6 +106,23 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   EXPECT_LT(sum / (errors.size() - errors.size() / 2), 0.005);
 }
 
+// Told that its line is exact (route_sigma_m=0), the bound is the filter's own with the
+// code's measured long-run error level, which in the simulator is a sixteenth of smartLoc's
+// against the same model: 93.6 % causal and 93.6 % smoothed within bound95_m on seed 1
+// (90.9-98.6 % over seeds 1-8). While the bound took the code's errors to last a fixed 9 s,
+// as smartLoc's do, it held 100 % of every seed's epochs.
+TEST(TightAccuracy, CanyonTripToldItsLineIsExact) {
+  const CanyonRun run =
+      runCanyon(1, test::scratchDir("tight-accuracy-canyon-exact"), 0.0, {"route_sigma_m=0"});
+  const auto& causal = *run.report.ommgps.truth;
+  const auto& smoothed = *run.report.postprocessed.truth;
+  EXPECT_LT(smoothed.total.mean, 0.6);  // measured 0.41 m
+  for (const double within : {causal.within_bound95, smoothed.within_bound95}) {
+    EXPECT_GE(within, 0.90);
+    EXPECT_LE(within, 0.99);
+  }
+}
+
 // Seed 7 has a receiver clock jump of 1 ms (299.8 km in every pseudorange and carrier) while
 // the bus waits at a stop: before the clocks were released at a jump, every satellite was
 // voted out for five minutes and the smoothed mean was 3.8 m.
@@ -117,9 +136,10 @@ TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
 
 // The route line written with the 2 m lateral error the default route_sigma_m describes (a
 // Gauss-Markov process over 200 m): the bound, which holds that error across the line and
-// its effect at the bends along it, is calibrated. Measured on seed 1: 97.1 % causal and
-// 97.1 % smoothed within bound95_m; 1.84 m smoothed mean (0.41 m on the exact line), most of
-// it the line's own offset across.
+// its effect at the bends along it, is calibrated. Measured on seed 1: 94.7 % causal and
+// 96.1 % smoothed within bound95_m (97.1 % and 97.1 % while the bound took the code's errors
+// to last a fixed 9 s); 1.84 m smoothed mean (0.41 m on the exact line), most of it the
+// line's own offset across.
 TEST(TightAccuracy, CanyonTripOnARouteLineTwoMetresOff) {
   const CanyonRun run = runCanyon(1, test::scratchDir("tight-accuracy-canyon-off"), 2.0);
   const auto& causal = *run.report.ommgps.truth;
@@ -173,8 +193,8 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
   const auto r = run(true);
   const auto& smoothed = *r.postprocessed.truth;
   const auto& causal = *r.ommgps.truth;
-  // Measured: smoothed 2.06 m mean, p95 4.71 m, 1372 of 1373 truth epochs, 98.5 % within
-  // bound95_m (causal 98.9 %); causal 2.30 m; raw-fix error estimate 0.42 m from the true
+  // Measured: smoothed 2.06 m mean, p95 4.71 m, 1372 of 1373 truth epochs, 97.4 % within
+  // bound95_m (causal 98.5 %); causal 2.30 m; raw-fix error estimate 0.42 m from the true
   // one (median). The default route_sigma_m of 2 m describes a real map, which this route,
   // the reference path itself, is not: told so (below) it gives 1.42 m.
   EXPECT_LT(smoothed.total.mean, 2.5);
@@ -192,20 +212,23 @@ TEST_F(SmartLocTight, WithTheWheelOdometer) {
 }
 
 // The route is the reference path itself: told so (route_sigma_m=0), the bound is the
-// filter's own, whose GNSS errors last bound_correlation_s. Measured 93.0 % causal and
-// 94.8 % smoothed within it (86.7 % when the smoother also averaged B's lasting errors);
-// 37 % and 38 % before the bound counted errors that last.
+// filter's own with the code's measured error level. Measured 97.1 % causal and 95.0 %
+// smoothed within it (93.0 % and 94.8 % with a fixed 9 s; 37 % and 38 % before the bound
+// counted errors that last).
 TEST_F(SmartLocTight, OnAnExactRouteTheBoundIsTheFiltersOwn) {
   const auto r = run(true, {"route_sigma_m=0"});
-  EXPECT_GT(r.ommgps.truth->within_bound95, 0.85);
-  EXPECT_GT(r.postprocessed.truth->within_bound95, 0.90);
+  for (const auto* truth : {&*r.ommgps.truth, &*r.postprocessed.truth}) {
+    EXPECT_GE(truth->within_bound95, 0.90);
+    EXPECT_LE(truth->within_bound95, 0.99);
+  }
   EXPECT_LT(r.postprocessed.truth->total.mean, 2.5);
 }
 
 // The filter starts 10 s into the trip; the smoothed track walks the 49 epochs before it back
 // from the smoothed start at the speed the range rates gave. Measured: smoothed 2.96 m mean
 // (3.57 when they were walked from the causal start at its speed before its first update,
-// 26 m off on those epochs), causal 3.13 m; 98.7 % within bound95_m.
+// 26 m off on those epochs), causal 3.13 m; 99.9 % within bound95_m, wider than it need be
+// (98.7 % while the bound took the code's errors to last a fixed 9 s).
 TEST_F(SmartLocTight, WithoutAnOdometer) {
   const auto r = run(false);
   EXPECT_LT(r.postprocessed.truth->total.mean, 3.4);
@@ -217,16 +240,17 @@ TEST_F(SmartLocTight, WithoutAnOdometer) {
 // The route moved 2 m to the left and simplified by 2 m (Douglas-Peucker), as a real map is
 // off: the along-track error stays within 0.5 m of the unmoved route's, and the causal bound
 // holds 90-99 % of the epochs. Measured: along mean causal -0.54 m against -0.52 m, smoothed
-// 0.27 against 0.23 m; 93.2 % causal and 89.7 % smoothed within bound95_m. Before the line's
-// own along error was in the motion model: -1.40 against -0.58 m causal, 72.6 % and 83.4 %.
+// 0.27 against 0.23 m; 94.6 % causal and 90.4 % smoothed within bound95_m (93.2 % and
+// 89.7 % while the bound took the code's errors to last a fixed 9 s). Before the line's own
+// along error was in the motion model: -1.40 against -0.58 m causal, 72.6 % and 83.4 %.
 TEST_F(SmartLocTight, OnARouteMovedAndSimplifiedTheAlongErrorStays) {
   const auto moved = run(true, {}, "route-moved.geojson"), on = run(true);
   EXPECT_NEAR(moved.ommgps.truth->along.mean, on.ommgps.truth->along.mean, 0.5);
   EXPECT_NEAR(moved.postprocessed.truth->along.mean, on.postprocessed.truth->along.mean, 0.5);
-  EXPECT_GE(moved.ommgps.truth->within_bound95, 0.90);
-  EXPECT_LE(moved.ommgps.truth->within_bound95, 0.99);
-  // A regression guard below the 0.90, which the smoothed share misses by 0.003.
-  EXPECT_GE(moved.postprocessed.truth->within_bound95, 0.85);
+  for (const auto* truth : {&*moved.ommgps.truth, &*moved.postprocessed.truth}) {
+    EXPECT_GE(truth->within_bound95, 0.90);
+    EXPECT_LE(truth->within_bound95, 0.99);
+  }
 }
 
 }  // namespace

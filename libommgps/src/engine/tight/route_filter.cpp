@@ -304,6 +304,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     converged = step.lpNorm<Eigen::Infinity>() < kConverged;
   }
   r.residual = m.residual;
+  r.sigma = m.sigma;
   const StateMatrix P = solver.compute(info).solve(identity);
   if (solver.failed() || !x.allFinite() || !P.allFinite()) {  // degenerate: keep the prediction
     r.weight.setZero();
@@ -311,6 +312,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     return r;
   }
   updateBound(m, w, P, info, info_pred, error_factor, p_.route_sigma_m * p_.route_sigma_m, state_);
+  r.leverage = w.cwiseProduct((m.H * P).cwiseProduct(m.H).rowwise().sum());
   state_.x = x;
   state_.P = P;
   return r;

@@ -8,6 +8,7 @@
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/tight/block_smoother.hpp"
 #include "ommgps/engine/tight/chainage_search.hpp"
+#include "ommgps/engine/tight/error_level.hpp"
 #include "ommgps/engine/tight/horizontal_bound.hpp"
 #include "ommgps/engine/tight/range_measurements.hpp"
 #include "ommgps/engine/tight/route_curve.hpp"
@@ -29,6 +30,12 @@ struct Payload {
 double smoothedAlongVariance(const Gaussian& g) {
   return std::max(g.P(kChainage, kChainage), g.B.size() > 0 ? g.B(kChainage, kChainage) : 0.0);
 }
+
+// The error level's sources: each satellite its own, the fixes one.
+int levelSource(const gnss::SatId& sat) {
+  return static_cast<int>(sat.system) << 8 | sat.prn;
+}
+constexpr int kFixLevelSource = 0;  // no system is 0
 
 // A start far from everything known: the first update's measurements set these.
 constexpr double kUnknownClockSigma_m = 1e5;
@@ -67,6 +74,7 @@ struct TightEstimator::State {
         clocks(c.navigation ? clockSystems(spp) : std::vector<gnss::System>{}),
         filter(static_cast<int>(clocks.size()), tp,
                [this](double from_s, double to_s) { return curve.turn(from_s, to_s); }),
+        level(tp.bound_level_window_s, tp.bound_level_lag_s),
         sink(std::move(s)),
         smoother(tp.smoother_lag_s,
                  [this](const Payload& e, const Gaussian& g) { smoothed(e, g); }) {
@@ -90,6 +98,7 @@ struct TightEstimator::State {
   std::optional<gnss::MeasurementModel> model;
   std::optional<RangeMeasurements> ranges;
   RouteFilter filter;
+  ErrorLevel level;  // the code's, for the bound
   bool running = false;
   std::optional<ChainageSearch> search;  // before the start, or while reacquiring
   struct Waiting {
@@ -305,6 +314,8 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
           l.sigma = Eigen::VectorXd::Constant(1, sigma);
         },
         std::nullopt, error_factor);
+    level.nextEpoch(out.time);
+    level.add(kFixLevelSource, r.residual[0], sigma, r.weight[0], r.leverage[0]);
     return r.used[0] ? 1 : 0;
   }
   if (!m.ranges) return 0;
@@ -316,16 +327,19 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
   int used = 0;
   const auto& rs = ranges->ranges();
   out.satellites.reserve(rs.size());
-  for (std::size_t j = 0; j < rs.size(); ++j) {
+  level.nextEpoch(out.time);
+  for (std::size_t j = 0; j < rs.size(); ++j) {  // the pseudoranges are the first rows
+    const auto row = static_cast<Eigen::Index>(j);
     SatelliteResidual s;
     s.sat = rs[j].sat;
     s.elevation_deg = rs[j].azel.elevation / kDegToRad;
     s.azimuth_deg = rs[j].azel.azimuth / kDegToRad;
-    s.residual_m = r.residual[static_cast<Eigen::Index>(j)];
-    s.weight = r.weight[static_cast<Eigen::Index>(j)];
+    s.residual_m = r.residual[row];
+    s.weight = r.weight[row];
     s.used = r.used[j];
     used += s.used;
     out.satellites.push_back(s);
+    level.add(levelSource(s.sat), s.residual_m, r.sigma[row], s.weight, r.leverage[row]);
   }
   watchConsistency(r);
   return used;
@@ -461,7 +475,11 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
   const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
-  const double error_factor = std::max(1.0, tp.bound_correlation_s / dt_gnss) / correlation;
+  // The bound's measurement variance over the model's: the code's measured long-run level,
+  // and at least bound_correlation_s over the epoch spacing.
+  const double error_factor =
+      std::max(std::max(1.0, tp.bound_correlation_s / dt_gnss) / correlation,
+               tp.bound_level_scale * level.level());
   const Measured m = measure(in, correlation, out);
   const bool was_running = running;
   if (!running) searchStep(m, dd, dt, correlation);

@@ -7,7 +7,7 @@
 // The bound's covariance B (where the filter keeps one) is P's share smoothed and the rest
 // as filtered, B_k|N = P_k|N + (B_k|k - P_k|k): smoothing averages the errors P counts as new
 // at each epoch, not those that last longer than the data it averages over (GNSS errors of
-// bound_correlation_s, the route line's offset), which the forward and backward data share.
+// seconds, the route line's offset), which the forward and backward data share.
 //
 // Filtered epochs are held until they span twice the lag; then one backward pass runs from
 // the newest and the older half is delivered, each epoch smoothed by at least `lag` seconds

@@ -119,6 +119,10 @@ struct UpdateResult {
   Eigen::VectorXd residual;  // post-fit, at the final state
   Eigen::VectorXd weight;    // final robust weights; 0 where gated
   std::vector<bool> used;    // within the gate
+  Eigen::VectorXd sigma;     // the rows' sigma at the final state
+  // Each row's share of its own residual that the state took, w H P H' / sigma^2 (its
+  // leverage): its post-fit residual's variance is 1 - this of its error's.
+  Eigen::VectorXd leverage;
 };
 
 class RouteFilter {

@@ -91,11 +91,23 @@ struct TightParameters {
   // best over smartLoc on its route and moved 2 m, and the seeds on routes 2 m off: 0.25 and
   // 1 did worse on one or the other.
   double bend_slip_share = 0.5;
-  // s, how long a satellite's code error stays, for bound95_m and sigma_along_m: the filter
-  // weighs each epoch's pseudoranges as new (beyond pr_correlation_s), but reflections and
-  // multipath stay for many seconds, so the error of an estimate that averages them over
-  // the odometer's and carriers' chain is this / dt times larger in variance than its P.
-  double bound_correlation_s = 9.0;
+  // The bound's measurement variance (for bound95_m and sigma_along_m) over the model's the
+  // filter weighs with: the pseudoranges' long-run error level, measured from their post-fit
+  // residuals (engine/tight/error_level.hpp), times this. The filter weighs each epoch as
+  // new, but multipath and reflections stay for seconds, longer and larger in a real street
+  // than in the simulator: against the same model the level is about 4.7 on smartLoc and 0.3
+  // on the seeds, which no one fixed factor held both of. The residuals see only part of the
+  // error (what the satellites share goes to the clocks, what lies along the route to the
+  // chainage), hence a scale: 4 was chosen over smartLoc (on its route, exact, moved, without
+  // its odometer) and the eight seeds (on their lines, told they are exact, and lines 2 m
+  // off); 3 took the moved route and a seed's exact line below 0.90, 5 the run without an
+  // odometer and a seed's exact line above 0.99.
+  double bound_level_scale = 4.0;
+  double bound_level_lag_s = 10.0;     // s, how far back a satellite's residuals count
+  double bound_level_window_s = 60.0;  // s, the level's memory (30 and 120 s: the same)
+  // s, at least this long the bound takes the code's errors to stay: its factor is at least
+  // this over the epoch spacing. 1: the filter's own model, where the level is below it.
+  double bound_correlation_s = 1.0;
 
   // Initialisation: a discrete Bayes filter over the route's chainage.
   double init_grid_m = 1.0;          // m, cell size
