@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <string>
 
+#include "ommgps/core/geodesy.hpp"
 #include "ommgps/io/csv_table.hpp"
+#include "ommgps/pipeline/spp_run.hpp"
 #include "ommgps/pipeline/trip_runner.hpp"
 #include "ommgps/simulation/trip_simulator.hpp"
 #include "test_support.hpp"
@@ -41,6 +44,15 @@ struct CanyonRun {
   pipeline::TripRunReport report;
 };
 
+// The route, DTM and navigation of a simulated trip in dir.
+pipeline::TripSetupOptions canyonSetup(const fs::path& dir) {
+  pipeline::TripSetupOptions so;
+  so.route = (dir / Files::kRoute).string();
+  so.dtm = (dir / Files::kDtm).string();
+  so.navigation = {(dir / Files::kNavigation).string()};
+  return so;
+}
+
 // published_error_m: the sigma of the route line's lateral error as written (0: exact);
 // assignments: tight's parameters beside the defaults.
 CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.0,
@@ -52,12 +64,8 @@ CanyonRun runCanyon(int seed, const fs::path& dir, double published_error_m = 0.
   run.scenario.geometry.published_error_m = published_error_m;
   sim::simulateTrip(run.scenario, io::readRouteLine((data / "sample-route.geojson").string(), {}),
                     (data / "sample-dtm.tif").string(), dir);
-  pipeline::TripSetupOptions so;
-  so.route = (dir / Files::kRoute).string();
-  so.dtm = (dir / Files::kDtm).string();
-  so.navigation = {(dir / Files::kNavigation).string()};
   const io::RunParameters params = tight(assignments);
-  const pipeline::TripSetup setup(so, params.engine.route);
+  const pipeline::TripSetup setup(canyonSetup(dir), params.engine.route);
   pipeline::TripRunOptions& o = run.options;
   o.streams.observations = (dir / Files::kObservations).string();
   o.streams.odometer = (dir / Files::kOdometer).string();
@@ -120,6 +128,47 @@ TEST(TightAccuracy, CanyonTripToldItsLineIsExact) {
   for (const double within : {causal.within_bound95, smoothed.within_bound95}) {
     EXPECT_GE(within, 0.90);
     EXPECT_LE(within, 0.99);
+  }
+}
+
+// The trip's own single point fixes (GPS alone, validated, as `ommgps spp` gives them) as
+// the only GNSS input, as a transit agency's AVL feed has it: tight fuses them along the
+// route. Seed 7's first epochs have too few satellites for a fix, and in its canyon the
+// fixes are tens of metres off, some hundreds. Measured without the odometer: smoothed
+// 13.6 m, causal 22.3 m over the 576 fix epochs (the estimator's epochs are its input's);
+// with it, 3.46 / 4.02 m over all 1478. Before, with the odometer the estimator never
+// started (the first epoch had no fix), and without it, once it had run away from the
+// fixes (by six of their sigmas), it voted every later one out: 507 m.
+TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
+  const fs::path dir = test::scratchDir("tight-accuracy-canyon-fixes");
+  const CanyonRun run = runCanyon(7, dir);
+  pipeline::SppRunOptions spp;
+  spp.observations = run.options.streams.observations;
+  spp.navigation = {(dir / Files::kNavigation).string()};
+  const fs::path fixes = dir / "fixes.csv";
+  {
+    std::ofstream out(fixes);
+    out << "time,lat,lon\n" << std::setprecision(12);
+    pipeline::SppRun(spp).run([&](const GpsTime& t, const gnss::SppSolution& s) {
+      if (!s.ok()) return true;
+      const Geodetic g = ecefToGeodetic(s.position);
+      out << t.iso() << ',' << g.lat * kRadToDeg << ',' << g.lon * kRadToDeg << '\n';
+      return true;
+    });
+  }
+  const io::RunParameters params = tight();
+  const pipeline::TripSetup setup(canyonSetup(dir), params.engine.route);
+  pipeline::TripRunOptions o = run.options;
+  o.streams.observations.clear();
+  o.streams.fixes = fixes.string();
+  for (const bool odometer : {false, true}) {
+    if (!odometer) o.streams.odometer.clear();
+    if (odometer) o.streams.odometer = run.options.streams.odometer;
+    o.output = (dir / (odometer ? "tight-fixes-odometer.csv" : "tight-fixes.csv")).string();
+    const auto r = *pipeline::runTrip(setup, o, params);
+    EXPECT_GE(r.postprocessed.truth->matched, 0.99 * r.epochs.total) << "odometer " << odometer;
+    EXPECT_LT(r.postprocessed.truth->total.mean, odometer ? 5.0 : 20.0);
+    EXPECT_LT(r.ommgps.truth->total.mean, odometer ? 6.0 : 30.0);
   }
 }
 

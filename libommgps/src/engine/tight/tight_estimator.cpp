@@ -258,10 +258,11 @@ TightEstimator::State::Measured TightEstimator::State::measure(const EpochInput&
 // cost; once one mode dominates, the filter starts there.
 void TightEstimator::State::searchStep(const Measured& m, std::optional<double> dd, double dt,
                                        double correlation) {
-  if (m.fix_snap && !search) {  // a fix is on the route already: no search needed
+  if (m.fix_snap) {  // a fix is on the route already: no search needed
     start({1.0, m.fix_snap->at.s3, tp.fix_sigma_m}, dd, dt);
     return;
   }
+  if (!m.ranges && !search) return;  // nothing known yet: the search would start flat
   if (!search) {
     search.emplace(0.0, curve.length(), tp.init_grid_m);
   } else if (dd) {
@@ -306,12 +307,17 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
                                   PredictionLink& link, EpochSolution& out) {
   if (m.fix_snap) {
     const double s_meas = m.fix_snap->at.s3, sigma = tp.fix_sigma_m * std::sqrt(correlation);
+    // The fix is judged against the prediction's spread as well as its own: a filter that
+    // ran on alone (the fixes lost for a while) takes them back as its sigma grows, where a
+    // gate of the fix's sigma alone would vote every later fix out.
+    const double scale = std::hypot(sigma, std::sqrt(filter.state().P(kChainage, kChainage)));
     const auto r = filter.update(
         [&](const Eigen::VectorXd& x, Linearisation& l) {
           l.residual = Eigen::VectorXd::Constant(1, s_meas - x[kChainage]);
           l.H = Eigen::MatrixXd::Zero(1, x.size());
           l.H(0, kChainage) = 1.0;
           l.sigma = Eigen::VectorXd::Constant(1, sigma);
+          l.scale = Eigen::VectorXd::Constant(1, scale);
         },
         std::nullopt, error_factor);
     level.nextEpoch(out.time);
