@@ -15,37 +15,49 @@ namespace {
 // they are, so further iterations would not change the update.
 constexpr double kConverged = 1e-5;
 
+// Each row's columns of H that may be non-zero, bit c for column c: as the model gave them,
+// else found column by column, along H's storage, as one bit each (kept between calls).
+const std::vector<std::uint32_t>& rowColumns(const Linearisation& m) {
+  const Eigen::Index n = m.H.cols(), rows = m.H.rows();
+  if (m.columns.size() == static_cast<std::size_t>(rows)) return m.columns;
+  thread_local std::vector<std::uint32_t> found;
+  found.assign(static_cast<std::size_t>(rows), 0);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index j = 0; j < rows; ++j) found[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
+  }
+  return found;
+}
+
+// Row j's non-zero columns and their values of H, in locals the stores of the callers
+// cannot alias: the compiler then keeps them in registers instead of reloading H's through
+// its stride. Returns how many.
+int rowEntries(const Linearisation& m, Eigen::Index j, std::uint32_t columns,
+               std::array<Eigen::Index, kMaxDimension>& nonzero,
+               std::array<double, kMaxDimension>& h) {
+  int count = 0;
+  for (std::uint32_t bits = columns; bits != 0; bits &= bits - 1) {
+    nonzero[count] = __builtin_ctz(bits);
+    h[count] = m.H(j, nonzero[count]);
+    ++count;
+  }
+  return count;
+}
+
 // H' W H and H' W r, row by row over each row's non-zero columns: a row has at most four
 // (chainage or speed, a clock or the drift, the clones), so this is a fraction of the dense
-// products' work on a state of nine and some seventy rows. Where the model does not give
-// the rows' columns, they are found column by column, along H's storage, as one bit each.
-// A column given that is zero adds zeros (the residuals and H are finite where weighted).
+// products' work on a state of nine and some seventy rows. A column given that is zero adds
+// zeros (the residuals and H are finite where weighted).
 void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatrix& N,
                      StateVector& b) {
   const Eigen::Index n = m.H.cols(), rows = m.H.rows();
   N.setZero(n, n);
   b.setZero(n);
-  thread_local std::vector<std::uint32_t> found;  // kept between calls
-  const bool given = m.columns.size() == static_cast<std::size_t>(rows);
-  if (!given) {
-    found.assign(static_cast<std::size_t>(rows), 0);
-    for (Eigen::Index c = 0; c < n; ++c) {
-      for (Eigen::Index j = 0; j < rows; ++j) found[j] |= std::uint32_t{m.H(j, c) != 0.0} << c;
-    }
-  }
-  const std::vector<std::uint32_t>& columns = given ? m.columns : found;
-  // The row's columns and values, in locals the stores into N cannot alias: the compiler
-  // then keeps them in registers instead of reloading H's through its stride.
+  const std::vector<std::uint32_t>& columns = rowColumns(m);
   std::array<Eigen::Index, kMaxDimension> nonzero;
   std::array<double, kMaxDimension> h;
   for (Eigen::Index j = 0; j < rows; ++j) {
     if (w[j] == 0.0) continue;  // gated
-    int count = 0;
-    for (std::uint32_t bits = columns[j]; bits != 0; bits &= bits - 1) {
-      nonzero[count] = __builtin_ctz(bits);
-      h[count] = m.H(j, nonzero[count]);
-      ++count;
-    }
+    const int count = rowEntries(m, j, columns[j], nonzero, h);
     const double wj = w[j], rj = m.residual[j];
     for (int i = 0; i < count; ++i) {
       const double wa = wj * h[i];
@@ -54,6 +66,25 @@ void normalEquations(const Linearisation& m, const Eigen::VectorXd& w, StateMatr
       for (int k = 0; k < count; ++k) row[nonzero[k] * N.outerStride()] += wa * h[k];
     }
   }
+}
+
+// Each row's leverage w H P H', over its non-zero columns as the normal equations.
+Eigen::VectorXd leverages(const Linearisation& m, const Eigen::VectorXd& w, const StateMatrix& P) {
+  const Eigen::Index rows = m.H.rows();
+  const std::vector<std::uint32_t>& columns = rowColumns(m);
+  std::array<Eigen::Index, kMaxDimension> nonzero;
+  std::array<double, kMaxDimension> h;
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(rows);
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    if (w[j] == 0.0) continue;
+    const int count = rowEntries(m, j, columns[j], nonzero, h);
+    double sum = 0.0;
+    for (int a = 0; a < count; ++a) {
+      for (int c = 0; c < count; ++c) sum += h[a] * P(nonzero[a], nonzero[c]) * h[c];
+    }
+    out[j] = w[j] * sum;
+  }
+  return out;
 }
 
 // The relative jitter of a diagonal that rounding has left only semidefinite.
@@ -312,7 +343,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
     return r;
   }
   updateBound(m, w, P, info, info_pred, error_factor, p_.route_sigma_m * p_.route_sigma_m, state_);
-  r.leverage = w.cwiseProduct((m.H * P).cwiseProduct(m.H).rowwise().sum());
+  r.leverage = leverages(m, w, P);
   state_.x = x;
   state_.P = P;
   return r;
