@@ -466,6 +466,8 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.raw_fix_model_radius_m), 0.0);
   t.real("fix_sigma_m", "m", "along-route sigma of a GPS-derived fix",
          FIELD(engine.tight.fix_sigma_m), 1e-3);
+  t.real("fix_correlation_s", "s", "how long a GPS-derived fix's error stays",
+         FIELD(engine.tight.fix_correlation_s), 0.0);
   t.choice<RobustLoss>("robust_loss", "per-satellite robust weighting",
                        {{"cauchy", RobustLoss::cauchy}, {"huber", RobustLoss::huber}},
                        FIELD(engine.tight.robust_loss));

@@ -134,11 +134,13 @@ TEST(TightAccuracy, CanyonTripToldItsLineIsExact) {
 // The trip's own single point fixes (GPS alone, validated, as `ommgps spp` gives them) as
 // the only GNSS input, as a transit agency's AVL feed has it: tight fuses them along the
 // route. Seed 7's first epochs have too few satellites for a fix, and in its canyon the
-// fixes are tens of metres off, some hundreds. Measured without the odometer: smoothed
-// 13.6 m, causal 22.3 m over the 576 fix epochs (the estimator's epochs are its input's);
-// with it, 3.46 / 4.02 m over all 1478. Before, with the odometer the estimator never
-// started (the first epoch had no fix), and without it, once it had run away from the
-// fixes (by six of their sigmas), it voted every later one out: 507 m.
+// fixes are tens of metres off, some hundreds, by errors that stay for tens of seconds.
+// Measured without the odometer: smoothed 12.1 m, causal 16.7 m over the 576 fix epochs (the
+// estimator's epochs are its input's), 96 % within bound95_m; with it, 3.33 / 3.38 m over
+// all 1478, 95 % / 99 % within. Taking each fix as new (fix_correlation_s=1): 13.6 / 22.3 m
+// and 3.46 / 4.02 m, 82-83 % and 89-91 % within. Before, with the odometer the estimator never
+// started (the first epoch had no fix), and without it, once it had run away from the fixes
+// (by six of their sigmas), it voted every later one out: 507 m.
 TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
   const fs::path dir = test::scratchDir("tight-accuracy-canyon-fixes");
   const CanyonRun run = runCanyon(7, dir);
@@ -167,8 +169,12 @@ TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
     o.output = (dir / (odometer ? "tight-fixes-odometer.csv" : "tight-fixes.csv")).string();
     const auto r = *pipeline::runTrip(setup, o, params);
     EXPECT_GE(r.postprocessed.truth->matched, 0.99 * r.epochs.total) << "odometer " << odometer;
-    EXPECT_LT(r.postprocessed.truth->total.mean, odometer ? 5.0 : 20.0);
-    EXPECT_LT(r.ommgps.truth->total.mean, odometer ? 6.0 : 30.0);
+    EXPECT_LT(r.postprocessed.truth->total.mean, odometer ? 5.0 : 16.0);
+    EXPECT_LT(r.ommgps.truth->total.mean, odometer ? 6.0 : 25.0);
+    for (const auto* truth : {&*r.ommgps.truth, &*r.postprocessed.truth}) {
+      EXPECT_GE(truth->within_bound95, 0.90) << "odometer " << odometer;
+      EXPECT_LE(truth->within_bound95, 0.995) << "odometer " << odometer;
+    }
   }
 }
 

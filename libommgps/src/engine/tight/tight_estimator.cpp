@@ -480,7 +480,8 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   }
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
-  const double correlation = std::max(1.0, tp.pr_correlation_s / dt_gnss);
+  const double correlation =
+      std::max(1.0, (in.fix ? tp.fix_correlation_s : tp.pr_correlation_s) / dt_gnss);
   // The bound's measurement variance over the model's: the code's measured long-run level,
   // and at least bound_correlation_s over the epoch spacing.
   const double error_factor =
