@@ -221,8 +221,10 @@ class SmartLocTight : public ::testing::Test {
     ASSERT_EQ(std::system(convert.c_str()), 0) << convert;
   }
 
+  // fixes: GPS-derived fixes instead of the RINEX observations.
   pipeline::TripRunReport run(bool odometer, const std::vector<std::string>& more = {},
-                              const char* route = "route.geojson") const {
+                              const char* route = "route.geojson",
+                              const fs::path& fixes = {}) const {
     std::vector<std::string> assignments{"offset_m=0", "antenna_height_m=1.5", "systems=G,R"};
     assignments.insert(assignments.end(), more.begin(), more.end());
     const io::RunParameters params = tight(assignments);
@@ -235,6 +237,10 @@ class SmartLocTight : public ::testing::Test {
     const pipeline::TripSetup setup(so, params.engine.route);
     pipeline::TripRunOptions o;
     o.streams.observations = (data / "Berlin_Potsdamer_Platz.obs").string();
+    if (!fixes.empty()) {
+      o.streams.observations.clear();
+      o.streams.fixes = fixes.string();
+    }
     if (odometer) o.streams.odometer = (dir_ / "odometer.csv").string();
     o.truth = (dir_ / "truth.csv").string();
     return *pipeline::runTrip(setup, o, params);
@@ -290,6 +296,21 @@ TEST_F(SmartLocTight, WithoutAnOdometer) {
   EXPECT_LT(r.postprocessed.truth->total.mean, r.ommgps.truth->total.mean);
   EXPECT_LT(r.ommgps.truth->total.mean, 4.0);
   EXPECT_GE(r.postprocessed.truth->within_bound95, 0.90);
+}
+
+// RTKLIB's single point fixes of the same drive (the 192 that pass its RAIM, as NMEA) as the
+// GNSS input, with the wheel odometer. Measured: smoothed 11.2 m, causal 11.0 m over the
+// 1085 epochs from the first fix on the route, 90.9 % causal within bound95_m (80.3 %
+// smoothed). Before the estimator started at a fix whatever the epochs before it had, it
+// never started here.
+TEST_F(SmartLocTight, FromRtklibsFixesWithTheOdometer) {
+  const fs::path nmea = test::sharedData() / "nmea-samples" / "rtklib_spp_smartloc_potsdamer.nmea";
+  if (!fs::exists(nmea)) GTEST_SKIP() << "absent: " << nmea;
+  const auto r = run(true, {}, "route.geojson", nmea);
+  EXPECT_GE(r.postprocessed.truth->matched, 1000u);
+  EXPECT_LT(r.postprocessed.truth->total.mean, 14.0);
+  EXPECT_LT(r.ommgps.truth->total.mean, 14.0);
+  EXPECT_GE(r.ommgps.truth->within_bound95, 0.85);
 }
 
 // The route moved 2 m to the left and simplified by 2 m (Douglas-Peucker), as a real map is
