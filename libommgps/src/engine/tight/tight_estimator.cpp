@@ -307,19 +307,21 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
                                   PredictionLink& link, EpochSolution& out) {
   if (m.fix_snap) {
     const double s_meas = m.fix_snap->at.s3, sigma = tp.fix_sigma_m * std::sqrt(correlation);
-    // The fix is judged against the prediction's spread as well as its own: a filter that
-    // ran on alone (the fixes lost for a while) takes them back as its sigma grows, where a
-    // gate of the fix's sigma alone would vote every later fix out.
-    const double scale = std::hypot(sigma, std::sqrt(filter.state().P(kChainage, kChainage)));
+    // The iterations start at the fix, so that it is judged by its residual from the
+    // posterior: a filter that ran on alone (the fixes lost for a while, a stop at constant
+    // speed) takes them back as its sigma grows, where a residual from the prediction beyond
+    // the gate would vote every later fix out. Where the prediction is sure, the posterior
+    // stays near it and a wild fix is voted down as before.
+    Eigen::VectorXd at_fix = filter.state().x;
+    at_fix[kChainage] = s_meas;
     const auto r = filter.update(
         [&](const Eigen::VectorXd& x, Linearisation& l) {
           l.residual = Eigen::VectorXd::Constant(1, s_meas - x[kChainage]);
           l.H = Eigen::MatrixXd::Zero(1, x.size());
           l.H(0, kChainage) = 1.0;
           l.sigma = Eigen::VectorXd::Constant(1, sigma);
-          l.scale = Eigen::VectorXd::Constant(1, scale);
         },
-        std::nullopt, error_factor);
+        at_fix, error_factor);
     level.nextEpoch(out.time);
     level.add(kFixLevelSource, r.residual[0], sigma, r.weight[0], r.leverage[0]);
     return r.used[0] ? 1 : 0;

@@ -57,7 +57,7 @@ struct TightParameters {
   // in a street are off by the same reflections for many seconds: the seeds' own single
   // point fixes' errors are correlated over 19-45 s (1 + 2 sum of their autocorrelation),
   // 30 s in the median. At 1 s (each fix new) the filter followed a minute of fixes 20-40 m
-  // ahead and its bound held 74-92 % of the epochs; at 30 s, 93-98 % without an odometer.
+  // ahead and its bound held 71-91 % of the epochs without an odometer; at 30 s, 94-99 %.
   double fix_correlation_s = 30.0;
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
