@@ -170,6 +170,8 @@ TEST(RouteFilter, KeepsThePredictionWhereTheCovarianceIsIndefinite) {
   const UpdateResult r = f.update(rangeOnTheChainage(10.0));
   EXPECT_FALSE(r.used[0]);
   EXPECT_EQ(r.weight[0], 0.0);
+  ASSERT_EQ(r.leverage.size(), 1);  // every row has one, as the error level reads them
+  EXPECT_EQ(r.leverage[0], 0.0);
   EXPECT_EQ(f.state().x, g.x);
   EXPECT_EQ(f.state().P, g.P);
 }

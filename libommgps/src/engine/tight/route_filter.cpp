@@ -340,6 +340,7 @@ UpdateResult RouteFilter::update(const MeasurementModelFn& model,
   if (solver.failed() || !x.allFinite() || !P.allFinite()) {  // degenerate: keep the prediction
     r.weight.setZero();
     r.used.assign(r.used.size(), false);
+    r.leverage = Eigen::VectorXd::Zero(r.weight.size());  // nothing was taken
     return r;
   }
   updateBound(m, w, P, info, info_pred, error_factor, p_.route_sigma_m * p_.route_sigma_m, state_);
