@@ -135,12 +135,12 @@ TEST(TightAccuracy, CanyonTripToldItsLineIsExact) {
 // the only GNSS input, as a transit agency's AVL feed has it: tight fuses them along the
 // route. Seed 7's first epochs have too few satellites for a fix, and in its canyon the
 // fixes are tens of metres off, some hundreds, by errors that stay for tens of seconds.
-// Measured without the odometer: smoothed 12.0 m, causal 16.7 m over the 576 fix epochs (the
-// estimator's epochs are its input's), 96-97 % within bound95_m; with it, 3.41 / 3.46 m over
-// all 1478, 94 % / 98.5 % within. Taking each fix as new (fix_correlation_s=1): 15.7 / 24.4 m
-// and 3.43 / 3.85 m, 79 % and 89-91 % within. At 88d52bd, with the odometer the estimator
-// never started (the first epoch had no fix), and without it, once it had run away from
-// the fixes (by six of their sigmas), it voted every later one out: 505 m.
+// Measured without the odometer: smoothed 12.0 m, causal 16.7 m over the 576 fix epochs, 39 %
+// of the truth's 1478 (the estimator's epochs are its input's), 96-97 % within bound95_m; with
+// it, 3.41 / 3.46 m over all 1478, 94 % / 98.5 % within. Taking each fix as new
+// (fix_correlation_s=1): 15.7 / 24.4 m and 3.43 / 3.85 m, 79 % and 89-91 % within. At 88d52bd, with
+// the odometer the estimator never started (the first epoch had no fix), and without it, once it
+// had run away from the fixes (by six of their sigmas), it voted every later one out: 505 m.
 TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
   const fs::path dir = test::scratchDir("tight-accuracy-canyon-fixes");
   const CanyonRun run = runCanyon(7, dir);
@@ -299,10 +299,10 @@ TEST_F(SmartLocTight, WithoutAnOdometer) {
 }
 
 // RTKLIB's single point fixes of the same drive (the 192 that pass its RAIM, as NMEA) as the
-// GNSS input, with the wheel odometer. Measured: smoothed 9.9 m, causal 10.0 m over the 1085
-// epochs from the first fix on the route, 97.1 % causal and 90.7 % smoothed within
-// bound95_m. At 88d52bd, which started only where the first epoch had a fix, it never
-// started here: the odometer's readings come 12 s before the first fix.
+// GNSS input, with the wheel odometer. Measured: smoothed 9.9 m over 1221 of the truth's 1372
+// epochs (89 %), causal 10.0 m over the 1085 from the first fix on the route (79 %), 97.1 % causal
+// and 90.7 % smoothed within bound95_m. At 88d52bd, which started only where the first epoch had a
+// fix, it never started here: the odometer's readings come 12 s before the first fix.
 TEST_F(SmartLocTight, FromRtklibsFixesWithTheOdometer) {
   const fs::path nmea = test::sharedData() / "nmea-samples" / "rtklib_spp_smartloc_potsdamer.nmea";
   if (!fs::exists(nmea)) GTEST_SKIP() << "absent: " << nmea;
