@@ -12,13 +12,13 @@ epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
                     route_sigma_m says a real map may be
 
 Both routes are exact: tight runs once more on each told so (route_sigma_m=0), where its
-bound is the filter's own.
+bound is the filter's own. Beside tight at the defaults: how far its raw fixes could narrow
+the line's 2 m at most (line_offset_seen), which is why its bound stays wide there.
 
 Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
 """
 
 import csv
-import datetime
 import json
 import math
 import os
@@ -68,6 +68,41 @@ def mean_along_error(route_geojson, truth_csv, positions_csv):
         tangent = seg[near[k]] / length[near[k]]
         errors.append(abs((np.array([float(row["x"]), float(row["y"])]) - t) @ tangent))
     return sum(errors) / len(errors)
+
+
+OFFSET_SEEN = ("  %-22s raw fixes cross-track %.1f m (median); "
+               "the line's offset from them %.2f of 2 m at most")
+
+
+def line_offset_seen(run_dir, name="tight", sigma_m=2.0, length_m=200.0):
+    """What the raw fixes could tell of the route line's lateral offset, at most: a
+    Gauss-Markov filter of the offset (sigma_m over length_m, the defaults of route_sigma_m
+    and route_error_length_m) fed with each raw fix's cross-track distance from the matched
+    line, every fix counted as new, its noise sigma and its outliers (over 50 m) known from
+    the truth. Returns the fixes' median cross-track error and the filter's mean posterior
+    sigma; a posterior near sigma_m: the fixes cannot narrow the line's offset."""
+    rows = lambda f: {r["time"]: np.array([float(r["x"]), float(r["y"])])
+                      for r in csv.DictReader(open(os.path.join(run_dir, f))) if r["x"]}
+    truth, raw = rows("truth.csv"), rows(name + "-raw_fixes.csv")
+    line = rows(name + "-postprocessed.csv")
+    times = [t for t in sorted(line) if t in truth and t in raw]
+    on = np.array([line[t] for t in times])
+    tangent = np.gradient(on, axis=0)
+    tangent /= np.maximum(np.linalg.norm(tangent, axis=1), 1e-9)[:, None]
+    left = np.stack([-tangent[:, 1], tangent[:, 0]], axis=1)
+    offset = np.einsum("ij,ij->i", np.array([truth[t] for t in times]) - on, left)
+    noise = np.einsum("ij,ij->i", np.array([raw[t] for t in times]) - on, left) - offset
+    inlier = np.abs(noise) < 50.0
+    noise_var = np.mean(noise[inlier] ** 2)
+    moved = np.concatenate([[0.0], np.linalg.norm(np.diff(on, axis=0), axis=1)])
+    var, posterior = sigma_m ** 2, []
+    for k in range(len(times)):
+        phi = math.exp(-moved[k] / length_m)
+        var = phi * phi * var + (1.0 - phi * phi) * sigma_m ** 2
+        if inlier[k]:
+            var = var * noise_var / (var + noise_var)
+        posterior.append(math.sqrt(var))
+    return np.median(np.abs(noise[inlier])), np.mean(posterior)
 
 
 def match(exe, out, args):
@@ -131,6 +166,8 @@ def smartloc(exe, work, shared):
                        ("tight, exact route", odo + ["--param", "route_sigma_m=0"]),
                        ("tight, no odometer", ["--param", "estimator=tight"])):
         print(report_line(name, match(exe, j(name.replace(", ", "-").replace(" ", "-")), common + args)))
+        if name == "tight":
+            print(OFFSET_SEEN % ("", *line_offset_seen(work)))
     # The same with the route moved 2 m left and simplified by 2 m (issue 14's map error);
     # the along-track error against the original route's tangent, smoothed, beside the unmoved.
     moved = [a if a != j("route.geojson") else j("route-moved.geojson") for a in common]
@@ -158,6 +195,7 @@ def canyon(exe, work):
         for est in ("paper", "tight"):
             r = match(exe, j(est), common + ["--param", "estimator=" + est])
             print(report_line("seed %d %s" % (seed, est), r))
+        print(OFFSET_SEEN % ("", *line_offset_seen(j(""))))
         r = match(exe, j("tight-exact"), common + ["--param", "route_sigma_m=0"])
         print(report_line("seed %d tight, exact route" % seed, r))
         j, common = simulated(seed, os.path.join(work, "seed%d-route-off" % seed),
