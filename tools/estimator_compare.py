@@ -169,12 +169,13 @@ def smartloc(exe, work, shared):
         if name == "tight":
             print(OFFSET_SEEN % ("", *line_offset_seen(work)))
     # The same with the route moved 2 m left and simplified by 2 m (issue 14's map error);
-    # the along-track error against the original route's tangent, smoothed, beside the unmoved.
+    # the along-track error against the original route's tangent, beside the unmoved.
     moved = [a if a != j("route.geojson") else j("route-moved.geojson") for a in common]
     print(report_line("tight, moved route", match(exe, j("tight-moved"), moved + odo)))
-    print("  %-22s mean |along| smoothed: %.2f m on the route, %.2f m on the moved route" %
-          ("", mean_along_error(j("route.geojson"), j("truth.csv"), j("tight-postprocessed.csv")),
-           mean_along_error(j("route.geojson"), j("truth.csv"), j("tight-moved-postprocessed.csv"))))
+    along = lambda f: mean_along_error(j("route.geojson"), j("truth.csv"), j(f))
+    print("  %-22s mean |along| causal / smoothed: %.2f / %.2f m on the route, %.2f / %.2f m on "
+          "the moved route" % ("", along("tight.csv"), along("tight-postprocessed.csv"),
+                               along("tight-moved.csv"), along("tight-moved-postprocessed.csv")))
 
 
 def canyon(exe, work):
