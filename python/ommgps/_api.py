@@ -149,7 +149,8 @@ def match(route, dtm=None, obs=None, nav=None, fixes=None, odometer=None, beacon
           reverse=False, crs=None, geoid=None, proj_paths=(), geo=None):
     """One trip matched to its route by OMMGPS, as `ommgps match` does it, in memory.
 
-    Give either obs with nav (RINEX) or fixes (GPS-derived positions), and odometer.
+    Give either obs with nav (RINEX) or fixes (GPS-derived positions), and the odometer:
+    the paper's loop needs it, the tight estimator runs without one.
 {route}
     obs: RINEX observation file (2.x/3.x, gzip, Hatanaka).
     fixes: GPS-derived fixes instead of RINEX: NMEA, CSV time,lat,lon[,h,nsat,pdop,hdop] in
@@ -172,8 +173,6 @@ def match(route, dtm=None, obs=None, nav=None, fixes=None, odometer=None, beacon
         raise ValueError("give either obs with nav, or fixes")
     if obs is not None and not _paths(nav):
         raise ValueError("obs needs at least one nav file")
-    if odometer is None:
-        raise ValueError("odometer is required")
     request = _route_request(route, dtm, nav, layer, shape_id, reverse, crs, geoid, proj_paths)
     tables, report, route_crs = _native.match(
         request, _path(obs), _path(fixes), fix_time_field, _path(odometer),

@@ -135,7 +135,7 @@ def bad_odometer(folder, tmp_path):
 
 
 @pytest.mark.parametrize("case", ["missing route", "bad odometer row", "unknown parameter",
-                                  "bad parameter value", "estimator"])
+                                  "bad parameter value", "estimator", "paper without odometer"])
 def test_input_error_carries_the_cli_message(case, sample_trip, tmp_path):
     files = trip_files(sample_trip)
     params = {}
@@ -149,6 +149,9 @@ def test_input_error_carries_the_cli_message(case, sample_trip, tmp_path):
         params = {"max_distance_error_m": "far"}
     elif case == "estimator":  # passed through the registry, known or not
         params = {"estimator": "tight"}
+    elif case == "paper without odometer":  # tight runs without one, the paper's loop not
+        del files["odometer"], files["pulses_per_metre"]
+        params = {"estimator": "paper"}
     arguments = cli_match_arguments(files, tmp_path / "out.gpkg")
     for kv in params.items():
         arguments += ["--param", "%s=%s" % kv]
