@@ -10,7 +10,7 @@ namespace ommgps::pipeline {
 namespace {
 
 constexpr char kExpected[] =
-    "obs or fixes, odometer, out (and optionally id, nav, route, dtm, "
+    "obs or fixes, out (and optionally odometer, id, nav, route, dtm, "
     "pulses_per_metre, fix_time_field, beacons, truth, report)";
 
 // The current row's columns by name; paths resolved against the list's folder, empty when
@@ -61,7 +61,7 @@ TripListEntry entryOf(const io::CsvTable& t, const Row& row) {
     throw InputError(t.path(), t.line(), "give either obs or fixes, not both or neither");
   }
   if (const std::string f = row.text("fix_time_field"); !f.empty()) s.fix_time_field = f;
-  s.odometer = row.required("odometer");
+  s.odometer = row.path("odometer");  // the paper's loop needs it; the trip's run says so
   if (const auto c = t.find("pulses_per_metre"))
     s.pulses_per_metre = t.optionalNumber(*c).value_or(0.0);
   e.run.output = row.required("out");
@@ -75,7 +75,7 @@ TripListEntry entryOf(const io::CsvTable& t, const Row& row) {
 
 std::vector<TripListEntry> readTripList(const std::string& path) {
   io::CsvTable t(path);
-  if (!t.find("out") || !t.find("odometer") || !(t.find("obs") || t.find("fixes"))) {
+  if (!t.find("out") || !(t.find("obs") || t.find("fixes"))) {
     throw InputError(path, 1, std::string("expected the columns ") + kExpected);
   }
   const Row row(t, std::filesystem::path(path).parent_path());

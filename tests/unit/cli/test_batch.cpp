@@ -120,3 +120,36 @@ TEST(Batch, MatchesEachTripAsMatchDoesAndGoesOnPastABrokenOne) {
                 report["gps_only"]["mean"].get<double>());
   EXPECT_NE(summary[3].find(expected), std::string::npos) << summary[3] << " vs " << expected;
 }
+
+// An AVL fleet's case: GPS-derived fixes without an odometer. The tight estimator matches
+// such a trip in a batch as `ommgps match` does; the paper's loop, which needs the odometer,
+// fails it by name with the reason.
+TEST(Batch, RunsFixesWithoutAnOdometerUnderTheTightEstimator) {
+  const fs::path dir = ommgps::test::scratchDir("cli-batch-fixes");
+  const std::string data = std::string(OMMGPS_SOURCE_DIR) + "/data/";
+  const fs::path trip = dir / "trip";
+  ASSERT_EQ(run(kCli + " simulate --route " + data + "sample-route.geojson --dtm " + data +
+                "sample-dtm.tif --seed 1 --out " + trip.string() + " > /dev/null"),
+            0);
+  ASSERT_EQ(run(kCli + " spp --obs " + (trip / "observations.rnx").string() + " --nav " +
+                (trip / "navigation.rnx").string() + " --out " + (dir / "fixes.csv").string() +
+                " > /dev/null 2>&1"),
+            0);
+  std::ofstream(dir / "trips.csv") << "id,fixes,out\nbus-1,fixes.csv,out/bus-1.csv\n";
+  const std::string setup = " --route " + (trip / "route.gpkg").string() + " --dtm " +
+                            (trip / "dtm.tif").string() + " --quiet";
+  const std::string batch = kCli + " batch --trips " + (dir / "trips.csv").string() + setup;
+  ASSERT_EQ(run(batch + " --param estimator=tight"), 0);
+  ASSERT_EQ(run(kCli + " match" + setup + " --fixes " + (dir / "fixes.csv").string() +
+                " --param estimator=tight --out " + (dir / "single.csv").string()),
+            0);
+  const std::string positions = slurp(dir / "out/bus-1.csv");
+  EXPECT_GT(std::count(positions.begin(), positions.end(), '\n'), 100);
+  EXPECT_EQ(positions, slurp(dir / "single.csv"));
+
+  const std::string err = (dir / "paper.err").string();
+  EXPECT_EQ(run(batch + " --param estimator=paper 2> " + err), 1);
+  EXPECT_NE(slurp(err).find("trip 'bus-1' (line 2 of the list)"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("give an odometer file, or use estimator=tight"), std::string::npos)
+      << slurp(err);
+}

@@ -60,6 +60,14 @@ TEST(TripList, ReadsColumnsByNameAndResolvesPathsAgainstTheList) {
   EXPECT_EQ(b.run.beacons, (dir / "b.csv").string());
 }
 
+TEST(TripList, TheOdometerIsOptionalAsTheTightEstimatorRunsWithoutOne) {
+  const auto trips = readTripList(writeList("no-odometer", "fixes,out\nf.nmea,a.csv\n"));
+  ASSERT_EQ(trips.size(), 1u);
+  EXPECT_EQ(trips[0].run.streams.odometer, "");
+  const auto blank = readTripList(writeList("blank-odometer", "obs,odometer,out\nx.rnx,,a.csv\n"));
+  EXPECT_EQ(blank[0].run.streams.odometer, "");
+}
+
 TEST(TripList, BadListsAreNamedByFileAndLine) {
   expectError(writeList("no-out", "obs,odometer\nx.rnx,o.csv\n"), 1, "expected the columns");
   expectError(writeList("empty", "obs,odometer,out\n"), 0, "no trip rows");
@@ -67,7 +75,6 @@ TEST(TripList, BadListsAreNamedByFileAndLine) {
               "either obs or fixes");
   expectError(writeList("neither", "obs,odometer,out\nx.rnx,o.csv,a.csv\n,o.csv,b.csv\n"), 3,
               "either obs or fixes");
-  expectError(writeList("no-odometer", "obs,odometer,out\nx.rnx,,a.csv\n"), 2, "no odometer");
   expectError(writeList("no-output", "fixes,odometer,out\nf.nmea,o.csv,\n"), 2, "no out");
   expectError(writeList("rate", "obs,odometer,out,pulses_per_metre\nx.rnx,o.csv,a.csv,four\n"), 2,
               "pulses_per_metre");

@@ -3,7 +3,8 @@
 // a row per trip, naming its files. Paths are relative to the list's folder. Columns
 // (header names, any order, case-insensitive):
 //   obs or fixes   RINEX observations, or GPS-derived fixes (one of the two per row)
-//   odometer, out  the odometer CSV and the output (.gpkg or .csv)
+//   out            the output (.gpkg or .csv)
+//   odometer       the odometer CSV; blank or absent: none (the tight estimator's case)
 //   id             optional name of the trip (default: "line N")
 //   nav            RINEX navigation file(s), several separated by '|'; default: the caller's
 //   route, dtm     optional; default: the caller's
@@ -26,7 +27,7 @@ struct TripListEntry {
 };
 
 // Reads every row. InputError naming the file, the line and the column for a row without an
-// output, an odometer, or exactly one of obs and fixes; or a pulse rate that is no number.
+// output or exactly one of obs and fixes, or a pulse rate that is no number.
 std::vector<TripListEntry> readTripList(const std::string& path);
 
 }  // namespace ommgps::pipeline
