@@ -127,8 +127,11 @@ QString MatchTrip::helpSummary() const {
       "tells which GPS fixes were accurate: each GPS position (single point positioning from "
       "RINEX, aided by the DTM height, or fixes another receiver computed) is map-matched to "
       "the route and accepted by the paper's five criteria; accepted fixes calibrate the "
-      "odometer, which positions the vehicle in between. The same run as <code>ommgps "
-      "match</code>: the outputs have its columns and the report is its JSON.</p>"
+      "odometer, which positions the vehicle in between. The tight estimator (ESTIMATOR_"
+      "ESTIMATOR tight, the default) uses every satellite's pseudorange and Doppler, or each "
+      "fix, on the route with the odometer where there is one, and gives each epoch a 95 % "
+      "bound. The same run as <code>ommgps match</code>: the outputs have its columns and the "
+      "report is its JSON.</p>"
       "<p>Give either OBSERVATIONS with NAVIGATION, or FIXES with their time field. Every "
       "engine parameter of <code>ommgps params</code> is a parameter here, named by its group "
       "and name joined by an underscore and upper-cased (matching / gate_dist_m is "
@@ -180,10 +183,11 @@ void MatchTrip::addInputParameters() {
                 QObject::tr("Date-time field, or ISO 8601 text (GPS time when it has no zone)."));
   addDocumented(new QgsProcessingParameterFile(
                     QStringLiteral("ODOMETER"), QObject::tr("Odometer (CSV)"),
-                    QgsProcessingParameterFile::File, QStringLiteral("csv"), QVariant(), false,
+                    QgsProcessingParameterFile::File, QStringLiteral("csv"), QVariant(), true,
                     QObject::tr("CSV files (*.csv);;All files (*)")),
                 QObject::tr("Columns time and distance_m (cumulative metres) or count "
-                            "(cumulative pulses)."));
+                            "(cumulative pulses). The paper's loop needs it; the tight "
+                            "estimator runs without one (an AVL feed's fixes)."));
   addDocumented(new QgsProcessingParameterNumber(
                     QStringLiteral("PULSES_PER_METRE"), QObject::tr("Odometer pulses per metre"),
                     QgsProcessingParameterNumber::Double, 0.0, false, 0.0),
@@ -265,13 +269,8 @@ pipeline::TripRunOptions MatchTrip::runOptions(const QVariantMap& parameters,
     o.streams.fixes = copy.toStdString();
     o.streams.fix_time_field = time_field.isEmpty() ? "time" : time_field.toStdString();
   }
-  o.streams.odometer =
+  o.streams.odometer =  // optional: runTrip refuses the paper's loop without one
       parameterAsFile(parameters, QStringLiteral("ODOMETER"), context).toStdString();
-  if (o.streams.odometer.empty()) {
-    throw InputError("parameter ODOMETER",
-                     "missing: the odometer CSV (time plus distance_m or "
-                     "count) is required");
-  }
   o.streams.pulses_per_metre =
       parameterAsDouble(parameters, QStringLiteral("PULSES_PER_METRE"), context);
   o.beacons = parameterAsFile(parameters, QStringLiteral("BEACONS"), context).toStdString();

@@ -88,7 +88,7 @@ class MatchTripTest : public ::testing::Test {
   }
 
   static Direct runDirect(const ommgps::io::RunParameters& params,
-                          ommgps::pipeline::TripStreams streams) {
+                          ommgps::pipeline::TripStreams streams, bool with_odometer = true) {
     ommgps::pipeline::TripSetupOptions so;
     so.route = kRoute.string();
     so.dtm = (*trip_ / Files::kDtm).string();
@@ -96,8 +96,10 @@ class MatchTripTest : public ::testing::Test {
     const ommgps::pipeline::TripSetup setup(so, params.engine.route);
     ommgps::pipeline::TripRunOptions o;
     o.streams = std::move(streams);
-    o.streams.odometer = (*trip_ / Files::kOdometer).string();
-    o.streams.pulses_per_metre = 4.0;
+    if (with_odometer) {
+      o.streams.odometer = (*trip_ / Files::kOdometer).string();
+      o.streams.pulses_per_metre = 4.0;
+    }
     o.beacons = (*trip_ / Files::kBeacons).string();
     Direct d;
     o.on_postprocessed = [&](const auto&, auto) { ++d.postprocessed; };
@@ -107,10 +109,11 @@ class MatchTripTest : public ::testing::Test {
     });
     return d;
   }
-  static Direct runDirectRinex(const ommgps::io::RunParameters& params = {}) {
+  static Direct runDirectRinex(const ommgps::io::RunParameters& params = {},
+                               bool with_odometer = true) {
     ommgps::pipeline::TripStreams s;
     s.observations = (*trip_ / Files::kObservations).string();
-    return runDirect(params, s);
+    return runDirect(params, s, with_odometer);
   }
 
   static fs::path* trip_;
@@ -353,9 +356,23 @@ TEST_F(MatchTripTest, CancelStopsTheRunAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out_ / "report.json"));
 }
 
+// The tight estimator (the default) runs without an odometer, as runTrip does.
+TEST_F(MatchTripTest, TheTightEstimatorRunsWithoutAnOdometer) {
+  auto p = rinexParameters();
+  p.remove("ODOMETER");
+  p.remove("PULSES_PER_METRE");
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const Direct direct = runDirectRinex({}, false);
+  EXPECT_EQ(direct.report.epochs.odometer, 0);
+  EXPECT_GT(direct.report.epochs.gps, 100);
+  expectSamePositions(features(run.outputs["OUTPUT"]), direct);
+}
+
 TEST_F(MatchTripTest, BadInputsAreNamed) {
   auto no_odometer = rinexParameters();
   no_odometer.remove("ODOMETER");
+  no_odometer["ESTIMATOR_ESTIMATOR"] = "paper";  // tight runs without one
   auto both = rinexParameters();
   QgsVectorLayer* points = ommgps::test::addMemoryLayer("Point?crs=EPSG:27700&field=time:string",
                                                         {"Point(528000 181000)"}, "fixes");
@@ -367,7 +384,7 @@ TEST_F(MatchTripTest, BadInputsAreNamed) {
       (ommgps::test::sourceDir() / "tests/desktop/data/route_4326.geojson").string());
   auto no_navigation = rinexParameters();
   no_navigation.remove("NAVIGATION");
-  const std::pair<QVariantMap, const char*> cases[] = {{no_odometer, "ODOMETER"},
+  const std::pair<QVariantMap, const char*> cases[] = {{no_odometer, "estimator=tight"},
                                                        {both, "exactly one"},
                                                        {neither, "exactly one"},
                                                        {geographic, "geographic"},
