@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import ommgps
+from conftest import run_cli
 
 TRIP = 11407100  # the feed's longest trip: 263 pings on shape C53:51, 15.9 km
 
@@ -38,23 +39,34 @@ def foot_chainage(line, point, near_s, window_m=200.0):
     return start[near[k]] + u[k] * length[near[k]], d[k]
 
 
-@pytest.fixture(scope="module")
-def trip(shared_data, tmp_path_factory):
-    pd = pytest.importorskip("pandas")
-    feed = os.path.join(shared_data, "wmata-bus-avl-gtfs")
-    if not os.path.isdir(feed):
-        pytest.skip("WMATA AVL feed absent: " + feed)
+def write_fixes(pd, feed, trip_id, path):
+    """The trip's pings as a fixes CSV (time in UTC, lat, lon); returns them and its shape."""
     pings = pd.read_csv(os.path.join(feed, "wmata_gtfsrt_021626.csv"))
-    pings = pings[pings["vehicle.trip.trip_id"] == TRIP].sort_values("vehicle.timestamp")
+    pings = pings[pings["vehicle.trip.trip_id"] == trip_id].sort_values("vehicle.timestamp")
     pings = pings.drop_duplicates("vehicle.timestamp")
     utc = lambda s: datetime.datetime.fromtimestamp(int(s), datetime.timezone.utc)
     fixes = pd.DataFrame({
         "time": [utc(s).strftime("%Y-%m-%dT%H:%M:%SZ") for s in pings["vehicle.timestamp"]],
         "lat": pings["vehicle.position.latitude"], "lon": pings["vehicle.position.longitude"]})
-    path = tmp_path_factory.mktemp("avl") / "fixes.csv"
     fixes.to_csv(path, index=False)
     trips = pd.read_csv(os.path.join(feed, "gtfs", "trips.txt"))
-    shape_id = trips.loc[trips.trip_id == TRIP, "shape_id"].item()
+    return fixes, trips.loc[trips.trip_id == trip_id, "shape_id"].item()
+
+
+@pytest.fixture(scope="module")
+def feed(shared_data):
+    pytest.importorskip("pandas")
+    path = os.path.join(shared_data, "wmata-bus-avl-gtfs")
+    if not os.path.isdir(path):
+        pytest.skip("WMATA AVL feed absent: " + path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def trip(feed, tmp_path_factory):
+    import pandas as pd
+    path = tmp_path_factory.mktemp("avl") / "fixes.csv"
+    fixes, shape_id = write_fixes(pd, feed, TRIP, path)
     shapes = pd.read_csv(os.path.join(feed, "gtfs", "shapes.txt"))
     shape = shapes[shapes.shape_id == shape_id].sort_values("shape_pt_sequence")
     result = ommgps.match(route=os.path.join(feed, "gtfs"), shape_id=shape_id, crs="utm",
@@ -87,3 +99,27 @@ def test_the_estimate_follows_the_bus_back_to_the_terminal_before_its_trip(trip)
     s = trip["result"].postprocessed["chainage"].to_numpy()
     assert s[:10].max() > 590.0
     assert s[45:50].min() < 5.0
+
+
+def test_a_days_trips_on_their_own_shapes_in_one_batch(feed, tmp_path):
+    # One GTFS feed for the fleet, each trip on its shape (the list's shape_id column), no
+    # odometer: each trip's positions are those ommgps match gives it alone.
+    import pandas as pd
+    trips = {TRIP: None, 36561100: None}  # C53:51, and a D40 trip (D40:52)
+    for trip_id in trips:
+        trips[trip_id] = write_fixes(pd, feed, trip_id, tmp_path / ("%d.csv" % trip_id))[1]
+    assert len(set(trips.values())) == 2
+    with open(tmp_path / "trips.csv", "w") as f:
+        f.write("id,fixes,shape_id,out\n")
+        for trip_id, shape_id in trips.items():
+            f.write("%d,%d.csv,%s,out/%d.csv\n" % (trip_id, trip_id, shape_id, trip_id))
+    gtfs = os.path.join(feed, "gtfs")
+    params = ["--param", "estimator=tight", "--param", "offset_m=0", "--quiet"]
+    run_cli("batch", "--trips", tmp_path / "trips.csv", "--route", gtfs, *params)
+    for trip_id, shape_id in trips.items():
+        single = tmp_path / ("single-%d.csv" % trip_id)
+        run_cli("match", "--route", gtfs, "--shape-id", shape_id, "--fixes",
+                tmp_path / ("%d.csv" % trip_id), "--out", single, *params)
+        batch = (tmp_path / "out" / ("%d.csv" % trip_id)).read_text()
+        assert batch.count("\n") > 100
+        assert batch == single.read_text()

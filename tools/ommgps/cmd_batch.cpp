@@ -17,8 +17,8 @@ std::vector<OptionSpec> specs() {
   const std::vector<OptionSpec> batch = {
       {"trips", "TRIPS.csv",
        "the trips, a row each: obs or fixes, out, and optionally odometer (the paper's loop "
-       "needs one), id, nav, route, dtm, pulses_per_metre, fix_time_field, beacons, truth, "
-       "report (paths relative to the file; several nav files separated by '|')"},
+       "needs one), id, nav, route, shape_id, dtm, pulses_per_metre, fix_time_field, beacons, "
+       "truth, report (paths relative to the file; several nav files separated by '|')"},
       {"nav", "NAV", "RINEX navigation file for the rows that name none", true},
       {"pulses-per-metre", "N", "pulses per metre of a count odometer, where a row gives none"},
       {"summary", "SUMMARY.csv", "write the per-trip summary as CSV"},

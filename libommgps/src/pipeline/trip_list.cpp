@@ -10,7 +10,7 @@ namespace ommgps::pipeline {
 namespace {
 
 constexpr char kExpected[] =
-    "obs or fixes, out (and optionally odometer, id, nav, route, dtm, "
+    "obs or fixes, out (and optionally odometer, id, nav, route, shape_id, dtm, "
     "pulses_per_metre, fix_time_field, beacons, truth, report)";
 
 // The current row's columns by name; paths resolved against the list's folder, empty when
@@ -52,6 +52,7 @@ TripListEntry entryOf(const io::CsvTable& t, const Row& row) {
   e.id = row.text("id");
   if (e.id.empty()) e.id = "line " + std::to_string(t.line());
   e.route = row.path("route");
+  e.shape_id = row.text("shape_id");
   e.dtm = row.path("dtm");
   e.navigation = row.paths("nav");
   TripStreams& s = e.run.streams;

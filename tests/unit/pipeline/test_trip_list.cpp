@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "ommgps/core/input_error.hpp"
+#include "ommgps/pipeline/trip_batch.hpp"
 #include "ommgps/pipeline/trip_list.hpp"
 #include "test_support.hpp"
 
@@ -66,6 +67,27 @@ TEST(TripList, TheOdometerIsOptionalAsTheTightEstimatorRunsWithoutOne) {
   EXPECT_EQ(trips[0].run.streams.odometer, "");
   const auto blank = readTripList(writeList("blank-odometer", "obs,odometer,out\nx.rnx,,a.csv\n"));
   EXPECT_EQ(blank[0].run.streams.odometer, "");
+}
+
+// A GTFS feed serves a fleet: each row names its trip's shape, which picks the route line
+// (in the UTM zone, as --shape-id does) and so the setup the trips of that shape share.
+TEST(TripList, ARowsShapeIdPicksItsLineOfTheGtfsRoute) {
+  const auto trips = readTripList(writeList("shapes",
+                                            "fixes,shape_id,out\n"
+                                            "a.csv,C53:51,a.gpkg\n"
+                                            "b.csv,,b.gpkg\n"
+                                            "c.csv,C53:51,c.gpkg\n"));
+  ASSERT_EQ(trips.size(), 3u);
+  TripSetupOptions defaults;
+  defaults.route = "feed.zip";
+  defaults.route_options.shape_id = "D40:05";
+  const auto a = setupOptionsOf(trips[0], defaults), b = setupOptionsOf(trips[1], defaults);
+  EXPECT_EQ(a.route, "feed.zip");
+  EXPECT_EQ(a.route_options.shape_id, "C53:51");
+  EXPECT_EQ(a.route_options.crs, "utm");
+  EXPECT_EQ(b.route_options.shape_id, "D40:05");  // the caller's
+  EXPECT_NE(setupKey(a), setupKey(b));
+  EXPECT_EQ(setupKey(a), setupKey(setupOptionsOf(trips[2], defaults)));
 }
 
 TEST(TripList, BadListsAreNamedByFileAndLine) {

@@ -8,6 +8,7 @@
 //   id             optional name of the trip (default: "line N")
 //   nav            RINEX navigation file(s), several separated by '|'; default: the caller's
 //   route, dtm     optional; default: the caller's
+//   shape_id       the GTFS shape of the trip, on a GTFS route; default: the caller's
 //   pulses_per_metre, fix_time_field, beacons, truth, report   optional, as in `ommgps match`
 
 #include <string>
@@ -21,6 +22,7 @@ struct TripListEntry {
   std::string id;
   long line = 0;                        // in the list file
   std::string route, dtm;               // empty: the caller's defaults
+  std::string shape_id;                 // empty: the caller's default
   std::vector<std::string> navigation;  // empty: the caller's defaults
   TripRunOptions run;                   // streams, beacons, truth, output
   std::string report;                   // JSON report path, or empty
