@@ -176,10 +176,10 @@ def test_trips_of_a_setup_go_to_one_worker():
 
 def test_a_bad_trip_list_fails_as_batch_does_before_any_cluster_starts(tmp_path):
     trips = tmp_path / "trips.csv"
-    trips.write_text("id,obs,out\nt1,a.rnx,a.csv\n")  # no odometer column
+    trips.write_text("id,obs,odometer\nt1,a.rnx,o.csv\n")  # no out column
     batch_run = run_cli("batch", "--trips", trips, check=False)
     run = subprocess.run(["/usr/bin/python3", "-m", "ommgps.fleet", "--trips", str(trips)],
                          env=package_environment(), capture_output=True, text=True, timeout=120)
     assert batch_run.returncode == run.returncode == 1
     message = batch_run.stderr.split("ommgps batch: ", 1)[1]
-    assert "odometer" in message and run.stderr == "ommgps.fleet: " + message
+    assert "expected the columns" in message and run.stderr == "ommgps.fleet: " + message
