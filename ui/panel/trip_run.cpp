@@ -112,11 +112,14 @@ void TripRun::Feedback::reportError(const QString& error, bool fatal) {
 
 TripRun::TripRun(QgsProject* project, QObject* parent) : QObject(parent), project_(project) {}
 
+// A task cancelled before it started is terminated and deleted at once, and waiting for it
+// would wait on a deleted task: only a running one is waited for, as it still reads the
+// context and feedback that go with this object.
 TripRun::~TripRun() {
-  if (task_) {
-    task_->cancel();
-    task_->waitForFinished();
-  }
+  if (!task_) return;
+  const bool running = task_->status() == QgsTask::Running;
+  task_->cancel();
+  if (running && task_) task_->waitForFinished();
 }
 
 bool TripRun::start(const TripInputs& inputs, QString* error) {

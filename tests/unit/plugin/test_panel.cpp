@@ -16,20 +16,26 @@
 #include <qgsfilewidget.h>
 #include <qgsmapcanvas.h>
 #include <qgsmaplayercombobox.h>
+#include <qgsprocessingalgrunnertask.h>
 #include <qgsprocessingparameters.h>
 #include <qgsprocessingregistry.h>
 #include <qgsproject.h>
 #include <qgsrasterlayer.h>
 #include <qgsrenderer.h>
+#include <qgstaskmanager.h>
 
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QMap>
 #include <QMouseEvent>
+#include <QSemaphore>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QThreadPool>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "../../test_support.hpp"
 #include "processing/provider_registration.hpp"
@@ -594,11 +600,65 @@ TEST_F(PanelRunTest, CancelStopsTheRunAndSaysSo) {
   EXPECT_FALSE(dock_->tripRun()->running());
 }
 
+// QGIS closing the panel (or quitting) while a trip runs: the run is cancelled, and waited
+// for where it had started, and nothing it finishes reaches the destroyed panel.
+// closed: called once the panel is gone, before waiting for the tasks to end.
+void closeMidRun(
+    std::unique_ptr<OmmgpsDock>& dock, bool started, const std::function<void()>& closed = [] {}) {
+  QgsTaskManager* tasks = QgsApplication::taskManager();
+  dock->runTrip();
+  ASSERT_TRUE(dock->tripRun()->running()) << dock->status().toStdString();
+  const auto running = [&] {
+    const auto active = tasks->activeTasks();
+    return std::any_of(active.begin(), active.end(), [](QgsTask* t) {
+      return qobject_cast<QgsProcessingAlgRunnerTask*>(t) && t->status() == QgsTask::Running;
+    });
+  };
+  QElapsedTimer waited;
+  waited.start();
+  while (started && !running() && waited.elapsed() < 20000) QCoreApplication::processEvents();
+  EXPECT_EQ(running(), started);
+  dock.reset();
+  closed();
+  for (waited.restart(); tasks->countActiveTasks() > 0 && waited.elapsed() < 20000;)
+    QCoreApplication::processEvents();
+  EXPECT_EQ(tasks->countActiveTasks(), 0);
+}
+
+// A task that holds the task manager's only thread until released.
+class BlockingTask : public QgsTask {
+ public:
+  BlockingTask() : QgsTask(QStringLiteral("blocker")) {}
+  bool run() override { return release.tryAcquire(1, 30000); }  // bounded, should a test fail
+  QSemaphore release;
+};
+
+// Its cancel deletes a task that had not started, which the panel then waited for: a crash.
+// The pool's only thread is held, so that the run's task is queued for sure.
+TEST_F(PanelRunTest, ClosingThePanelBeforeItsTaskStartsCancelsIt) {
+  QThreadPool* pool = QThreadPool::globalInstance();
+  const int threads = pool->maxThreadCount();
+  pool->setMaxThreadCount(1);
+  auto* blocker = new BlockingTask;
+  QgsApplication::taskManager()->addTask(blocker);
+  QElapsedTimer waited;
+  waited.start();
+  while (blocker->status() != QgsTask::Running && waited.elapsed() < 20000)
+    QCoreApplication::processEvents();
+  ASSERT_EQ(blocker->status(), QgsTask::Running);
+  closeMidRun(dock_, false, [&] { blocker->release.release(); });
+  pool->setMaxThreadCount(threads);
+}
+
+TEST_F(PanelRunTest, ClosingThePanelWhileItsTaskRunsCancelsAndWaitsForIt) {
+  closeMidRun(dock_, true);
+}
+
 TEST_F(PanelRunTest, AMissingInputIsRefusedBeforeAnyTaskStarts) {
-  child<QgsFileWidget>(*dock_, "odometer")->setFilePath(QString());
+  child<QgsMapLayerComboBox>(*dock_, "route")->setLayer(nullptr);
   dock_->runTrip();
   EXPECT_FALSE(dock_->tripRun()->running());
-  EXPECT_TRUE(dock_->status().contains("ODOMETER")) << dock_->status().toStdString();
+  EXPECT_TRUE(dock_->status().contains("INPUT")) << dock_->status().toStdString();
 }
 
 }  // namespace
