@@ -87,6 +87,7 @@ QWidget* OmmgpsDock::buildInputs() {
   fix_time_->setObjectName("fix_time_field");
   connect(fixes_, &QgsMapLayerComboBox::layerChanged, fix_time_, &QgsFieldComboBox::setLayer);
   odometer_ = fileWidget("odometer", tr("Odometer (*.csv *.txt);;All files (*)"));
+  odometer_->lineEdit()->setPlaceholderText(tr("[none: the tight estimator runs without one]"));
   pulses_per_metre_ = new QgsDoubleSpinBox;
   pulses_per_metre_->setObjectName("pulses_per_metre");
   pulses_per_metre_->setRange(0.0, 1e6);
