@@ -272,6 +272,12 @@ const std::vector<FieldDef>& rawFixFields() {
   return fields;
 }
 
+const std::vector<FieldDef>& tableFields(Table t) {
+  static const std::vector<FieldDef>* fields[kTables] = {
+      &positionFields(), &rawFixFields(), &kPostprocessedFields, &kBeaconFields, &kSatelliteFields};
+  return *fields[t];
+}
+
 }  // namespace
 
 const std::vector<EpochColumn>& positionColumns() {
@@ -377,7 +383,6 @@ struct MatchOutput::Impl {
   std::unique_ptr<VectorWriter> gpkg;
   LayerSink* layers_sink = nullptr;  // the GeoPackage, or the caller's sink
   int layers[kTables] = {-1, -1, -1, -1, -1};
-  std::filesystem::path csv_path;
   std::unique_ptr<CsvTableOutput> csv[kTables];
   std::vector<FieldValue> epoch_row;      // kept across epochs, so its storage is reused
   std::vector<FieldValue> satellite_row;  // likewise
@@ -395,13 +400,11 @@ struct MatchOutput::Impl {
   }
 
   // xyz absent: a feature with a NULL geometry (a CSV row has no geometry).
-  void row(Table t, const std::optional<Vec3>& xyz, const std::vector<FieldValue>& values,
-           const std::vector<FieldDef>& fields) {
+  void row(Table t, const std::optional<Vec3>& xyz, const std::vector<FieldValue>& values) {
     if (layers_sink) {
       return xyz ? layers_sink->addPoint(layers[t], *xyz, values)
                  : layers_sink->addRecord(layers[t], values);
     }
-    if (!csv[t]) csv[t] = std::make_unique<CsvTableOutput>(csvTablePath(csv_path, t), fields);
     csv[t]->row(values);
   }
 };
@@ -413,8 +416,13 @@ MatchOutput::MatchOutput(const std::string& path, const std::string& crs)
     impl_->gpkg = std::make_unique<VectorWriter>(path, crs);
     impl_->addLayers(*impl_->gpkg);
   } else if (ext == ".csv") {
-    impl_->csv_path = path;
-    impl_->csv[kPositions] = std::make_unique<CsvTableOutput>(path, positionFields());
+    // Every table, if only its header: a table of an earlier run to the same name is
+    // replaced, never left beside this run's others.
+    for (int t = 0; t < kTables; ++t) {
+      const auto table = static_cast<Table>(t);
+      impl_->csv[t] =
+          std::make_unique<CsvTableOutput>(csvTablePath(path, table), tableFields(table));
+    }
   } else {
     throw InputError(path, "unknown output format: expected a .gpkg or .csv file name");
   }
@@ -440,39 +448,37 @@ void MatchOutput::add(const EpochSolution& e) {
     at = Vec3(e.position->point.x(), e.position->point.y(), e.height_m.value_or(0.0));
   }
   fillRow(kPositionColumns, e, impl_->epoch_row);
-  impl_->row(kPositions, at, impl_->epoch_row, positionFields());
+  impl_->row(kPositions, at, impl_->epoch_row);
   for (const auto& s : e.satellites) {
     fillSatelliteRow(e.time, s, impl_->satellite_row);
-    impl_->row(kSatellites, std::nullopt, impl_->satellite_row, kSatelliteFields);
+    impl_->row(kSatellites, std::nullopt, impl_->satellite_row);
   }
 }
 
 void MatchOutput::addRawFix(const EpochSolution& e) {
   const Vec3 raw(e.raw->en.x(), e.raw->en.y(), e.raw->h_ellipsoidal);
   fillRow(kRawColumns, e, impl_->epoch_row);
-  impl_->row(kRaw, raw, impl_->epoch_row, rawFixFields());
+  impl_->row(kRaw, raw, impl_->epoch_row);
 }
 
 void MatchOutput::addPostprocessed(const engine::SmoothedEpoch& e, std::optional<double> z) {
   const auto& p = e.position;
   const Vec3 xyz(p.point.x(), p.point.y(), z.value_or(0.0));
-  impl_->row(kPostprocessed, xyz, postprocessedRow(e, z), kPostprocessedFields);
+  impl_->row(kPostprocessed, xyz, postprocessedRow(e, z));
 }
 
 void MatchOutput::addBeacons(const evaluation::BeaconReport& report,
                              const std::vector<evaluation::Beacon>& beacons) {
   for (size_t i = 0; i < report.beacons.size() && i < beacons.size(); ++i) {
     const Vec3 xyz(beacons[i].truth.x(), beacons[i].truth.y(), 0.0);
-    impl_->row(kBeacons, xyz, beaconRow(report.beacons[i], beacons[i]), kBeaconFields);
+    impl_->row(kBeacons, xyz, beaconRow(report.beacons[i], beacons[i]));
   }
 }
 
 void MatchOutput::commit() {
   if (impl_->gpkg) return impl_->gpkg->commit();
   if (impl_->layers_sink) return;  // the caller's sink has every row already
-  for (auto& t : impl_->csv) {
-    if (t) t->commit();
-  }
+  for (auto& t : impl_->csv) t->commit();
 }
 
 }  // namespace ommgps::io

@@ -112,7 +112,35 @@ TEST(MatchOutputCsv, RowsAreTheContractText) {
             "reject_reason,estimated_error_m\n"
             "2024-03-12T09:00:01.000,527000.8339,180004.2914,86.15269256,8,3.462876497,1.6,1,"
             "4.291413526,1,1,,\n");
-  EXPECT_FALSE(std::filesystem::exists(dir / "m-satellites.csv"));  // no satellite rows
+  EXPECT_EQ(readText(dir / "m-satellites.csv"),  // no satellite rows: the header alone
+            "time,sat,elevation_deg,azimuth_deg,residual_m,weight,used\n");
+}
+
+// Each run writes every table, so that none of an earlier run to the same name is left
+// beside this one's: a trip without a position has no post-processed row.
+TEST(MatchOutputCsv, EveryTableIsWrittenSoThatNoneOfAnEarlierRunStays) {
+  const auto dir = test::scratchDir("match_output_csv_rerun");
+  const auto header = [&](const char* table) {
+    const std::string text = readText(dir / table);
+    return text.substr(0, text.find('\n') + 1);
+  };
+  {
+    MatchOutput out((dir / "m.csv").string(), "EPSG:27700");
+    engine::SmoothedEpoch smoothed;
+    smoothed.time = acceptedEpoch().time;
+    smoothed.position = *acceptedEpoch().position;
+    out.addPostprocessed(smoothed, 30.0);
+    out.commit();
+  }
+  ASSERT_GT(readText(dir / "m-postprocessed.csv").size(), header("m-postprocessed.csv").size());
+  MatchOutput again((dir / "m.csv").string(), "EPSG:27700");
+  again.add(epochWithoutRaw());
+  again.commit();
+  for (const char* table :
+       {"m-raw_fixes.csv", "m-postprocessed.csv", "m-beacons.csv", "m-satellites.csv"}) {
+    EXPECT_EQ(readText(dir / table), header(table)) << table;
+    EXPECT_GT(header(table).size(), 20u) << table;
+  }
 }
 
 // Under the tight estimator the paper's columns are NULL, its own are filled, and each

@@ -4,8 +4,9 @@
 // smoothed positions), `beacons` (accuracy at each beacon) and `satellites` (a table without
 // geometry: each satellite's residual and weight at each epoch), or a CSV of the positions
 // with the other tables beside it as <stem>-raw_fixes.csv, <stem>-postprocessed.csv,
-// <stem>-beacons.csv and <stem>-satellites.csv, or the same tables into a LayerSink. The
-// column names are a contract (README).
+// <stem>-beacons.csv and <stem>-satellites.csv (each written, if only its header, as the
+// GeoPackage has every layer), or the same tables into a LayerSink. The column names are a
+// contract (README).
 
 #include <memory>
 #include <string>
