@@ -1,5 +1,5 @@
-// The OMMGPS loop on given fixes (GPS-derived coordinates mode) along an L-shaped route,
-// against the trajectory the fixes were made from.
+// The OMMGPS loop, and the tight estimator, on given fixes (GPS-derived coordinates mode)
+// along an L-shaped route, against the trajectory the fixes were made from.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/paper/ommgps_engine.hpp"
+#include "ommgps/engine/tight/tight_estimator.hpp"
 #include "ommgps/geo/polyline.hpp"
 
 using namespace ommgps;
@@ -186,4 +187,39 @@ TEST(EngineFixMode, NonFiniteInputsAreInputErrors) {
   in.odometer_m = 0.0;
   f.lat = INFINITY;
   EXPECT_THROW(engine.push(in), InputError);
+}
+
+// An AVL trip that begins off its route (a layover, a deadhead: every fix beyond the gate),
+// then joins it, without an odometer. The smoothed track walks back from the filter's start
+// only over the epochs since the last fix off the route: before it the vehicle was not on
+// the route, and walking back at the start's speed would place it there with a bound of
+// kilometres. Epochs with no fix since then are still walked back.
+TEST(TightFixMode, TheSmoothedTrackDoesNotWalkBackPastAFixOffTheRoute) {
+  const Trip trip;
+  const auto smoothedTimes = [&](bool off_first) {
+    engine::EngineParameters params;
+    params.estimator = engine::EstimatorKind::tight;
+    std::vector<double> times;
+    const GpsTime t0 = trip.fix(0.0).time;
+    engine::TightEstimator tight(
+        {trip.centreline, trip.route, trip.frames}, params,
+        [&](const engine::SmoothedEpoch& e) { times.push_back(e.time - t0); });
+    for (double t = 0.0; t <= 80.0; t += 1.0) {
+      const bool off = off_first && t < 30.0;
+      const gnss::PositionFix f = trip.fix(t, off ? Vec2(150.0, 0.0) : Vec2::Zero());
+      engine::EpochInput in;
+      in.time = f.time;
+      if (t < 30.0 || t >= 35.0) in.fix = &f;  // 30-34 s: epochs without a fix
+      tight.push(in);
+    }
+    tight.finish();
+    return times;
+  };
+  const auto on_route = smoothedTimes(false);
+  ASSERT_FALSE(on_route.empty());
+  EXPECT_EQ(on_route.front(), 0.0);  // every epoch placed
+  const auto joined = smoothedTimes(true);
+  ASSERT_FALSE(joined.empty());
+  EXPECT_EQ(joined.front(), 30.0);  // the epochs without a fix since the last one off it
+  EXPECT_EQ(joined.back(), 80.0);
 }

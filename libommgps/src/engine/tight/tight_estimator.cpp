@@ -498,7 +498,13 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (gnss_epoch) prev_gnss_time = in.time;
   prev_odometer = in.odometer_m;
   if (!running) {
-    waiting.push_back({in.time, in.odometer_m, std::nullopt});
+    // A fix beyond the gate: the vehicle was off the route (a layover, a deadhead), so the
+    // walk back from the start must not reach this epoch or any before it.
+    if (in.fix && out.raw && !m.fix_snap) {
+      waiting.clear();
+    } else {
+      waiting.push_back({in.time, in.odometer_m, std::nullopt});
+    }
     return out;
   }
   if (was_running) reacquire(dd, dt, m, correlation);
