@@ -5,12 +5,13 @@ the pings within 1 m of it stand in, their chainage found here, independently, o
 projected by GDAL's OSR."""
 import datetime
 import os
+import subprocess
 
 import numpy as np
 import pytest
 
 import ommgps
-from conftest import run_cli
+from conftest import package_environment, run_cli
 
 TRIP = 11407100  # the feed's longest trip: 263 pings on shape C53:51, 15.9 km
 
@@ -101,25 +102,31 @@ def test_the_estimate_follows_the_bus_back_to_the_terminal_before_its_trip(trip)
     assert s[45:50].min() < 5.0
 
 
-def test_a_days_trips_on_their_own_shapes_in_one_batch(feed, tmp_path):
+def test_a_days_trips_on_their_own_shapes_in_one_batch_and_on_dask(feed, tmp_path):
     # One GTFS feed for the fleet, each trip on its shape (the list's shape_id column), no
-    # odometer: each trip's positions are those ommgps match gives it alone.
+    # odometer: each trip's positions are those ommgps match gives it alone, from ommgps
+    # batch and from the Dask fleet alike.
     import pandas as pd
     trips = {TRIP: None, 36561100: None}  # C53:51, and a D40 trip (D40:52)
     for trip_id in trips:
         trips[trip_id] = write_fixes(pd, feed, trip_id, tmp_path / ("%d.csv" % trip_id))[1]
     assert len(set(trips.values())) == 2
-    with open(tmp_path / "trips.csv", "w") as f:
-        f.write("id,fixes,shape_id,out\n")
-        for trip_id, shape_id in trips.items():
-            f.write("%d,%d.csv,%s,out/%d.csv\n" % (trip_id, trip_id, shape_id, trip_id))
+    for runner in ("batch", "fleet"):
+        with open(tmp_path / ("%s.csv" % runner), "w") as f:
+            f.write("id,fixes,shape_id,out\n")
+            for trip_id, shape_id in trips.items():
+                f.write("%d,%d.csv,%s,%s/%d.csv\n" % (trip_id, trip_id, shape_id, runner, trip_id))
     gtfs = os.path.join(feed, "gtfs")
     params = ["--param", "estimator=tight", "--param", "offset_m=0", "--quiet"]
-    run_cli("batch", "--trips", tmp_path / "trips.csv", "--route", gtfs, *params)
+    run_cli("batch", "--trips", tmp_path / "batch.csv", "--route", gtfs, *params)
+    subprocess.run(["/usr/bin/python3", "-m", "ommgps.fleet", "--local", "1", "--trips",
+                    str(tmp_path / "fleet.csv"), "--route", gtfs, *params],
+                   env=package_environment(), check=True, capture_output=True, timeout=300)
     for trip_id, shape_id in trips.items():
         single = tmp_path / ("single-%d.csv" % trip_id)
         run_cli("match", "--route", gtfs, "--shape-id", shape_id, "--fixes",
                 tmp_path / ("%d.csv" % trip_id), "--out", single, *params)
-        batch = (tmp_path / "out" / ("%d.csv" % trip_id)).read_text()
-        assert batch.count("\n") > 100
-        assert batch == single.read_text()
+        for runner in ("batch", "fleet"):
+            got = (tmp_path / runner / ("%d.csv" % trip_id)).read_text()
+            assert got.count("\n") > 100
+            assert got == single.read_text(), runner
