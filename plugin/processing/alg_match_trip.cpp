@@ -180,7 +180,8 @@ void MatchTrip::addInputParameters() {
                                                 QObject::tr("Time field of the fixes"),
                                                 QStringLiteral("time"), QStringLiteral("FIXES"),
                                                 QgsProcessingParameterField::Any, false, true),
-                QObject::tr("Date-time field, or ISO 8601 text (GPS time when it has no zone)."));
+                QObject::tr("Date-time field, ISO 8601 text (GPS time when it has no zone), or "
+                            "a number of POSIX seconds (UTC, as GTFS-realtime gives them)."));
   addDocumented(new QgsProcessingParameterFile(
                     QStringLiteral("ODOMETER"), QObject::tr("Odometer (CSV)"),
                     QgsProcessingParameterFile::File, QStringLiteral("csv"), QVariant(), true,

@@ -154,7 +154,8 @@ def match(route, dtm=None, obs=None, nav=None, fixes=None, odometer=None, beacon
 {route}
     obs: RINEX observation file (2.x/3.x, gzip, Hatanaka).
     fixes: GPS-derived fixes instead of RINEX: NMEA, CSV time,lat,lon[,h,nsat,pdop,hdop] in
-        degrees, or any point layer OGR reads with a time field.
+        degrees, or any point layer OGR reads with a time field (a date-time, ISO 8601 text,
+        or POSIX seconds in UTC as a number).
     fix_time_field: the time field of a fixes point layer.
     odometer: odometer CSV, time plus distance_m (cumulative metres) or count (pulses).
     pulses_per_metre: pulses per metre of a count odometer.

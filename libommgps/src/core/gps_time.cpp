@@ -112,6 +112,12 @@ GpsTime GpsTime::fromUtc(const CalendarTime& c) {
   return as_if_gps + leapSecondsAtUtc(as_if_gps.wholeSeconds());
 }
 
+GpsTime GpsTime::fromPosix(double seconds) {
+  const double whole = std::floor(seconds);
+  const GpsTime as_if_gps(static_cast<int64_t>(whole) - kEpochPosix, seconds - whole);
+  return as_if_gps + leapSecondsAtUtc(as_if_gps.wholeSeconds());
+}
+
 std::optional<GpsTime> GpsTime::parseIso(std::string_view s) {
   CalendarTime c;
   int sec = 0;

@@ -30,8 +30,13 @@ struct FixLayerReader::Impl {
   std::optional<GpsTime> timeOf(OGRFeatureH f) const {
     if (!OGR_F_IsFieldSetAndNotNull(f, time_field)) return std::nullopt;
     const OGRFieldDefnH def = OGR_F_GetFieldDefnRef(f, time_field);
-    if (OGR_Fld_GetType(def) == OFTString)
-      return GpsTime::parseIso(OGR_F_GetFieldAsString(f, time_field));
+    const OGRFieldType type = OGR_Fld_GetType(def);
+    if (type == OFTString) return GpsTime::parseIso(OGR_F_GetFieldAsString(f, time_field));
+    if (type == OFTInteger || type == OFTInteger64 || type == OFTReal) {  // POSIX seconds
+      const double posix = OGR_F_GetFieldAsDouble(f, time_field);
+      if (!std::isfinite(posix) || posix < GpsTime::kEpochPosix) return std::nullopt;
+      return GpsTime::fromPosix(posix);
+    }
     int y, mo, d, h, mi, tz;
     float s;
     if (!OGR_F_GetFieldAsDateTimeEx(f, time_field, &y, &mo, &d, &h, &mi, &s, &tz))

@@ -40,6 +40,21 @@ TEST(GpsTime, UtcAppliesLeapSeconds) {
   EXPECT_NEAR(u.second, 0.0, 1e-9);
 }
 
+// POSIX seconds, by hand: 1771257515 is 20500 days and 57515 s after 1970-01-01, i.e.
+// 2026-02-16T15:58:35Z (a WMATA GTFS-realtime timestamp); 1483228799.5 is the last half
+// second before the 2017 leap second, 17 s behind GPS time; 1483228800 is 18 s behind.
+TEST(GpsTime, PosixSecondsAreUtcWithTheLeapSeconds) {
+  EXPECT_EQ(GpsTime::fromPosix(1771257515.0).iso(),
+            GpsTime::fromUtc({2026, 2, 16, 15, 58, 35.0}).iso());
+  EXPECT_DOUBLE_EQ(
+      GpsTime::fromPosix(1771257515.25) - GpsTime::fromUtc({2026, 2, 16, 15, 58, 35.0}), 0.25);
+  EXPECT_DOUBLE_EQ(
+      GpsTime::fromPosix(1483228799.5) - GpsTime::fromCalendar({2016, 12, 31, 23, 59, 59.5}), 17.0);
+  EXPECT_DOUBLE_EQ(
+      GpsTime::fromPosix(1483228800.0) - GpsTime::fromCalendar({2017, 1, 1, 0, 0, 0.0}), 18.0);
+  EXPECT_DOUBLE_EQ(GpsTime::fromPosix(GpsTime::kEpochPosix) - GpsTime(), 0.0);
+}
+
 TEST(GpsTime, ParsesIsoWithAndWithoutZone) {
   const auto gps = GpsTime::parseIso("2016-06-06T10:00:00.5");
   ASSERT_TRUE(gps);

@@ -18,6 +18,7 @@ struct CalendarTime {
 class GpsTime {
  public:
   static constexpr int64_t kSecondsPerWeek = 604800;
+  static constexpr int64_t kEpochPosix = 315964800;  // the GPS epoch in POSIX seconds
 
   GpsTime() = default;
   // Seconds since the GPS epoch 1980-01-06T00:00:00 GPST, split so that sub-nanosecond
@@ -27,6 +28,9 @@ class GpsTime {
   static GpsTime fromWeekTow(int week, double tow);
   static GpsTime fromCalendar(const CalendarTime& gpst);
   static GpsTime fromUtc(const CalendarTime& utc);
+  // POSIX seconds (UTC since 1970-01-01, leap seconds not counted), as GTFS-realtime and
+  // Unix logs give times; from 1980 on.
+  static GpsTime fromPosix(double seconds);
   // ISO 8601 "YYYY-MM-DD[T ]hh:mm:ss[.fff][Z|+hh:mm|-hh:mm]". With a zone it is UTC
   // (converted with leap seconds), without one it is GPS time. nullopt if malformed.
   static std::optional<GpsTime> parseIso(std::string_view text);
