@@ -168,6 +168,24 @@ def test_input_error_carries_the_cli_message(case, sample_trip, tmp_path):
     assert isinstance(error.value, ValueError)
 
 
+def test_a_trip_without_an_epoch_is_an_error_and_writes_nothing(sample_trip, tmp_path):
+    # Fixes whose every time is unreadable (or none at all) would give empty tables that pass
+    # for a matched trip.
+    fixes = tmp_path / "fixes.csv"
+    fixes.write_text("time,lat,lon\n")
+    files = trip_files(sample_trip)
+    for key in ("obs", "nav", "odometer", "pulses_per_metre", "beacons", "truth"):
+        del files[key]
+    files["fixes"] = str(fixes)
+    out = tmp_path / "out.csv"
+    message = cli_message(cli_match_arguments(files, out))
+    assert message == str(fixes) + ": no epoch to position: it holds none"
+    assert not out.exists() and not (tmp_path / "out-raw_fixes.csv").exists()
+    with pytest.raises(ommgps.InputError) as error:
+        ommgps.match(**files)
+    assert str(error.value) == message
+
+
 def test_params_lists_what_ommgps_params_lists():
     listed = {}
     for line in run_cli("params").stdout.splitlines():

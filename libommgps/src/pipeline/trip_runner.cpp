@@ -360,6 +360,15 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   }
   report.odometer_events = source.odometerEvents();
   report.defects = source.defects();
+  if (report.epochs.total == 0) {  // an empty output would pass for a trip matched
+    const std::string& input = !streams.observations.empty() ? streams.observations
+                               : !streams.fixes.empty()      ? streams.fixes
+                                                             : streams.odometer;
+    throw InputError(input, "no epoch to position: " +
+                                (report.defects.empty()
+                                     ? std::string("it holds none")
+                                     : "every one was skipped (" + report.defects.summary() + ")"));
+  }
 
   evaluation.finish(report);
   if (output) {
