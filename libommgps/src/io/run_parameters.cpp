@@ -525,7 +525,9 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.init_speed_max_mps), 0.0);
   t.integer("reacquire_epochs", "", "inconsistent GNSS epochs in a row before a new search",
             FIELD(engine.tight.reacquire_after_epochs), 1, 100000);
-  t.real("reacquire_window_m", "m", "half-width of the reacquisition search",
+  t.real("reacquire_window_m", "m",
+         "half-width of the reacquisition search; without an odometer, the sigma_along_m "
+         "past which the position is lost",
          FIELD(engine.tight.reacquire_window_m), 1.0);
   t.real("smoother_lag_s", "s", "each smoothed epoch sees at least this much later data",
          FIELD(engine.tight.smoother_lag_s), 0.0);

@@ -223,3 +223,42 @@ TEST(TightFixMode, TheSmoothedTrackDoesNotWalkBackPastAFixOffTheRoute) {
   EXPECT_EQ(joined.front(), 30.0);  // the epochs without a fix since the last one off it
   EXPECT_EQ(joined.back(), 80.0);
 }
+
+// A bus that leaves its route (a detour: every fix 150 m west of the first leg, beyond the
+// gate), without an odometer. The filter coasts on at its last speed while its chainage
+// sigma stays within the reacquisition window (100 m here); past it the position is lost
+// and the epochs have none, instead of a coasting one with a bound of kilometres, until a
+// fix on the route starts the filter again where the bus is.
+TEST(TightFixMode, OffTheRouteTheCoastingPositionIsLostThenFoundAgain) {
+  const Trip trip;
+  engine::EngineParameters params;
+  params.estimator = engine::EstimatorKind::tight;
+  params.tight.reacquire_window_m = 100.0;
+  engine::TightEstimator tight({trip.centreline, trip.route, trip.frames}, params, {});
+  std::vector<engine::EpochSolution> out;
+  for (double t = 0.0; t <= 90.0; t += 1.0) {
+    const bool detour = t >= 10.0 && t < 50.0;
+    const gnss::PositionFix f = trip.fix(t, detour ? Vec2(-150.0, 0.0) : Vec2::Zero());
+    engine::EpochInput in;
+    in.time = f.time;
+    in.fix = &f;
+    out.push_back(tight.push(in));
+  }
+  tight.finish();
+  int coasting = 0, lost = 0;
+  for (int t = 10; t < 50; ++t) {
+    if (out[t].position) {
+      ++coasting;
+      EXPECT_LE(out[t].estimate.sigma_along_m, 100.0) << t;
+      EXPECT_EQ(lost, 0) << t;  // once lost, lost until a fix on the route
+    } else {
+      ++lost;
+    }
+  }
+  EXPECT_GT(coasting, 5);
+  EXPECT_GT(lost, 5);
+  ASSERT_TRUE(out[50].position);
+  EXPECT_EQ(out[50].source, engine::PositionSource::gps);
+  EXPECT_LT((out[50].position->point - trip.truth(50.0)).norm(), 10.0);
+  EXPECT_LT((out.back().position->point - trip.truth(90.0)).norm(), 10.0);
+}

@@ -149,6 +149,11 @@ struct TightEstimator::State {
   }
   void smoothed(const Payload& e, const Gaussian& g);
   void walkBackWaiting(const GpsTime& start, const Gaussian& g);
+  // Without an odometer the prediction's sigma_along_m grows without bound while nothing
+  // measures it (a vehicle off its route, a long gap): beyond the reacquisition window the
+  // position is lost, and the estimator starts again as at the trip's start.
+  bool lost() const { return boundAlongVariance() > tp.reacquire_window_m * tp.reacquire_window_m; }
+  void stop();
 };
 
 void TightEstimator::State::finishRaw(RawFix raw, EpochSolution& out) const {
@@ -402,6 +407,13 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
   inconsistent = 0;
 }
 
+void TightEstimator::State::stop() {
+  smoother.flush();
+  running = false;
+  search.reset();
+  inconsistent = 0;
+}
+
 double TightEstimator::State::boundAlongVariance() const {
   return filter.state().B(kChainage, kChainage);
 }
@@ -479,6 +491,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (running) {
     link.F = filter.predict(dt, dd, prev_observed);
     link.predicted = filter.state();
+    if (!dd && lost()) stop();
   }
   const bool gnss_epoch = in.observations || in.fix;
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;

@@ -125,6 +125,8 @@ struct TightParameters {
                                      // without an odometer, while searching
   // Reacquisition: after this many GNSS epochs in a row with fewer than 2 pseudoranges
   // within the gate (of 4 or more), the search runs again over reacquire_window_m around s.
+  // Without an odometer, a sigma_along_m past reacquire_window_m is a position lost: the
+  // estimator starts again as at the trip's start.
   int reacquire_after_epochs = 10;
   double reacquire_window_m = 300.0;  // m, half-width
 
