@@ -33,10 +33,7 @@ std::string fixed(double v, int decimals) {
 TripSetupOptions setupOptionsOf(const TripListEntry& trip, const TripSetupOptions& defaults) {
   TripSetupOptions o = defaults;
   if (!trip.route.empty()) o.route = trip.route;
-  if (!trip.shape_id.empty()) {
-    o.route_options.shape_id = trip.shape_id;
-    if (o.route_options.crs.empty()) o.route_options.crs = "utm";  // as --shape-id implies
-  }
+  if (!trip.shape_id.empty()) o.route_options.shape_id = trip.shape_id;
   if (!trip.dtm.empty()) o.dtm = trip.dtm;
   if (!trip.navigation.empty()) o.navigation = trip.navigation;
   return o;

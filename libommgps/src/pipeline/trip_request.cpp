@@ -9,7 +9,6 @@ TripSetupOptions setupOptions(const RouteRequest& r) {
   o.route_options.shape_id = r.shape_id;
   o.route_options.reverse = r.reverse;
   o.route_options.crs = r.crs;
-  if (!r.shape_id.empty() && r.crs.empty()) o.route_options.crs = "utm";
   o.dtm = r.dtm;
   if (!r.geoid.empty()) o.frames.geoid = geo::GeoidModel::parse(r.geoid);
   o.frames.search_paths = r.proj_paths;

@@ -70,7 +70,8 @@ TEST(TripList, TheOdometerIsOptionalAsTheTightEstimatorRunsWithoutOne) {
 }
 
 // A GTFS feed serves a fleet: each row names its trip's shape, which picks the route line
-// (in the UTM zone, as --shape-id does) and so the setup the trips of that shape share.
+// (projected to its UTM zone by the route reader) and so the setup the trips of that shape
+// share.
 TEST(TripList, ARowsShapeIdPicksItsLineOfTheGtfsRoute) {
   const auto trips = readTripList(writeList("shapes",
                                             "fixes,shape_id,out\n"
@@ -84,7 +85,6 @@ TEST(TripList, ARowsShapeIdPicksItsLineOfTheGtfsRoute) {
   const auto a = setupOptionsOf(trips[0], defaults), b = setupOptionsOf(trips[1], defaults);
   EXPECT_EQ(a.route, "feed.zip");
   EXPECT_EQ(a.route_options.shape_id, "C53:51");
-  EXPECT_EQ(a.route_options.crs, "utm");
   EXPECT_EQ(b.route_options.shape_id, "D40:05");  // the caller's
   EXPECT_NE(setupKey(a), setupKey(b));
   EXPECT_EQ(setupKey(a), setupKey(setupOptionsOf(trips[2], defaults)));
