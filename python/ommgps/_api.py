@@ -14,14 +14,16 @@ InputError.__doc__ = (
 
 _ROUTE_DOC = """
     route: the route centre-line, any line layer OGR reads (GeoPackage, GeoJSON, Shapefile
-        ...) or a GTFS feed (folder or zip, with shape_id), in a projected CRS (or give crs).
+        ...) or a GTFS feed (folder or zip; shape_id picks its line), in a projected CRS (or
+        give crs).
     dtm: terrain raster, any format and CRS GDAL reads, orthometric heights; optional.
     nav: RINEX navigation file or list of files (with obs).
     params: {name: value} of run parameters (see ommgps.params()), as --param name=value.
     estimator: shortcut for params["estimator"].
     config: a JSON file of parameter: value pairs, applied before params (as --config).
     layer: layer of the route file where it holds several (--layer).
-    shape_id: GTFS shape_id (--shape-id; implies crs="utm" unless crs is given).
+    shape_id: GTFS shape_id (--shape-id), needed where the feed has more than one; a GTFS
+        route is projected to its UTM zone unless crs is given.
     reverse: travel against the digitised direction of the route (--reverse).
     crs: projected CRS for the route ("EPSG:27700", WKT, "utm" for the UTM zone) (--crs).
     geoid: "auto", "none", a constant N in m or a grid (--geoid).

@@ -18,10 +18,10 @@ namespace ommgps::cli {
 namespace {
 const std::vector<OptionSpec> kOptions = {
     {"route", "ROUTE",
-     "centre-line: any OGR line layer, or a GTFS feed (folder/.zip) with --shape-id"},
+     "centre-line: any OGR line layer, or a GTFS feed (folder/.zip; --shape-id picks its line)"},
     {"layer", "NAME", "layer of ROUTE holding the line (default: the first line layer)"},
     {"where", "FILTER", "OGR attribute filter selecting the route's features, e.g. \"id = 7\""},
-    {"shape-id", "ID", "GTFS shape_id of the route (ROUTE is then a GTFS feed)"},
+    {"shape-id", "ID", "GTFS shape_id of the route (needed where the feed has more than one)"},
     {"reverse", "", "travel against the digitised direction"},
     {"dtm", "DTM", "terrain raster GDAL reads (any CRS): vertex heights and 3D chainage"},
     {"offset", "M", "route line this far left of the centre-line, m (default 5; negative: right)"},

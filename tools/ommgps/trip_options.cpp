@@ -14,7 +14,7 @@ std::vector<OptionSpec> routeOptionSpecs() {
       {"route", "ROUTE",
        "route centre-line: any line layer OGR reads, or a GTFS feed (folder/zip)"},
       {"layer", "NAME", "layer of the route file, where it holds several"},
-      {"shape-id", "ID", "GTFS shape_id of the route (with a GTFS --route)"},
+      {"shape-id", "ID", "GTFS shape_id of the route (needed where the feed has more than one)"},
       {"reverse", "", "travel against the digitised direction of the route"},
       {"crs", "CRS", "projected CRS for the route (EPSG:27700, WKT, 'utm' for the UTM zone)"},
       {"dtm", "DTM", "terrain raster (any GDAL format and CRS), orthometric heights"},

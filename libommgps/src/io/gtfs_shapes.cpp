@@ -1,5 +1,6 @@
 #include "ommgps/io/gtfs_shapes.hpp"
 
+#include <cpl_vsi.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
@@ -73,6 +74,15 @@ std::string gtfsShapesPath(const std::string& feed) {
   throw InputError(feed, "is not a GTFS feed (a folder or a .zip holding shapes.txt)");
 }
 
+bool isGtfsFeed(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::path(path).filename() == "shapes.txt") return fs::is_regular_file(path);
+  if (fs::is_directory(path)) return fs::is_regular_file(fs::path(path) / "shapes.txt");
+  VSIStatBufL stat;
+  return fs::path(path).extension() == ".zip" &&
+         VSIStatL(gtfsShapesPath(path).c_str(), &stat) == 0;
+}
+
 GtfsShape readGtfsShape(const std::string& feed, const std::string& shape_id) {
   const std::string path = gtfsShapesPath(feed);
   // The CSV driver takes a .txt file only with its "CSV:" prefix.
@@ -100,6 +110,12 @@ GtfsShape readGtfsShape(const std::string& feed, const std::string& shape_id) {
       continue;
     }
     points.push_back(readPoint(path, *f, col));
+  }
+  if (shape_id.empty()) {  // unnamed: the feed's only shape
+    if (ids.size() == 1) return readGtfsShape(feed, *ids.begin());
+    throw InputError(path, "holds " + std::to_string(ids.size()) +
+                               " shapes: name the route's shape_id (it has " + someIds(ids) +
+                               ")");
   }
   if (points.empty()) {
     throw InputError(path, "has no shape_id '" + shape_id + "' (it has " + someIds(ids) + ")");

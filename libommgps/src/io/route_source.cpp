@@ -109,8 +109,8 @@ SourceParts readGtfs(const std::string& feed, const std::string& shape_id) {
   SourceParts s;
   s.parts = {shape.lonlat};
   s.crs = "EPSG:4326";
-  s.label = gtfsShapesPath(feed) + " shape '" + shape_id + "'";
-  s.description = "GTFS shape '" + shape_id + "' of " + feed + ", " +
+  s.label = gtfsShapesPath(feed) + " shape '" + shape.shape_id + "'";
+  s.description = "GTFS shape '" + shape.shape_id + "' of " + feed + ", " +
                   std::to_string(shape.lonlat.size()) + " points";
   return s;
 }
@@ -181,7 +181,7 @@ std::vector<Polyline> project(const std::vector<Polyline>& parts, const std::str
 }  // namespace
 
 RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
-  const bool gtfs = !o.shape_id.empty();
+  const bool gtfs = !o.shape_id.empty() || isGtfsFeed(path);
   SourceParts s = gtfs ? readGtfs(path, o.shape_id) : readLayer(path, o);
   if (s.crs.empty()) {
     if (o.crs.empty() || o.crs == "utm") {

@@ -82,6 +82,38 @@ TEST(GtfsShapes, FolderAndZipGiveTheSameOrderedShape) {
   EXPECT_EQ(gtfsShapesPath(zip), "/vsizip/" + zip + "/shapes.txt");
 }
 
+// A feed given as a route without a shape_id: its only shape, else a refusal listing them.
+TEST(GtfsShapes, AnUnnamedShapeIsTheFeedsOnlyOne) {
+  const auto dir = test::scratchDir("gtfs-unnamed");
+  std::ofstream(dir / "shapes.txt") << kShapes;
+  std::string msg;
+  try {
+    readRouteLine(dir.string(), {});
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("shapes.txt: holds 2 shapes: name the route's shape_id (it has s1, s2)"),
+            std::string::npos)
+      << msg;
+  const std::string one =
+      "shape_id,shape_pt_lat,shape_pt_lon,shape_pt_sequence\n"
+      "s1,51.5010,-0.1300,1\ns1,51.5010,-0.1290,2\n";
+  std::ofstream(dir / "shapes.txt") << one;
+  const auto zip = dir / "feed.zip";
+  VSILFILE* f = VSIFOpenL(("/vsizip/" + zip.string() + "/shapes.txt").c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  VSIFWriteL(one.data(), 1, one.size(), f);
+  VSIFCloseL(f);
+  for (const auto& feed : {dir, dir / "shapes.txt", zip}) {
+    const RouteLine r = readRouteLine(feed.string(), {});
+    EXPECT_NE(r.description.find("GTFS shape 's1'"), std::string::npos) << r.description;
+    EXPECT_EQ(r.crs_name, "WGS 84 / UTM zone 30N");
+    // 0.001 deg of the parallel at 51.501 N on the ellipsoid, 69.439 m, times the UTM scale
+    // 2.87 deg from zone 30's central meridian, 1.000086.
+    EXPECT_NEAR(geo::length2d(r.vertices), 69.445, 0.01);
+  }
+}
+
 TEST(GtfsShapes, BadFeedsAreNamedWithTheLine) {
   const auto dir = test::scratchDir("gtfs-bad");
   std::ofstream(dir / "shapes.txt") << kShapes << "s1,51.5020,-0.1310,2\n"

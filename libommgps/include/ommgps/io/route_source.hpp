@@ -12,7 +12,7 @@ namespace ommgps::io {
 struct RouteSourceOptions {
   std::string layer;     // layer name; empty = the only (or first) line layer of the file
   std::string where;     // optional OGR attribute filter, e.g. "route_id = '73'"
-  std::string shape_id;  // GTFS: reads the feed's shapes.txt (path = folder or .zip)
+  std::string shape_id;  // GTFS feed (folder or .zip): its shapes.txt line; empty: its only one
   bool reverse = false;  // travel against the digitised direction
   // Projected CRS of the route (anything PROJ reads); empty = the layer's own CRS.
   // "utm" picks the WGS84 UTM zone of the route's centroid. A geographic layer CRS without
