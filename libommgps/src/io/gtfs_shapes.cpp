@@ -79,7 +79,7 @@ bool isGtfsFeed(const std::string& path) {
   if (fs::path(path).filename() == "shapes.txt") return fs::is_regular_file(path);
   if (fs::is_directory(path)) return fs::is_regular_file(fs::path(path) / "shapes.txt");
   VSIStatBufL stat;
-  return fs::path(path).extension() == ".zip" &&
+  return fs::path(path).extension() == ".zip" && fs::is_regular_file(path) &&
          VSIStatL(gtfsShapesPath(path).c_str(), &stat) == 0;
 }
 

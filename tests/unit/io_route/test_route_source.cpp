@@ -108,7 +108,7 @@ TEST(RouteSource, BadInputIsNamed) {
     const std::string msg = refusal(path, o);
     EXPECT_NE(msg.find(part), std::string::npos) << "got: '" << msg << "'";
   };
-  expectRefused(data("missing.geojson"), {}, "missing.geojson: cannot be read as a vector file");
+  expectRefused(data("missing.geojson"), {}, "missing.geojson: no such file");
   expectRefused(
       data("points.geojson"), {},
       "feature 0 of " + data("points.geojson") + " layer 'stops': is a Point, not a line");
