@@ -1,5 +1,7 @@
 #include "ommgps/core/input_error.hpp"
 
+#include <filesystem>
+
 namespace ommgps {
 namespace {
 
@@ -62,5 +64,10 @@ InputError::InputError(std::string source, long line, const std::string& problem
       source_(printable(source)),
       line_(line),
       problem_(printable(problem)) {}
+
+void requireFile(const std::string& path) {
+  const bool plain = path.find(':') == std::string::npos && path.rfind("/vsi", 0) != 0;
+  if (plain && !std::filesystem::exists(path)) throw InputError(path, "no such file");
+}
 
 }  // namespace ommgps

@@ -117,6 +117,7 @@ struct Terrain::Impl {
   void open() {
     static std::once_flag registered;
     std::call_once(registered, [] { GDALAllRegister(); });
+    requireFile(path);
     CPLErrorReset();
     dataset.reset(GDALDataset::FromHandle(
         GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));

@@ -5,7 +5,6 @@
 #include <ogr_srs_api.h>
 
 #include <cmath>
-#include <filesystem>
 
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/input_error.hpp"
@@ -66,7 +65,7 @@ FixLayerReader::FixLayerReader(const std::string& path, const std::string& time_
     : impl_(std::make_unique<Impl>()) {
   GDALAllRegister();
   impl_->path = path;
-  if (!std::filesystem::exists(path)) throw InputError(path, "no such file");
+  requireFile(path);
   impl_->ds =
       GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
   if (!impl_->ds) throw InputError(path, "not a vector file GDAL/OGR can read");

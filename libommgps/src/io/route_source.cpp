@@ -2,8 +2,6 @@
 
 #include <ogrsf_frmts.h>
 
-#include <filesystem>
-
 #include "gdal_vector.hpp"
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
@@ -65,10 +63,8 @@ void addParts(const OGRGeometry* g, const std::string& feature, std::vector<Poly
 }
 
 SourceParts readLayer(const std::string& path, const RouteSourceOptions& o) {
+  requireFile(path);
   const detail::DatasetPtr ds = detail::openVector(path);
-  // A plain path, not a GDAL connection ("PG:...") or virtual file ("/vsizip/..."):
-  const bool plain = path.find(':') == std::string::npos && path.rfind("/vsi", 0) != 0;
-  if (!ds && plain && !std::filesystem::exists(path)) throw InputError(path, "no such file");
   if (!ds) {
     const std::string why = CPLGetLastErrorMsg();
     throw InputError(path,

@@ -83,6 +83,9 @@ TEST(BadRouteAndDtm, RasterThatIsNotARaster) {
   options.dtm = f;
   EXPECT_EQ(inputErrorOf([&] { pipeline::TripSetup setup(options, {}); }),
             f + ": cannot be read as a raster (no GDAL raster driver)");
+  const std::string missing = f + ".missing";
+  EXPECT_EQ(inputErrorOf([&] { geo::Terrain terrain(missing, "EPSG:27700"); }),
+            missing + ": no such file");
 }
 
 }  // namespace

@@ -25,4 +25,8 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+// Throws InputError(path, "no such file") for a plain path that does not exist. A GDAL
+// connection ("PG:...") or virtual path ("/vsizip/...") is left for its opener to judge.
+void requireFile(const std::string& path);
+
 }  // namespace ommgps
