@@ -149,18 +149,22 @@ GpsTime timeOf(const py::object& time) {
   return *t;
 }
 
-// The engine over a setup it owns, for a live feed.
+// The engine over a setup it owns, for a live feed. smooth: the smoother's epochs are kept
+// for smoothed() and finish(), which hand them over as rows of the postprocessed table.
 class Engine {
  public:
   Engine(const pipeline::RouteRequest& route, const std::vector<std::string>& params,
-         const std::string& config)
+         const std::string& config, bool smooth)
       : params_(pipeline::runParameters(config, params)),
         setup_(std::make_unique<pipeline::TripSetup>(pipeline::setupOptions(route),
                                                      params_.engine.route)),
-        estimator_(engine::makeEstimator(setup_->context(), params_.engine, nullptr)) {}
+        estimator_(engine::makeEstimator(setup_->context(), params_.engine,
+                                         smooth ? engine::SmoothedSink(keepSmoothed())
+                                                : engine::SmoothedSink())) {}
 
   py::dict push(const py::object& time, std::optional<py::dict> observations,
                 std::optional<py::dict> fix, std::optional<double> odometer_m) {
+    if (finished_) throw py::value_error("the trip is finished: push() after finish()");
     const GpsTime t = timeOf(time);
     engine::EpochInput in;
     in.time = t;
@@ -181,14 +185,39 @@ class Engine {
     return rowDict(fields_, row_);
   }
 
+  // The smoothed epochs delivered since the last call, oldest first.
+  py::list smoothed() {
+    py::list rows;
+    for (const auto& s : smoothed_) {
+      const auto z = setup_->terrain() ? setup_->terrain()->height(s.position.point)
+                                       : std::nullopt;
+      rows.append(rowDict(io::postprocessedFields(), io::postprocessedRow(s, z)));
+    }
+    smoothed_.clear();
+    return rows;
+  }
+
+  // The trip is over: the smoother's last epochs, with those not yet taken.
+  py::list finish() {
+    if (!finished_) estimator_->finish();
+    finished_ = true;
+    return smoothed();
+  }
+
   std::string crs() const { return setup_->routeLine().crs; }
 
  private:
+  engine::SmoothedSink keepSmoothed() {
+    return [this](const engine::SmoothedEpoch& s) { smoothed_.push_back(s); };
+  }
+
   io::RunParameters params_;
   std::unique_ptr<pipeline::TripSetup> setup_;    // the estimator keeps references into it
+  std::vector<engine::SmoothedEpoch> smoothed_;   // before the estimator, which fills it
   std::unique_ptr<engine::Estimator> estimator_;  // causal: each epoch final when pushed
   std::vector<io::FieldDef> fields_ = io::fieldsOf(io::positionColumns());
   std::vector<io::FieldValue> row_;
+  bool finished_ = false;
 };
 
 // A trip's epochs as the runner streams them from its files, as Engine.push() arguments.
@@ -233,10 +262,12 @@ void bindTrips(py::module_& m) {
         py::arg("postprocess"), "(tables, report JSON, route CRS WKT) of one trip.");
   py::class_<Engine>(m, "Engine")
       .def(py::init<const pipeline::RouteRequest&, const std::vector<std::string>&,
-                    const std::string&>(),
-           py::arg("route"), py::arg("params"), py::arg("config"))
+                    const std::string&, bool>(),
+           py::arg("route"), py::arg("params"), py::arg("config"), py::arg("smooth"))
       .def("push", &Engine::push, py::arg("time"), py::arg("observations") = py::none(),
            py::arg("fix") = py::none(), py::arg("odometer_m") = py::none())
+      .def("smoothed", &Engine::smoothed)
+      .def("finish", &Engine::finish)
       .def_property_readonly("crs", &Engine::crs)
       .def_property_readonly_static("columns", [](py::object) {
         std::vector<std::string> names;

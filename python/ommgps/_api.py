@@ -194,13 +194,19 @@ class Engine:
     loop as match, without the files. Set up once with the route (and navigation data for
     RINEX observations), then push() each epoch in increasing time.
 {route}
+    smooth: also run the smoother, whose epochs (rows of match().postprocessed) come some
+        seconds after their time (smoother_lag_s for tight): take them with smoothed() as
+        they come, and the last with finish() when the trip is over. They are kept until
+        taken.
     """
 
     def __init__(self, route, dtm=None, nav=None, params=None, estimator=None, *, config=None,
-                 layer=None, shape_id=None, reverse=False, crs=None, geoid=None, proj_paths=()):
+                 layer=None, shape_id=None, reverse=False, crs=None, geoid=None, proj_paths=(),
+                 smooth=False):
         request = _route_request(route, dtm, nav, layer, shape_id, reverse, crs, geoid,
                                  proj_paths)
-        self._engine = _native.Engine(request, _assignments(params, estimator), _path(config))
+        self._engine = _native.Engine(request, _assignments(params, estimator), _path(config),
+                                      bool(smooth))
 
     def push(self, time, observations=None, fix=None, odometer_m=None):
         """Solves one epoch and returns its row of the positions table (a dict of the
@@ -216,6 +222,16 @@ class Engine:
         Raises InputError for an epoch out of time order.
         """
         return self._engine.push(time, observations, fix, odometer_m)
+
+    def smoothed(self):
+        """The smoothed epochs the smoother has delivered since the last call, oldest first:
+        a list of dicts of the columns of match().postprocessed (empty without smooth)."""
+        return self._engine.smoothed()
+
+    def finish(self):
+        """Ends the trip: the smoother's last epochs, with any not yet taken by smoothed().
+        push() raises ValueError after it."""
+        return self._engine.finish()
 
     @property
     def crs(self):

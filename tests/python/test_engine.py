@@ -1,5 +1,9 @@
 """The streaming Engine, fed the trip's epochs one by one, gives the positions match gives:
-in RINEX mode and with fixes (the CLI's own SPP output read back as a fixes file)."""
+in RINEX mode and with fixes (the CLI's own SPP output read back as a fixes file); with
+smooth, its smoother's epochs as they come are match's postprocessed table."""
+import math
+
+import pandas as pd
 import pytest
 
 import ommgps
@@ -27,6 +31,48 @@ def test_engine_fed_epoch_by_epoch_equals_match(sample_trip):
     rows = replay(engine, epochs)
     assert_rows_equal(rows, positions)
     assert sum(r["source"] == "gps" for r in rows) > 100
+
+
+def mean_truth_error(rows, truth_csv):
+    truth = pd.read_csv(truth_csv).set_index("time")
+    errors = [math.hypot(r["x"] - truth.at[r["time"], "x"], r["y"] - truth.at[r["time"], "y"])
+              for r in rows if r["x"] is not None]
+    return sum(errors) / len(errors)
+
+
+def test_engine_smooths_as_it_goes_as_match_postprocesses(sample_trip):
+    files = trip_files(sample_trip)
+    postprocessed = ommgps.match(**files, geo=False).postprocessed
+    engine = ommgps.Engine(files["route"], dtm=files["dtm"], nav=files["nav"], smooth=True)
+    causal, smoothed, lags = [], [], []
+    for e in ommgps.epochs(obs=files["obs"], odometer=files["odometer"],
+                           pulses_per_metre=files["pulses_per_metre"]):
+        causal.append(engine.push(**e))
+        came = engine.smoothed()
+        lags += [(pd.Timestamp(causal[-1]["time"]) - pd.Timestamp(r["time"])).total_seconds()
+                 for r in came]
+        smoothed += came
+    last = engine.finish()
+    # All but the last minute came during the trip, each smoother_lag_s (30 s) or more after
+    # its time, within twice that.
+    assert len(smoothed) > 0.9 * len(postprocessed) and len(last) > 0
+    assert min(lags) >= 30.0 and max(lags) <= 60.0
+    assert_rows_equal(smoothed + last, postprocessed)
+    # Against the simulator's truth, the smoothed track is the better one.
+    assert mean_truth_error(smoothed + last, files["truth"]) < 0.9 * mean_truth_error(
+        causal, files["truth"])
+    assert engine.finish() == []
+    with pytest.raises(ValueError):
+        engine.push("2024-03-12T10:00:00", odometer_m=0.0)
+
+
+def test_engine_without_smooth_smooths_nothing(sample_trip):
+    files = trip_files(sample_trip)
+    engine = ommgps.Engine(files["route"], dtm=files["dtm"], nav=files["nav"])
+    for e in ommgps.epochs(obs=files["obs"], odometer=files["odometer"],
+                           pulses_per_metre=files["pulses_per_metre"]):
+        engine.push(**e)
+    assert engine.smoothed() == [] and engine.finish() == []
 
 
 def test_engine_with_fixes_equals_match(sample_trip, tmp_path):
