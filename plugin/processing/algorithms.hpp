@@ -6,6 +6,7 @@ class QgsProcessingAlgorithm;
 namespace ommgps::plugin {
 
 QgsProcessingAlgorithm* newBuildOffsetRoute();
+QgsProcessingAlgorithm* newRouteFromGtfs();
 QgsProcessingAlgorithm* newSimulateTrip();
 QgsProcessingAlgorithm* newMatchTrip();
 QgsProcessingAlgorithm* newEvaluateBeacons();

@@ -42,6 +42,7 @@ QString Provider::svgIconPath() const {
 
 void Provider::loadAlgorithms() {
   addAlgorithm(newBuildOffsetRoute());
+  addAlgorithm(newRouteFromGtfs());
   addAlgorithm(newSimulateTrip());
   addAlgorithm(newMatchTrip());
   addAlgorithm(newEvaluateBeacons());

@@ -17,6 +17,7 @@ struct SourceParts {
   std::string crs;  // WKT; empty if the source has none
   std::string label;
   std::string description;
+  std::string shape_id;  // GTFS
 };
 
 bool isLineLayer(OGRLayer* l) {
@@ -111,6 +112,7 @@ SourceParts readGtfs(const std::string& feed, const std::string& shape_id) {
   s.parts = {shape.lonlat};
   s.crs = "EPSG:4326";
   s.label = gtfsShapesPath(feed) + " shape '" + shape.shape_id + "'";
+  s.shape_id = shape.shape_id;
   s.description = "GTFS shape '" + shape.shape_id + "' of " + feed + ", " +
                   std::to_string(shape.lonlat.size()) + " points";
   return s;
@@ -192,6 +194,7 @@ RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
   }
   RouteLine r;
   r.description = s.description;
+  r.shape_id = s.shape_id;
   const TargetCrs target = targetCrs(s, o.crs, gtfs, r.notes);
   const geo::JoinedLine joined =
       geo::joinInTravelOrder(project(s.parts, s.crs, target.text, s.label), o.reverse);

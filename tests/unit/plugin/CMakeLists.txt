@@ -23,7 +23,7 @@ add_dependencies(test_plugin_module ommgpsplugin)
 
 ommgps_plugin_test(test_plugin_processing
   SOURCES processing_harness.cpp test_build_offset_route.cpp test_match_trip.cpp
-          test_model.cpp test_output_style.cpp test_simulate_trip.cpp
+          test_model.cpp test_output_style.cpp test_route_from_gtfs.cpp test_simulate_trip.cpp
   LIBS ommgps_qgis_processing GDAL::GDAL)
 # The command line, whose tables the plugin's must equal (the satellites table).
 target_compile_definitions(test_plugin_processing PRIVATE OMMGPS_CLI="$<TARGET_FILE:ommgps_cli>")

@@ -26,6 +26,7 @@ struct RouteLine {
   std::string crs;          // WKT of the route CRS
   std::string crs_name;     // e.g. "OSGB36 / British National Grid"
   std::string description;  // what was read: "layer 'route' of x.geojson, 1 feature(s), 2 part(s)"
+  std::string shape_id;     // GTFS: the shape read (the feed's only one where none was named)
   std::vector<std::string> notes;  // CRS picked, parts reversed, gaps bridged: tell the user
   double max_gap_m = 0.0;          // largest gap bridged between parts
 };
