@@ -11,6 +11,7 @@
 #include "ommgps/engine/estimator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/pipeline/match_report.hpp"
+#include "ommgps/pipeline/raw_fix_queue.hpp"
 #include "ommgps/pipeline/trip_request.hpp"
 #include "ommgps/pipeline/trip_runner.hpp"
 #include "tables.hpp"
@@ -150,7 +151,9 @@ GpsTime timeOf(const py::object& time) {
 }
 
 // The engine over a setup it owns, for a live feed. smooth: the smoother's epochs are kept
-// for smoothed() and finish(), which hand them over as rows of the postprocessed table.
+// for smoothed() and finish(), which hand them over as rows of the postprocessed table, and
+// the raw fixes for raw_fixes() until the smoothed position at their time gives their
+// estimated error.
 class Engine {
  public:
   Engine(const pipeline::RouteRequest& route, const std::vector<std::string>& params,
@@ -158,6 +161,7 @@ class Engine {
       : params_(pipeline::runParameters(config, params)),
         setup_(std::make_unique<pipeline::TripSetup>(pipeline::setupOptions(route),
                                                      params_.engine.route)),
+        raws_(smooth, [this](engine::EpochSolution& e) { raw_fixes_.push_back(e); }),
         estimator_(engine::makeEstimator(setup_->context(), params_.engine,
                                          smooth ? engine::SmoothedSink(keepSmoothed())
                                                 : engine::SmoothedSink())) {}
@@ -181,8 +185,22 @@ class Engine {
       in.fix = &f;
     }
     const engine::EpochSolution e = estimator_->push(in);
+    if (e.raw) raws_.add(e);
     io::fillRow(io::positionColumns(), e, row_);
     return rowDict(fields_, row_);
+  }
+
+  // The raw fixes delivered since the last call, oldest first: with smooth, each once the
+  // smoothed position at its time gives its estimated error.
+  py::list rawFixes() {
+    py::list rows;
+    const auto fields = io::fieldsOf(io::rawFixColumns());
+    for (const auto& e : raw_fixes_) {
+      io::fillRow(io::rawFixColumns(), e, row_);
+      rows.append(rowDict(fields, row_));
+    }
+    raw_fixes_.clear();
+    return rows;
   }
 
   // The smoothed epochs delivered since the last call, oldest first.
@@ -199,7 +217,10 @@ class Engine {
 
   // The trip is over: the smoother's last epochs, with those not yet taken.
   py::list finish() {
-    if (!finished_) estimator_->finish();
+    if (!finished_) {
+      estimator_->finish();
+      raws_.finish();
+    }
     finished_ = true;
     return smoothed();
   }
@@ -208,12 +229,18 @@ class Engine {
 
  private:
   engine::SmoothedSink keepSmoothed() {
-    return [this](const engine::SmoothedEpoch& s) { smoothed_.push_back(s); };
+    return [this](const engine::SmoothedEpoch& s) {
+      smoothed_.push_back(s);
+      raws_.smoothed(s.time, s.position.point);
+    };
   }
 
   io::RunParameters params_;
   std::unique_ptr<pipeline::TripSetup> setup_;    // the estimator keeps references into it
-  std::vector<engine::SmoothedEpoch> smoothed_;   // before the estimator, which fills it
+  // Before the estimator, which fills them.
+  std::vector<engine::SmoothedEpoch> smoothed_;
+  std::vector<engine::EpochSolution> raw_fixes_;
+  pipeline::RawFixQueue raws_;
   std::unique_ptr<engine::Estimator> estimator_;  // causal: each epoch final when pushed
   std::vector<io::FieldDef> fields_ = io::fieldsOf(io::positionColumns());
   std::vector<io::FieldValue> row_;
@@ -267,6 +294,7 @@ void bindTrips(py::module_& m) {
       .def("push", &Engine::push, py::arg("time"), py::arg("observations") = py::none(),
            py::arg("fix") = py::none(), py::arg("odometer_m") = py::none())
       .def("smoothed", &Engine::smoothed)
+      .def("raw_fixes", &Engine::rawFixes)
       .def("finish", &Engine::finish)
       .def_property_readonly("crs", &Engine::crs)
       .def_property_readonly_static("columns", [](py::object) {

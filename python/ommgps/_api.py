@@ -196,8 +196,9 @@ class Engine:
 {route}
     smooth: also run the smoother, whose epochs (rows of match().postprocessed) come some
         seconds after their time (smoother_lag_s for tight): take them with smoothed() as
-        they come, and the last with finish() when the trip is over. They are kept until
-        taken.
+        they come, and the last with finish() when the trip is over. The raw fixes (rows of
+        match().raw_fixes, from raw_fixes()) then wait for the smoothed position at their
+        time, which gives their estimated_error_m. Both are kept until taken.
     """
 
     def __init__(self, route, dtm=None, nav=None, params=None, estimator=None, *, config=None,
@@ -228,9 +229,15 @@ class Engine:
         a list of dicts of the columns of match().postprocessed (empty without smooth)."""
         return self._engine.smoothed()
 
+    def raw_fixes(self):
+        """The raw fixes delivered since the last call, oldest first: a list of dicts of the
+        columns of match().raw_fixes. With smooth, each comes with its smoothed epoch (and
+        its estimated_error_m); without, at its push (estimated_error_m None)."""
+        return self._engine.raw_fixes()
+
     def finish(self):
-        """Ends the trip: the smoother's last epochs, with any not yet taken by smoothed().
-        push() raises ValueError after it."""
+        """Ends the trip: the smoother's last epochs, with any not yet taken by smoothed();
+        the last raw fixes are then in raw_fixes(). push() raises ValueError after it."""
         return self._engine.finish()
 
     @property

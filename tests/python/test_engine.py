@@ -42,9 +42,10 @@ def mean_truth_error(rows, truth_csv):
 
 def test_engine_smooths_as_it_goes_as_match_postprocesses(sample_trip):
     files = trip_files(sample_trip)
-    postprocessed = ommgps.match(**files, geo=False).postprocessed
+    matched = ommgps.match(**files, geo=False)
+    postprocessed = matched.postprocessed
     engine = ommgps.Engine(files["route"], dtm=files["dtm"], nav=files["nav"], smooth=True)
-    causal, smoothed, lags = [], [], []
+    causal, smoothed, lags, raw = [], [], [], []
     for e in ommgps.epochs(obs=files["obs"], odometer=files["odometer"],
                            pulses_per_metre=files["pulses_per_metre"]):
         causal.append(engine.push(**e))
@@ -52,12 +53,18 @@ def test_engine_smooths_as_it_goes_as_match_postprocesses(sample_trip):
         lags += [(pd.Timestamp(causal[-1]["time"]) - pd.Timestamp(r["time"])).total_seconds()
                  for r in came]
         smoothed += came
+        raw += engine.raw_fixes()
+        # a raw fix waits for its smoothed epoch, which gives its estimated error
+        assert not raw or raw[-1]["time"] <= max((r["time"] for r in smoothed), default="")
     last = engine.finish()
+    raw += engine.raw_fixes()
     # All but the last minute came during the trip, each smoother_lag_s (30 s) or more after
     # its time, within twice that.
     assert len(smoothed) > 0.9 * len(postprocessed) and len(last) > 0
     assert min(lags) >= 30.0 and max(lags) <= 60.0
     assert_rows_equal(smoothed + last, postprocessed)
+    assert_rows_equal(raw, matched.raw_fixes)
+    assert sum(r["estimated_error_m"] is not None for r in raw) > 0.9 * len(raw)
     # Against the simulator's truth, the smoothed track is the better one.
     assert mean_truth_error(smoothed + last, files["truth"]) < 0.9 * mean_truth_error(
         causal, files["truth"])
@@ -69,9 +76,14 @@ def test_engine_smooths_as_it_goes_as_match_postprocesses(sample_trip):
 def test_engine_without_smooth_smooths_nothing(sample_trip):
     files = trip_files(sample_trip)
     engine = ommgps.Engine(files["route"], dtm=files["dtm"], nav=files["nav"])
+    raw = []
     for e in ommgps.epochs(obs=files["obs"], odometer=files["odometer"],
                            pulses_per_metre=files["pulses_per_metre"]):
-        engine.push(**e)
+        pushed = engine.push(**e)
+        fixes = engine.raw_fixes()  # each at its push, without an estimated error
+        assert [f["time"] for f in fixes] in ([], [pushed["time"]])
+        raw += fixes
+    assert len(raw) > 1000 and all(f["estimated_error_m"] is None for f in raw)
     assert engine.smoothed() == [] and engine.finish() == []
 
 

@@ -13,6 +13,7 @@
 #include "ommgps/io/beacon_locator.hpp"
 #include "ommgps/io/match_output.hpp"
 #include "ommgps/io/truth_csv_reader.hpp"
+#include "ommgps/pipeline/raw_fix_queue.hpp"
 
 namespace ommgps::pipeline {
 namespace {
@@ -120,50 +121,6 @@ class TruthFollower {
   evaluation::TrajectoryEvaluator evaluator_;
   std::optional<double> s_pred_;
   bool ended_ = false, any_ = false;
-};
-
-// The raw fixes wait for the smoothed position at their time: their estimated error is their
-// horizontal distance from it. They are held only while the smoother holds those epochs.
-class RawFixQueue {
- public:
-  using Sink = std::function<void(engine::EpochSolution&)>;
-  RawFixQueue(bool smoothed, Sink sink) : smoothed_(smoothed), sink_(std::move(sink)) {}
-
-  void add(const engine::EpochSolution& e) {
-    engine::EpochSolution raw;  // what the raw_fixes table reads, without the rest
-    raw.time = e.time;
-    raw.estimator = e.estimator;
-    raw.accepted = e.accepted;
-    raw.reject = e.reject;
-    engine::RawFix fix = *e.raw;
-    fix.satellites = {};
-    raw.raw = std::move(fix);
-    held_.push_back(std::move(raw));
-    if (!smoothed_) flush(e.time, std::nullopt);
-  }
-  // A smoothed position: the fixes up to its time are delivered, a fix at its time with its
-  // distance from it.
-  void smoothed(const GpsTime& t, const Vec2& en) { flush(t, en); }
-  void finish() {
-    while (!held_.empty()) deliver(std::nullopt);
-  }
-
- private:
-  void flush(const GpsTime& t, const std::optional<Vec2>& en) {
-    while (!held_.empty() && held_.front().time <= t) {
-      deliver(held_.front().time == t ? en : std::nullopt);
-    }
-  }
-  void deliver(const std::optional<Vec2>& smoothed_en) {
-    engine::EpochSolution& e = held_.front();
-    if (smoothed_en) e.raw->estimated_error_m = (e.raw->en - *smoothed_en).norm();
-    sink_(e);
-    held_.pop_front();
-  }
-
-  bool smoothed_;
-  Sink sink_;
-  std::deque<engine::EpochSolution> held_;
 };
 
 // How well the raw fixes' estimated errors match their true errors against the truth.
