@@ -220,6 +220,119 @@ class TripEvaluation {
   std::optional<RawErrorCheck> raw_check_;
 };
 
+void checkStreams(const TripStreams& streams, const TripSetup& setup,
+                  const io::RunParameters& params) {
+  if (streams.odometer.empty() && params.engine.estimator == engine::EstimatorKind::paper) {
+    throw InputError("odometer",
+                     "the paper's loop walks the route by the odometer: give an "
+                     "odometer file, or use estimator=tight, which runs without one");
+  }
+  if (!streams.observations.empty() && !setup.navigation()) {
+    throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
+  }
+}
+
+// The tables: into the output file, else into the caller's sink, else none.
+std::unique_ptr<io::MatchOutput> openOutput(const TripRunOptions& o, const TripSetup& setup) {
+  if (!o.output.empty()) return std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
+  if (o.tables) return std::make_unique<io::MatchOutput>(*o.tables);
+  return nullptr;
+}
+
+// An empty output would pass for a trip matched.
+void throwIfNoEpoch(const TripStreams& streams, const TripRunReport& report) {
+  if (report.epochs.total > 0) return;
+  const std::string& input = !streams.observations.empty() ? streams.observations
+                             : !streams.fixes.empty()      ? streams.fixes
+                                                           : streams.odometer;
+  throw InputError(input, "no epoch to position: " +
+                              (report.defects.empty()
+                                   ? std::string("it holds none")
+                                   : "every one was skipped (" + report.defects.summary() + ")"));
+}
+
+// What a trip's epochs go to: the report's counts, the evaluations, the tables and the
+// caller's callbacks, causal epochs as they come and smoothed ones as the smoother gives them.
+class TripRecorder {
+ public:
+  TripRecorder(const TripSetup& setup, const TripRunOptions& o, const io::RunParameters& params,
+               TripRunReport& report)
+      : setup_(setup),
+        o_(o),
+        params_(params),
+        report_(report),
+        output_(openOutput(o, setup)),
+        evaluation_(o, setup.route(), params),
+        raws_(o.postprocess, [this](engine::EpochSolution& e) { rawFix(e); }) {}
+
+  // The estimator's smoothed sink; empty without post-processing.
+  engine::SmoothedSink smoothedSink() {
+    if (!o_.postprocess) return {};
+    return [this](const engine::SmoothedEpoch& s) { smoothed(s); };
+  }
+
+  void epoch(const engine::EpochInput& in, const engine::EpochSolution& e) {
+    count(e, report_);
+    if (e.raw && !first_fix_seen_) firstFix(*e.raw);
+    // Table 1's "GPS only": the satellites of the aided fix give a position without the
+    // height row where their unaided geometry (the unit-weight DOP) is full rank. This
+    // equals solving each epoch again unaided on every trip tried (canyon, suburban,
+    // smartLoc) at a twentieth of the cost.
+    if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report_.epochs.spp_unaided;
+    if (e.position) {
+      evaluation_.addOmmgps(trackEpoch(e.time, *e.position,
+                                       e.source == engine::PositionSource::gps,
+                                       e.estimate.bound95_m));
+    }
+    if (e.raw) evaluation_.addRaw({e.time, e.raw->en});
+    if (output_) output_->add(e);
+    if (e.raw) raws_.add(e);
+    report_.final_calibration = e.calibration;
+  }
+
+  // The estimator has finished: the raw fixes still held are delivered.
+  void endOfEpochs() { raws_.finish(); }
+
+  void finish() {
+    evaluation_.finish(report_);
+    if (!output_) return;
+    if (report_.ommgps.beacons) output_->addBeacons(*report_.ommgps.beacons, report_.beacons);
+    output_->commit();
+  }
+
+ private:
+  void firstFix(const engine::RawFix& raw) {
+    first_fix_seen_ = true;
+    for (const auto& w :
+         setup_.firstFixWarnings(raw.ecef, raw.en, params_.first_fix_max_route_distance_m)) {
+      report_.notes.push_back("warning: " + w);
+    }
+  }
+  void rawFix(engine::EpochSolution& e) {
+    evaluation_.addRawEstimate(e);
+    if (output_) output_->addRawFix(e);
+    if (o_.on_raw_fix) o_.on_raw_fix(e);
+  }
+  void smoothed(const engine::SmoothedEpoch& s) {
+    evaluation_.addPostprocessed(trackEpoch(
+        s.time, s.position, s.source == engine::PositionSource::gps, s.estimate.bound95_m));
+    raws_.smoothed(s.time, s.position.point);
+    if (!output_ && !o_.on_postprocessed) return;
+    const auto z = setup_.terrain() ? setup_.terrain()->height(s.position.point) : std::nullopt;
+    if (output_) output_->addPostprocessed(s, z);
+    if (o_.on_postprocessed) o_.on_postprocessed(s, z);
+  }
+
+  const TripSetup& setup_;
+  const TripRunOptions& o_;
+  const io::RunParameters& params_;
+  TripRunReport& report_;
+  std::unique_ptr<io::MatchOutput> output_;
+  TripEvaluation evaluation_;
+  RawFixQueue raws_;
+  bool first_fix_seen_ = false;
+};
+
 }  // namespace
 
 TripStreams withParameters(TripStreams streams, const io::RunParameters& params) {
@@ -237,101 +350,36 @@ std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOption
   report.estimator = params.engine.estimator;
   report.notes = setup.notes();
   const TripStreams streams = withParameters(o.streams, params);
-  if (streams.odometer.empty() && params.engine.estimator == engine::EstimatorKind::paper) {
-    throw InputError("odometer",
-                     "the paper's loop walks the route by the odometer: give an "
-                     "odometer file, or use estimator=tight, which runs without one");
-  }
-  if (!streams.observations.empty() && !setup.navigation()) {
-    throw InputError(streams.observations, "RINEX observations need navigation files (--nav)");
-  }
+  checkStreams(streams, setup, params);
   TripEpochSource source(streams);
   std::optional<gnss::CoverageWatch> coverage;
   if (const auto* reader = source.observationReader()) {
     coverage.emplace(*setup.navigation(), reader->header(), streams.observations,
                      setup.navigationFiles(), engine::measurementOptions(params.engine).systems);
   }
-  std::unique_ptr<io::MatchOutput> output;
-  if (!o.output.empty()) {
-    output = std::make_unique<io::MatchOutput>(o.output, setup.routeLine().crs);
-  } else if (o.tables) {
-    output = std::make_unique<io::MatchOutput>(*o.tables);
-  }
-
-  TripEvaluation evaluation(o, setup.route(), params);
-  RawFixQueue raws(o.postprocess, [&](engine::EpochSolution& e) {
-    evaluation.addRawEstimate(e);
-    if (output) output->addRawFix(e);
-    if (o.on_raw_fix) o.on_raw_fix(e);
-  });
-  engine::SmoothedSink smoothed;
-  if (o.postprocess) {
-    smoothed = [&](const engine::SmoothedEpoch& s) {
-      evaluation.addPostprocessed(trackEpoch(
-          s.time, s.position, s.source == engine::PositionSource::gps, s.estimate.bound95_m));
-      raws.smoothed(s.time, s.position.point);
-      if (!output && !o.on_postprocessed) return;
-      const auto z = setup.terrain() ? setup.terrain()->height(s.position.point) : std::nullopt;
-      if (output) output->addPostprocessed(s, z);
-      if (o.on_postprocessed) o.on_postprocessed(s, z);
-    };
-  }
-  const auto estimator = engine::makeEstimator(setup.context(), params.engine, smoothed);
+  TripRecorder recorder(setup, o, params, report);
+  const auto estimator =
+      engine::makeEstimator(setup.context(), params.engine, recorder.smoothedSink());
   engine::EpochInput in;
-  long n = 0;
-  bool first_fix_seen = false;
-  while (source.next(in)) {
+  for (long n = 1; source.next(in); ++n) {
     if (coverage && in.observations) coverage->observe(in.time);
     const engine::EpochSolution e = estimator->push(in);
-    count(e, report);
-    if (e.raw && !first_fix_seen) {
-      first_fix_seen = true;
-      for (const auto& w :
-           setup.firstFixWarnings(e.raw->ecef, e.raw->en, params.first_fix_max_route_distance_m)) {
-        report.notes.push_back("warning: " + w);
-      }
-    }
-    // Table 1's "GPS only": the satellites of the aided fix give a position without the
-    // height row where their unaided geometry (the unit-weight DOP) is full rank. This
-    // equals solving each epoch again unaided on every trip tried (canyon, suburban,
-    // smartLoc) at a twentieth of the cost.
-    if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report.epochs.spp_unaided;
-    if (e.position) {
-      evaluation.addOmmgps(trackEpoch(e.time, *e.position, e.source == engine::PositionSource::gps,
-                                      e.estimate.bound95_m));
-    }
-    if (e.raw) evaluation.addRaw({e.time, e.raw->en});
-    if (output) output->add(e);
-    if (e.raw) raws.add(e);
-    report.final_calibration = e.calibration;
+    recorder.epoch(in, e);
     if (o.on_fraction) {
       if (const auto f = source.fractionRead()) o.on_fraction(*f);
     }
-    if (progress && !progress(++n, e)) return std::nullopt;
+    if (progress && !progress(n, e)) return std::nullopt;
   }
   estimator->finish();
-  raws.finish();
+  recorder.endOfEpochs();
   if (coverage) {
     if (const std::string w = coverage->finish(); !w.empty())
       report.notes.push_back("warning: " + w);
   }
   report.odometer_events = source.odometerEvents();
   report.defects = source.defects();
-  if (report.epochs.total == 0) {  // an empty output would pass for a trip matched
-    const std::string& input = !streams.observations.empty() ? streams.observations
-                               : !streams.fixes.empty()      ? streams.fixes
-                                                             : streams.odometer;
-    throw InputError(input, "no epoch to position: " +
-                                (report.defects.empty()
-                                     ? std::string("it holds none")
-                                     : "every one was skipped (" + report.defects.summary() + ")"));
-  }
-
-  evaluation.finish(report);
-  if (output) {
-    if (report.ommgps.beacons) output->addBeacons(*report.ommgps.beacons, report.beacons);
-    output->commit();
-  }
+  throwIfNoEpoch(streams, report);
+  recorder.finish();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
