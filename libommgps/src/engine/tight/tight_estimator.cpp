@@ -154,6 +154,12 @@ struct TightEstimator::State {
   // position is lost, and the estimator starts again as at the trip's start.
   bool lost() const { return boundAlongVariance() > tp.reacquire_window_m * tp.reacquire_window_m; }
   void stop();
+  // The bound's measurement variance over the model's (RouteFilter::update's error_factor).
+  double boundErrorFactor(double dt_gnss, double correlation) const;
+  // An epoch before the start, held for the walk back from it.
+  void holdBeforeStart(const EpochInput& in, const EpochSolution& out, const Measured& m);
+  void smooth(const GpsTime& t, bool started_now, const PredictionLink& link,
+              const Payload& payload);
 };
 
 void TightEstimator::State::finishRaw(RawFix raw, EpochSolution& out) const {
@@ -473,6 +479,33 @@ void TightEstimator::State::walkBackWaiting(const GpsTime& start, const Gaussian
   waiting.clear();
 }
 
+// The code's measured long-run level, and at least bound_correlation_s over the epoch
+// spacing.
+double TightEstimator::State::boundErrorFactor(double dt_gnss, double correlation) const {
+  return std::max(std::max(1.0, tp.bound_correlation_s / dt_gnss) / correlation,
+                  tp.bound_level_scale * level.level());
+}
+
+void TightEstimator::State::holdBeforeStart(const EpochInput& in, const EpochSolution& out,
+                                            const Measured& m) {
+  // A fix beyond the gate: the vehicle was off the route (a layover, a deadhead), so the
+  // walk back from the start must not reach this epoch or any before it.
+  if (in.fix && out.raw && !m.fix_snap) {
+    waiting.clear();
+  } else {
+    waiting.push_back({in.time, in.odometer_m, std::nullopt});
+  }
+}
+
+void TightEstimator::State::smooth(const GpsTime& t, bool started_now, const PredictionLink& link,
+                                   const Payload& payload) {
+  if (started_now || link.F.size() == 0) {
+    smoother.start(t, filter.state(), payload);
+  } else {
+    smoother.add(t, filter.state(), link.predicted, link.F, payload);
+  }
+}
+
 EpochSolution TightEstimator::State::push(const EpochInput& in) {
   checkEpochInput(in);
   if (prev_time && in.time <= *prev_time) {
@@ -497,11 +530,6 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   const double dt_gnss = gnss_epoch && prev_gnss_time ? in.time - *prev_gnss_time : 1.0;
   const double correlation =
       std::max(1.0, (in.fix ? tp.fix_correlation_s : tp.pr_correlation_s) / dt_gnss);
-  // The bound's measurement variance over the model's: the code's measured long-run level,
-  // and at least bound_correlation_s over the epoch spacing.
-  const double error_factor =
-      std::max(std::max(1.0, tp.bound_correlation_s / dt_gnss) / correlation,
-               tp.bound_level_scale * level.level());
   const Measured m = measure(in, correlation, out);
   const bool was_running = running;
   if (!running) searchStep(m, dd, dt, correlation);
@@ -511,17 +539,11 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   if (gnss_epoch) prev_gnss_time = in.time;
   prev_odometer = in.odometer_m;
   if (!running) {
-    // A fix beyond the gate: the vehicle was off the route (a layover, a deadhead), so the
-    // walk back from the start must not reach this epoch or any before it.
-    if (in.fix && out.raw && !m.fix_snap) {
-      waiting.clear();
-    } else {
-      waiting.push_back({in.time, in.odometer_m, std::nullopt});
-    }
+    holdBeforeStart(in, out, m);
     return out;
   }
   if (was_running) reacquire(dd, dt, m, correlation);
-  const int used = update(m, correlation, error_factor, link, out);
+  const int used = update(m, correlation, boundErrorFactor(dt_gnss, correlation), link, out);
   if (!was_running) {  // the start: how far back each epoch before it is by the odometer
     if (!sink) waiting.clear();
     for (auto& w : waiting) {
@@ -530,13 +552,7 @@ EpochSolution TightEstimator::State::push(const EpochInput& in) {
   }
   out.source = used > 0 ? PositionSource::gps : PositionSource::odometer;
   describe(out, used);
-  const Payload payload{in.time, out.source, used};
-  if (!sink) return out;
-  if (!was_running || link.F.size() == 0) {
-    smoother.start(in.time, filter.state(), payload);
-  } else {
-    smoother.add(in.time, filter.state(), link.predicted, link.F, payload);
-  }
+  if (sink) smooth(in.time, !was_running, link, {in.time, out.source, used});
   return out;
 }
 
