@@ -3,6 +3,7 @@
 // route_snap.cpp (projection onto the line).
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,19 @@ struct Route::Impl {
     return (p - (v[k] + u * (v[k + 1] - v[k]))).norm();
   }
   double distance(std::size_t k, const Vec2& p) const { return distanceAt(k, foot(k, p), p); }
+
+  // route_snap.cpp. The point of the line between 2D chainages lo <= hi nearest p, on a
+  // non-zero segment where the window has one (ties: nearer s_pred, else lower chainage).
+  struct Nearest {
+    std::size_t k = 0;
+    double u = 0.0;
+    double distance = std::numeric_limits<double>::infinity();
+    double s2 = 0.0;
+  };
+  Nearest nearest(const Vec2& p, double lo, double hi, std::optional<double> s_pred) const;
+  // The unit normal at segment k, fraction u, foot `at` of p: k's left normal, or at a
+  // corner the distance gradient signed to the left.
+  Vec2 snapNormal(std::size_t k, double u, const Vec2& p, const Vec2& at) const;
 };
 
 }  // namespace ommgps::geo
