@@ -172,10 +172,15 @@ def smartloc(exe, work, shared):
     # the along-track error against the original route's tangent, beside the unmoved.
     moved = [a if a != j("route.geojson") else j("route-moved.geojson") for a in common]
     print(report_line("tight, moved route", match(exe, j("tight-moved"), moved + odo)))
+    # Where the moved route's along error comes from: told the 2 m (offset_m=-2 takes the
+    # line back), only the simplification's remains.
+    told = [a if a != "offset_m=0" else "offset_m=-2" for a in moved]
+    match(exe, j("tight-moved-told"), told + odo)
     along = lambda f: mean_along_error(j("route.geojson"), j("truth.csv"), j(f))
+    pair = lambda name: (along(name + ".csv"), along(name + "-postprocessed.csv"))
     print("  %-22s mean |along| causal / smoothed: %.2f / %.2f m on the route, %.2f / %.2f m on "
-          "the moved route" % ("", along("tight.csv"), along("tight-postprocessed.csv"),
-                               along("tight-moved.csv"), along("tight-moved-postprocessed.csv")))
+          "the moved route, %.2f / %.2f m told its 2 m" %
+          ("", *pair("tight"), *pair("tight-moved"), *pair("tight-moved-told")))
 
 
 def canyon(exe, work):
