@@ -22,7 +22,7 @@ std::vector<OptionSpec> specs() {
       {"nav", "NAV", "RINEX navigation file for the rows that name none", true},
       {"pulses-per-metre", "N", "pulses per metre of a count odometer, where a row gives none"},
       {"summary", "SUMMARY.csv", "write the per-trip summary as CSV"},
-      {"no-postprocess", "", "skip the forward-backward post-processing"},
+      {"no-postprocess", "", "skip the post-processing (tight's smoother, the paper's bridging)"},
       {"quiet", "", "print nothing but errors"},
   };
   s.insert(s.end(), batch.begin(), batch.end());

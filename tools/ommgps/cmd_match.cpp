@@ -21,9 +21,9 @@ std::vector<OptionSpec> specs() {
       {"pulses-per-metre", "N", "pulses per metre of a count odometer"},
       {"beacons", "BEACONS.csv", "beacons id,time,x,y (route CRS): accuracy at the beacons"},
       {"truth", "TRUTH.csv", "truth trajectory time,x,y[,z] (route CRS): per-epoch errors"},
-      {"out", "OUT", "output .gpkg (positions, raw_fixes, postprocessed, beacons) or .csv"},
+      {"out", "OUT", "output .gpkg (positions, raw_fixes, postprocessed, beacons, satellites) or .csv"},
       {"report", "REPORT.json", "write the statistics as JSON"},
-      {"no-postprocess", "", "skip the forward-backward post-processing"},
+      {"no-postprocess", "", "skip the post-processing (tight's smoother, the paper's bridging)"},
       {"quiet", "", "print nothing but errors"},
   };
   s.insert(s.end(), trip.begin(), trip.end());
@@ -36,8 +36,9 @@ int runMatch(int argc, char** argv) {
   const auto options = specs();
   const CliArgs args(options, argc, argv);
   if (args.helpRequested()) {
-    std::cout << "Usage: ommgps match --route ROUTE --dtm DTM (--obs OBS --nav NAV... | --fixes "
-                 "FIXES) [--odometer ODO.csv] [--beacons BEACONS.csv] [--truth TRUTH.csv] "
+    std::cout << "Usage: ommgps match --route ROUTE [--shape-id ID] [--dtm DTM] (--obs OBS --nav "
+                 "NAV... | --fixes FIXES) [--odometer ODO.csv] [--beacons BEACONS.csv] [--truth "
+                 "TRUTH.csv] "
                  "[--config FILE] [--param name=value...] --out OUT.gpkg|OUT.csv "
                  "[--report REPORT.json]\n\n"
                  "Positions the vehicle on the route every epoch from GPS and its odometer, and "

@@ -17,7 +17,7 @@ std::vector<OptionSpec> routeOptionSpecs() {
       {"shape-id", "ID", "GTFS shape_id of the route (needed where the feed has more than one)"},
       {"reverse", "", "travel against the digitised direction of the route"},
       {"crs", "CRS", "projected CRS for the route (EPSG:27700, WKT, 'utm' for the UTM zone)"},
-      {"dtm", "DTM", "terrain raster (any GDAL format and CRS), orthometric heights"},
+      {"dtm", "DTM", "terrain raster (any GDAL format and CRS), orthometric heights; optional"},
       {"geoid", "MODEL", "auto | none | a constant N in m | a grid (uk_os_OSGM15_GB.tif ...)"},
       {"proj-path", "DIR", "extra folder where PROJ looks for geoid and datum grids", true},
   };
