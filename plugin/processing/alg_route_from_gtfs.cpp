@@ -62,8 +62,8 @@ QString RouteFromGtfs::helpSummary() const {
 void RouteFromGtfs::initAlgorithm(const QVariantMap&) {
   addDocumented(
       new QgsProcessingParameterFile(QStringLiteral("FEED"), QObject::tr("GTFS feed"),
-                                     QgsProcessingParameterFile::File, QString(), QVariant(),
-                                     false, QObject::tr("GTFS feed (*.zip shapes.txt)")),
+                                     QgsProcessingParameterFile::File, QString(), QVariant(), false,
+                                     QObject::tr("GTFS feed (*.zip shapes.txt)")),
       QObject::tr("The feed's .zip, or the shapes.txt of an unzipped feed."));
   addDocumented(new QgsProcessingParameterString(QStringLiteral("SHAPE_ID"),
                                                  QObject::tr("Shape id"), QVariant(), false, true),
@@ -71,8 +71,7 @@ void RouteFromGtfs::initAlgorithm(const QVariantMap&) {
                             "stay empty where the feed has only one shape."));
   addDocumented(
       new QgsProcessingParameterBoolean(QStringLiteral("REVERSE"),
-                                        QObject::tr("Travel against the shape's direction"),
-                                        false),
+                                        QObject::tr("Travel against the shape's direction"), false),
       QObject::tr("Reverses the line, for a vehicle that drives the shape backwards."), true);
   addDocumented(new QgsProcessingParameterCrs(QStringLiteral("TARGET_CRS"),
                                               QObject::tr("Projected CRS"), QVariant(), true),
@@ -101,9 +100,9 @@ QVariantMap RouteFromGtfs::run(const QVariantMap& parameters, QgsProcessingConte
   progress.info(QString::fromStdString(line.description));
   for (const std::string& note : line.notes) progress.info(QString::fromStdString(note));
 
-  OutputSink sink = createSink(parameters, QStringLiteral("OUTPUT"), context, lineFields(),
-                               QgsWkbTypes::LineString,
-                               QgsCoordinateReferenceSystem::fromWkt(QString::fromStdString(line.crs)));
+  OutputSink sink = createSink(
+      parameters, QStringLiteral("OUTPUT"), context, lineFields(), QgsWkbTypes::LineString,
+      QgsCoordinateReferenceSystem::fromWkt(QString::fromStdString(line.crs)));
   QVector<double> x, y;
   for (const Vec2& v : line.vertices) x << v.x(), y << v.y();
   const double length = geo::length2d(line.vertices);

@@ -162,9 +162,9 @@ class Engine {
         setup_(std::make_unique<pipeline::TripSetup>(pipeline::setupOptions(route),
                                                      params_.engine.route)),
         raws_(smooth, [this](engine::EpochSolution& e) { raw_fixes_.push_back(e); }),
-        estimator_(engine::makeEstimator(setup_->context(), params_.engine,
-                                         smooth ? engine::SmoothedSink(keepSmoothed())
-                                                : engine::SmoothedSink())) {}
+        estimator_(engine::makeEstimator(
+            setup_->context(), params_.engine,
+            smooth ? engine::SmoothedSink(keepSmoothed()) : engine::SmoothedSink())) {}
 
   py::dict push(const py::object& time, std::optional<py::dict> observations,
                 std::optional<py::dict> fix, std::optional<double> odometer_m) {
@@ -207,8 +207,7 @@ class Engine {
   py::list smoothed() {
     py::list rows;
     for (const auto& s : smoothed_) {
-      const auto z = setup_->terrain() ? setup_->terrain()->height(s.position.point)
-                                       : std::nullopt;
+      const auto z = setup_->terrain() ? setup_->terrain()->height(s.position.point) : std::nullopt;
       rows.append(rowDict(io::postprocessedFields(), io::postprocessedRow(s, z)));
     }
     smoothed_.clear();
@@ -236,7 +235,7 @@ class Engine {
   }
 
   io::RunParameters params_;
-  std::unique_ptr<pipeline::TripSetup> setup_;    // the estimator keeps references into it
+  std::unique_ptr<pipeline::TripSetup> setup_;  // the estimator keeps references into it
   // Before the estimator, which fills them.
   std::vector<engine::SmoothedEpoch> smoothed_;
   std::vector<engine::EpochSolution> raw_fixes_;

@@ -114,8 +114,7 @@ GtfsShape readGtfsShape(const std::string& feed, const std::string& shape_id) {
   if (shape_id.empty()) {  // unnamed: the feed's only shape
     if (ids.size() == 1) return readGtfsShape(feed, *ids.begin());
     throw InputError(path, "holds " + std::to_string(ids.size()) +
-                               " shapes: name the route's shape_id (it has " + someIds(ids) +
-                               ")");
+                               " shapes: name the route's shape_id (it has " + someIds(ids) + ")");
   }
   if (points.empty()) {
     throw InputError(path, "has no shape_id '" + shape_id + "' (it has " + someIds(ids) + ")");

@@ -280,8 +280,7 @@ class TripRecorder {
     // smartLoc) at a twentieth of the cost.
     if (in.observations && e.raw && std::isfinite(e.raw->pdop)) ++report_.epochs.spp_unaided;
     if (e.position) {
-      evaluation_.addOmmgps(trackEpoch(e.time, *e.position,
-                                       e.source == engine::PositionSource::gps,
+      evaluation_.addOmmgps(trackEpoch(e.time, *e.position, e.source == engine::PositionSource::gps,
                                        e.estimate.bound95_m));
     }
     if (e.raw) evaluation_.addRaw({e.time, e.raw->en});

@@ -33,7 +33,7 @@ TEST(RawFixQueue, EachFixWaitsForTheSmoothedPositionAtItsTime) {
   q.add(withFix(0.1, {3.0, 4.0}));
   q.add(withFix(0.2, {10.0, 0.0}));
   q.add(withFix(0.3, {0.0, 0.0}));
-  EXPECT_TRUE(got.empty());  // nothing smoothed yet
+  EXPECT_TRUE(got.empty());                          // nothing smoothed yet
   q.smoothed(GpsTime(2000000000, 0.1), {0.0, 0.0});  // 3-4-5
   ASSERT_EQ(got.size(), 1u);
   EXPECT_DOUBLE_EQ(*got[0].error_m, 5.0);

@@ -172,10 +172,9 @@ TEST_F(RouteFromGtfsTest, AnAvlTripOnItsShapeIsMatchedAsTheCommandLineMatchesIt)
   ASSERT_TRUE(run.ok) << run.errors.toStdString();
 
   writeFixesCsv(*pings, dir_ / "fixes.csv");
-  const std::string command = std::string(OMMGPS_CLI) + " match --quiet --route '" +
-                              feed.string() + "' --shape-id C53:51 --fixes '" +
-                              (dir_ / "fixes.csv").string() + "' --param offset_m=0 --out '" +
-                              (dir_ / "cli.csv").string() + "'";
+  const std::string command = std::string(OMMGPS_CLI) + " match --quiet --route '" + feed.string() +
+                              "' --shape-id C53:51 --fixes '" + (dir_ / "fixes.csv").string() +
+                              "' --param offset_m=0 --out '" + (dir_ / "cli.csv").string() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const auto cli = cliPositions(dir_ / "cli.csv");
   const auto positions = ommgps::test::openOutput(run.outputs.value("OUTPUT"));
