@@ -104,7 +104,10 @@ QVariantMap RouteFromGtfs::run(const QVariantMap& parameters, QgsProcessingConte
       parameters, QStringLiteral("OUTPUT"), context, lineFields(), QgsWkbTypes::LineString,
       QgsCoordinateReferenceSystem::fromWkt(QString::fromStdString(line.crs)));
   QVector<double> x, y;
-  for (const Vec2& v : line.vertices) x << v.x(), y << v.y();
+  for (const Vec2& v : line.vertices) {
+    x << v.x();
+    y << v.y();
+  }
   const double length = geo::length2d(line.vertices);
   QgsFeature f(sink.fields());
   f.setGeometry(QgsGeometry(new QgsLineString(x, y)));
