@@ -165,6 +165,9 @@ class Engine {
         estimator_(engine::makeEstimator(
             setup_->context(), params_.engine,
             smooth ? engine::SmoothedSink(keepSmoothed()) : engine::SmoothedSink())) {}
+  // Its sinks point to it.
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
 
   py::dict push(const py::object& time, std::optional<py::dict> observations,
                 std::optional<py::dict> fix, std::optional<double> odometer_m) {

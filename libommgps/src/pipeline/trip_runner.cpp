@@ -264,6 +264,9 @@ class TripRecorder {
         output_(openOutput(o, setup)),
         evaluation_(o, setup.route(), params),
         raws_(o.postprocess, [this](engine::EpochSolution& e) { rawFix(e); }) {}
+  // Its sinks point to it.
+  TripRecorder(const TripRecorder&) = delete;
+  TripRecorder& operator=(const TripRecorder&) = delete;
 
   // The estimator's smoothed sink; empty without post-processing.
   engine::SmoothedSink smoothedSink() {
