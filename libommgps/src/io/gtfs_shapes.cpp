@@ -76,11 +76,12 @@ std::string gtfsShapesPath(const std::string& feed) {
 
 bool isGtfsFeed(const std::string& path) {
   namespace fs = std::filesystem;
-  if (fs::path(path).filename() == "shapes.txt") return fs::is_regular_file(path);
-  if (fs::is_directory(path)) return fs::is_regular_file(fs::path(path) / "shapes.txt");
+  const fs::path p(path);
+  const bool feed_like =
+      fs::is_directory(p) ||
+      (fs::is_regular_file(p) && (p.extension() == ".zip" || p.filename() == "shapes.txt"));
   VSIStatBufL stat;
-  return fs::path(path).extension() == ".zip" && fs::is_regular_file(path) &&
-         VSIStatL(gtfsShapesPath(path).c_str(), &stat) == 0;
+  return feed_like && VSIStatL(gtfsShapesPath(path).c_str(), &stat) == 0;
 }
 
 GtfsShape readGtfsShape(const std::string& feed, const std::string& shape_id) {
