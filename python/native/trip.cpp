@@ -210,7 +210,7 @@ class Engine {
   py::list smoothed() {
     py::list rows;
     for (const auto& s : smoothed_) {
-      const auto z = setup_->terrain() ? setup_->terrain()->height(s.position.point) : std::nullopt;
+      const auto z = setup_->groundHeight(s.position.point);
       rows.append(rowDict(io::postprocessedFields(), io::postprocessedRow(s, z)));
     }
     smoothed_.clear();

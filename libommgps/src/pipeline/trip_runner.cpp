@@ -320,7 +320,7 @@ class TripRecorder {
         s.time, s.position, s.source == engine::PositionSource::gps, s.estimate.bound95_m));
     raws_.smoothed(s.time, s.position.point);
     if (!output_ && !o_.on_postprocessed) return;
-    const auto z = setup_.terrain() ? setup_.terrain()->height(s.position.point) : std::nullopt;
+    const auto z = setup_.groundHeight(s.position.point);
     if (output_) output_->addPostprocessed(s, z);
     if (o_.on_postprocessed) o_.on_postprocessed(s, z);
   }

@@ -41,6 +41,10 @@ class TripSetup {
   const geo::Route& route() const { return *route_; }  // the offset line R
   const geo::Frames& frames() const { return *frames_; }
   const geo::Terrain* terrain() const { return terrain_.get(); }
+  // The DTM's height at en (route CRS); none without a DTM or off it.
+  std::optional<double> groundHeight(const Vec2& en) const {
+    return terrain_ ? terrain_->height(en) : std::nullopt;
+  }
   const gnss::NavigationStore* navigation() const { return navigation_.get(); }
   const std::vector<std::string>& navigationFiles() const { return navigation_files_; }
   const io::RouteLine& routeLine() const { return line_; }
