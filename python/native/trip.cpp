@@ -197,10 +197,9 @@ class Engine {
   // smoothed position at its time gives its estimated error.
   py::list rawFixes() {
     py::list rows;
-    const auto fields = io::fieldsOf(io::rawFixColumns());
     for (const auto& e : raw_fixes_) {
       io::fillRow(io::rawFixColumns(), e, row_);
-      rows.append(rowDict(fields, row_));
+      rows.append(rowDict(raw_fields_, row_));
     }
     raw_fixes_.clear();
     return rows;
@@ -245,6 +244,7 @@ class Engine {
   pipeline::RawFixQueue raws_;
   std::unique_ptr<engine::Estimator> estimator_;  // causal: each epoch final when pushed
   std::vector<io::FieldDef> fields_ = io::fieldsOf(io::positionColumns());
+  std::vector<io::FieldDef> raw_fields_ = io::fieldsOf(io::rawFixColumns());
   std::vector<io::FieldValue> row_;
   bool finished_ = false;
 };
