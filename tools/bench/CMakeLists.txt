@@ -11,7 +11,7 @@ target_link_libraries(ommgps_spp_only PRIVATE ommgps::gnss ommgps::geo ommgps::p
 target_compile_definitions(ommgps_spp_only PRIVATE OMMGPS_VERSION="${PROJECT_VERSION}")
 
 # Child processes measured by rusage, and rnx2rtkp run with the models set explicitly.
-add_library(ommgps_bench_support STATIC child_process.cpp rnx2rtkp.cpp)
+add_library(ommgps_bench_support STATIC bench_options.cpp child_process.cpp rnx2rtkp.cpp)
 target_link_libraries(ommgps_bench_support PRIVATE ommgps_warnings)
 
 add_executable(ommgps_spp_compare spp_compare.cpp)

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.hpp"
 #include "child_process.hpp"
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
@@ -52,13 +53,6 @@ constexpr double kLegM = 3000.0;        // m, one east-west leg of the bench rou
 constexpr double kLegSpacingM = 150.0;  // m, between legs: passes never share a street
 constexpr double kPlanSpeedMps = 5.0;   // m/s, above any preset's mean speed: enough legs
 const char* kParseOnly = "--parse-only";
-
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (argv[i] == "--" + name) return argv[i + 1];
-  }
-  return fallback;
-}
 
 // (a) of the table, run as a child of this program: read every epoch, print the count.
 int parseOnly(const std::string& obs) {
@@ -83,13 +77,6 @@ void writeRoute(const fs::path& path, int legs) {
     out << (i ? "," : "") << "[" << a << "," << y << "],[" << b << "," << y << "]";
   }
   out << "]}}]}\n";
-}
-
-std::vector<double> parseHours(const std::string& list) {
-  std::vector<double> hours;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) hours.push_back(std::stod(item));
-  return hours;
 }
 
 struct Settings {
@@ -423,22 +410,50 @@ Row measureFleet(const Settings& s, const fs::path& sim, double pulses_per_metre
   return r;
 }
 
+const char* kUsage =
+    "usage: ommgps-bench [--ommgps PATH] [--data DIR] [--work DIR] [--hours 1,2,4,8,24]\n"
+    "                    [--preset NAME] [--repeat N] [--clock cpu|wall] [--fleet 8x1]\n"
+    "Throughput and peak memory of ommgps against rnx2rtkp on simulated trips of each\n"
+    "length (h) and on the ESBC 24 h station file; --fleet TRIPSxHOURS (0: none) adds one\n"
+    "`ommgps batch` of that many trips. Figures are printed, not asserted.\n";
+
+Settings settingsOf(const ommgps::bench::BenchOptions& o) {
+  Settings s;
+  s.ommgps = o.text("ommgps", OMMGPS_CLI_BINARY);
+  s.data = o.text("data", OMMGPS_SHARED_DATA);
+  s.work = o.text("work", (fs::temp_directory_path() / "ommgps-bench").string());
+  s.hours = o.reals("hours", "1,2,4,8,24");
+  s.preset = o.text("preset", "suburban");
+  s.repeat = std::max(1, o.integer("repeat", 1));
+  const std::string clock = o.text("clock", "cpu");
+  if (clock != "cpu" && clock != "wall")
+    throw std::invalid_argument("--clock: expected cpu or wall, got '" + clock + "'");
+  s.wall_clock = clock == "wall";
+  const std::vector<double> fleet = o.reals("fleet", "8x1", 'x');  // trips x hours, 0: none
+  if (fleet.size() > 2 || fleet[0] != std::floor(fleet[0]) || fleet[0] < 0)
+    throw std::invalid_argument("--fleet: expected TRIPSxHOURS such as 8x1, or 0");
+  s.fleet_trips = static_cast<int>(fleet[0]);
+  if (fleet.size() == 2) s.fleet_hours = fleet[1];
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 3 && argv[1] == std::string(kParseOnly)) return parseOnly(argv[2]);
   Settings s;
-  s.ommgps = option(argc, argv, "ommgps", OMMGPS_CLI_BINARY);
-  s.data = option(argc, argv, "data", OMMGPS_SHARED_DATA);
-  s.work = option(argc, argv, "work", (fs::temp_directory_path() / "ommgps-bench").string());
-  s.hours = parseHours(option(argc, argv, "hours", "1,2,4,8,24"));
-  s.preset = option(argc, argv, "preset", "suburban");
-  s.repeat = std::max(1, std::stoi(option(argc, argv, "repeat", "1")));
-  s.wall_clock = option(argc, argv, "clock", "cpu") == "wall";
-  const std::string fleet = option(argc, argv, "fleet", "8x1");  // trips x hours, 0: none
-  s.fleet_trips = std::stoi(fleet);
-  if (const auto x = fleet.find('x'); x != std::string::npos)
-    s.fleet_hours = std::stod(fleet.substr(x + 1));
+  try {
+    const ommgps::bench::BenchOptions options(
+        argc, argv, {"ommgps", "data", "work", "hours", "preset", "repeat", "clock", "fleet"});
+    if (options.help()) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    s = settingsOf(options);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ommgps-bench: " << e.what() << " (see --help)\n";
+    return 2;
+  }
   fs::create_directories(s.work);
   try {
     const fs::path sim = simulateLongTrip(s);

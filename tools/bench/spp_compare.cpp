@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.hpp"
 #include "child_process.hpp"
 #include "ommgps/core/geodesy.hpp"
 #include "ommgps/core/gps_time.hpp"
@@ -324,13 +325,6 @@ void writeTrajectoryDtm(const std::vector<Fix>& gt, const fs::path& path) {
   GDALClose(ds);
 }
 
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (argv[i] == "--" + name) return argv[i + 1];
-  }
-  return fallback;
-}
-
 // The station's IGS SINEX position (STAX/STAY/STAZ of its 4-letter code) from the excerpt.
 std::optional<Vec3> sinexPosition(const fs::path& snx, const std::string& marker) {
   std::ifstream in(snx);
@@ -443,10 +437,23 @@ void runSmartloc(const fs::path& sl, const fs::path& work, const std::string& sp
 }  // namespace
 
 int main(int argc, char** argv) {
-  const fs::path data = option(argc, argv, "data", OMMGPS_SHARED_DATA);
+  std::optional<ommgps::bench::BenchOptions> options;
+  try {
+    options.emplace(argc, argv, std::vector<std::string>{"data", "work", "ommgps-spp"});
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ommgps-spp-compare: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (options->help()) {
+    std::printf(
+        "usage: ommgps-spp-compare [--data DIR] [--work DIR] [--ommgps-spp PATH]\n"
+        "`ommgps spp` beside rnx2rtkp on the stations and smartLoc of DIR (../shared/data).\n");
+    return 0;
+  }
+  const fs::path data = options->text("data", OMMGPS_SHARED_DATA);
   const fs::path work =
-      option(argc, argv, "work", (fs::temp_directory_path() / "ommgps-spp-compare").string());
-  const std::string spp = option(argc, argv, "ommgps-spp", OMMGPS_SPP_BINARY);
+      options->text("work", (fs::temp_directory_path() / "ommgps-spp-compare").string());
+  const std::string spp = options->text("ommgps-spp", OMMGPS_SPP_BINARY);
   fs::create_directories(work);
   const fs::path st = data / "static";
   const fs::path snx = st / "igs20P2131_station_coords_excerpt.snx";
