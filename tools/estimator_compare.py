@@ -11,9 +11,12 @@ epoch of each truth, with rnx2rtkp's single point solution on the same RINEX:
                     error over 200 m, geometry.published_error_m), as the default
                     route_sigma_m says a real map may be
 
-Both routes are exact: tight runs once more on each told so (route_sigma_m=0), where its
-bound is the filter's own. Beside tight at the defaults: how far its raw fixes could narrow
-the line's 2 m at most (line_offset_seen), which is why its bound stays wide there.
+Both routes are exact. The simulator's route file says so (its accuracy_m field, 0 m; 2 m
+on the line written off), and tight takes that for route_sigma_m; smartLoc's route, written
+here, says nothing, and tight runs once more told so (route_sigma_m=0). Each seed runs once
+more with the field unread (route_sigma_from_route=false), as a map that does not state its
+error: there the line's 2 m stay in the bound. Beside them: how far the raw fixes could
+narrow the line's 2 m at most (line_offset_seen), which is why such a bound stays wide.
 
 Usage: tools/estimator_compare.py OMMGPS_EXE WORK_DIR [SHARED_DATA_DIR]
 """
@@ -202,8 +205,10 @@ def canyon(exe, work):
             r = match(exe, j(est), common + ["--param", "estimator=" + est])
             print(report_line("seed %d %s" % (seed, est), r))
         print(OFFSET_SEEN % ("", *line_offset_seen(j(""))))
-        r = match(exe, j("tight-exact"), common + ["--param", "route_sigma_m=0"])
-        print(report_line("seed %d tight, exact route" % seed, r))
+        # The simulator's route states its own error (accuracy_m, 0 m here); without it the
+        # line's error is route_sigma_m's 2 m, which these pseudoranges cannot narrow.
+        r = match(exe, j("tight-unstated"), common + ["--param", "route_sigma_from_route=false"])
+        print(report_line("seed %d tight, line's 0 m unread" % seed, r))
         j, common = simulated(seed, os.path.join(work, "seed%d-route-off" % seed),
                               ["--param", "geometry.published_error_m=2"])
         print(report_line("seed %d tight, route 2 m off" % seed, match(exe, j("tight"), common)))

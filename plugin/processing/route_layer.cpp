@@ -33,6 +33,23 @@ geo::Polyline toPolyline(const QgsPolylineXY& line) {
   return out;
 }
 
+// Feature f's accuracy_m into `into`, the larger kept; a null is no value, text that is not
+// a number an InputError naming the feature.
+void addAccuracy(const QgsFeature& f, int field, const QString& layer,
+                 std::optional<double>& into) {
+  const QVariant v = f.attribute(field);
+  if (v.isNull()) return;
+  const std::string feature =
+      QStringLiteral("feature %1 of layer '%2'").arg(f.id()).arg(layer).toStdString();
+  bool ok = false;
+  const double value = v.toDouble(&ok);
+  if (!ok) {
+    throw InputError(feature, std::string("has ") + io::kRouteAccuracyField + " '" +
+                                  v.toString().toStdString() + "': expected metres");
+  }
+  io::addRouteAccuracy(into, value, feature);
+}
+
 }  // namespace
 
 void requireMetricProjectedCrs(const QgsCoordinateReferenceSystem& crs, const QString& layer,
@@ -62,9 +79,17 @@ RouteLayerLines readRouteLayer(QgsFeatureSource& source, FeedbackProgress& progr
   RouteLayerLines out;
   out.crs = source.sourceCrs();
   const long long total = source.featureCount();
-  QgsFeatureIterator it = source.getFeatures(QgsFeatureRequest().setNoAttributes());
+  const int accuracy = source.fields().lookupField(QString(io::kRouteAccuracyField));
+  QgsFeatureRequest request;
+  if (accuracy >= 0) {
+    request.setSubsetOfAttributes(QgsAttributeList{accuracy});
+  } else {
+    request.setNoAttributes();
+  }
+  QgsFeatureIterator it = source.getFeatures(request);
   for (QgsFeature f; it.nextFeature(f);) {
     progress.step(++out.features, total);
+    if (accuracy >= 0) addAccuracy(f, accuracy, name, out.accuracy_m);
     QgsGeometry g = f.geometry();
     if (g.isNull() || g.isEmpty()) continue;  // no geometry: nothing of the route here
     if (QgsWkbTypes::isCurvedType(g.wkbType())) g.convertToStraightSegment();
@@ -100,6 +125,7 @@ io::RouteLine readRouteLine(QgsFeatureSource& source, bool reverse, FeedbackProg
                           .arg(joined.parts)
                           .toStdString();
   route.max_gap_m = joined.max_gap_m;
+  route.accuracy_m = lines.accuracy_m;
   route.notes.push_back(QStringLiteral("%1 line part(s) joined, %2 reversed, largest gap bridged "
                                        "%3 m")
                             .arg(joined.parts)

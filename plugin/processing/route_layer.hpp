@@ -7,6 +7,7 @@
 #include <qgscoordinatereferencesystem.h>
 #include <qgsrectangle.h>
 
+#include <optional>
 #include <vector>
 
 #include "ommgps/geo/polyline.hpp"
@@ -21,7 +22,8 @@ class FeedbackProgress;
 struct RouteLayerLines {
   std::vector<geo::Polyline> parts;
   QgsCoordinateReferenceSystem crs;
-  long long features = 0;  // features read
+  long long features = 0;            // features read
+  std::optional<double> accuracy_m;  // the features' accuracy_m, the largest (io::RouteLine)
 };
 
 // Throws ommgps::InputError naming the layer (and feature) for an invalid, geographic or

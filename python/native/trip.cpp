@@ -163,7 +163,7 @@ class Engine {
                                                      params_.engine.route)),
         raws_(smooth, [this](engine::EpochSolution& e) { raw_fixes_.push_back(e); }),
         estimator_(engine::makeEstimator(
-            setup_->context(), params_.engine,
+            setup_->context(), pipeline::withRouteAccuracy(params_, setup_->routeLine()).engine,
             smooth ? engine::SmoothedSink(keepSmoothed()) : engine::SmoothedSink())) {}
   // Its sinks point to it.
   Engine(const Engine&) = delete;

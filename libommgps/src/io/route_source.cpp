@@ -1,5 +1,9 @@
 #include "ommgps/io/route_source.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include <ogrsf_frmts.h>
 
 #include "gdal_vector.hpp"
@@ -18,6 +22,7 @@ struct SourceParts {
   std::string label;
   std::string description;
   std::string shape_id;  // GTFS
+  std::optional<double> accuracy_m;
 };
 
 bool isLineLayer(OGRLayer* l) {
@@ -84,10 +89,13 @@ SourceParts readLayer(const std::string& path, const RouteSourceOptions& o) {
     }
   }
   std::size_t features = 0;
+  const int accuracy = layer->GetLayerDefn()->GetFieldIndex(kRouteAccuracyField);
   for (const auto& f : *layer) {
     ++features;
-    addParts(f->GetGeometryRef(), "feature " + std::to_string(f->GetFID()) + " of " + s.label,
-             s.parts);
+    const std::string feature = "feature " + std::to_string(f->GetFID()) + " of " + s.label;
+    addParts(f->GetGeometryRef(), feature, s.parts);
+    if (accuracy >= 0 && f->IsFieldSetAndNotNull(accuracy))
+      addRouteAccuracy(s.accuracy_m, f->GetFieldAsDouble(accuracy), feature);
   }
   if (features == 0) {
     throw InputError(s.label, o.where.empty() ? "has no features"
@@ -183,6 +191,16 @@ std::vector<Polyline> project(const std::vector<Polyline>& parts, const std::str
 }
 }  // namespace
 
+void addRouteAccuracy(std::optional<double>& accuracy_m, double value, const std::string& feature) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    std::ostringstream text;
+    text << "has " << kRouteAccuracyField << " " << value
+         << ": expected the line's own error in metres, 0 or more";
+    throw InputError(feature, text.str());
+  }
+  accuracy_m = std::max(accuracy_m.value_or(0.0), value);
+}
+
 RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
   const bool gtfs = !o.shape_id.empty() || isGtfsFeed(path);
   SourceParts s = gtfs ? readGtfs(path, o.shape_id) : readLayer(path, o);
@@ -195,6 +213,7 @@ RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {
   RouteLine r;
   r.description = s.description;
   r.shape_id = s.shape_id;
+  r.accuracy_m = s.accuracy_m;
   const TargetCrs target = targetCrs(s, o.crs, gtfs, r.notes);
   const geo::JoinedLine joined =
       geo::joinInTravelOrder(project(s.parts, s.crs, target.text, s.label), o.reverse);

@@ -497,6 +497,9 @@ void addEstimator(TableBuilder& t) {
          FIELD(engine.tight.clock_jump_m), 1.0);
   t.real("route_sigma_m", "m", "error of the route line itself (cross-track and along)",
          FIELD(engine.tight.route_sigma_m), 0.0);
+  t.boolean("route_sigma_from_route",
+            "a route layer's own accuracy_m field, where it has one, stands for route_sigma_m",
+            FIELD(route_sigma_from_route));
   t.real("route_error_length_m", "m",
          "distance over which the route line's error (across, along) stays",
          FIELD(engine.tight.route_error_length_m), 1.0);

@@ -345,12 +345,15 @@ TripStreams withParameters(TripStreams streams, const io::RunParameters& params)
 }
 
 std::optional<TripRunReport> runTrip(const TripSetup& setup, const TripRunOptions& o,
-                                     const io::RunParameters& params,
+                                     const io::RunParameters& given,
                                      const EpochProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
+  const io::RunParameters params = withRouteAccuracy(given, setup.routeLine());
   TripRunReport report;
   report.estimator = params.engine.estimator;
   report.notes = setup.notes();
+  if (auto note = routeAccuracyNote(given, setup.routeLine()); !note.empty())
+    report.notes.push_back(std::move(note));
   const TripStreams streams = withParameters(o.streams, params);
   checkStreams(streams, setup, params);
   TripEpochSource source(streams);

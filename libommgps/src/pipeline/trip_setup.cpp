@@ -112,4 +112,28 @@ engine::TripContext TripSetup::context() const {
   return {*centreline_, *route_, *frames_, terrain_.get(), navigation_.get()};
 }
 
+namespace {
+
+bool routeSaysItsAccuracy(const io::RunParameters& params, const io::RouteLine& line) {
+  return params.route_sigma_from_route && line.accuracy_m.has_value() &&
+         params.engine.estimator == engine::EstimatorKind::tight;
+}
+
+}  // namespace
+
+io::RunParameters withRouteAccuracy(io::RunParameters params, const io::RouteLine& line) {
+  if (routeSaysItsAccuracy(params, line)) params.engine.tight.route_sigma_m = *line.accuracy_m;
+  return params;
+}
+
+std::string routeAccuracyNote(const io::RunParameters& params, const io::RouteLine& line) {
+  if (!routeSaysItsAccuracy(params, line)) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "route: its %s field gives the line's own error, %g m (1 sigma), for "
+                "route_sigma_m (%g m without it; route_sigma_from_route=false keeps that)",
+                io::kRouteAccuracyField, *line.accuracy_m, params.engine.tight.route_sigma_m);
+  return text;
+}
+
 }  // namespace ommgps::pipeline

@@ -30,8 +30,9 @@ Vec2 leftAt(const geo::Polyline& v, std::size_t k) {
 }  // namespace
 
 io::RouteLine publishedRoute(const io::RouteLine& centre, const TripGeometry& g, Rng rng) {
-  if (!(g.published_error_m > 0.0) || centre.vertices.size() < 2) return centre;
   io::RouteLine out = centre;
+  out.accuracy_m = std::max(0.0, g.published_error_m);  // what its publisher states
+  if (!(g.published_error_m > 0.0) || centre.vertices.size() < 2) return out;
   out.vertices = densified(centre.vertices);
   geo::Polyline& v = out.vertices;
   const std::vector<Vec2> left = [&] {

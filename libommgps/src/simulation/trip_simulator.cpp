@@ -56,11 +56,13 @@ io::HeightGrid heightGrid(const TripGeometry& g, const io::RouteLine& route,
 
 void writeRoute(const std::filesystem::path& path, const io::RouteLine& route) {
   io::VectorWriter writer(path.string(), route.crs);
-  const int layer =
-      writer.addLayer("route", io::GeometryType::kLineString, {{"name", io::FieldType::kString}});
+  const int layer = writer.addLayer(
+      "route", io::GeometryType::kLineString,
+      {{"name", io::FieldType::kString}, {io::kRouteAccuracyField, io::FieldType::kReal}});
   std::vector<Vec3> points;
   for (const Vec2& v : route.vertices) points.emplace_back(v.x(), v.y(), 0.0);
-  writer.addLine(layer, points, {std::string("simulated bus route")});
+  writer.addLine(layer, points,
+                 {std::string("simulated bus route"), route.accuracy_m.value_or(0.0)});
   writer.commit();
 }
 

@@ -1,6 +1,10 @@
 // Route lines from OGR layers: travel order, CRS rules and every bad case named.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+#include <vector>
+
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/geo/crs_transform.hpp"
 #include "ommgps/io/route_source.hpp"
@@ -122,4 +126,34 @@ TEST(RouteSource, BadInputIsNamed) {
   expectRefused(data("two-part-route.geojson"), bad_crs, "EPSG:999999");
   bad_crs.crs = "EPSG:4326";
   expectRefused(data("two-part-route.geojson"), bad_crs, "is not a projected CRS");
+}
+
+// A GeoJSON route of straight features in EPSG:27700, each with the accuracy_m given
+// ("null" for none), written to a scratch file.
+static std::string routeWithAccuracies(const std::string& name,
+                                       const std::vector<std::string>& values) {
+  const auto path = (test::scratchDir("route-accuracy") / (name + ".geojson")).string();
+  std::ofstream out(path);
+  out << R"({"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"EPSG:27700"}},)"
+      << R"("features":[)";
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const double y = 100.0 * static_cast<double>(k);
+    out << (k ? "," : "") << R"({"type":"Feature","properties":{"accuracy_m":)" << values[k]
+        << R"(},"geometry":{"type":"LineString","coordinates":[[0,)" << y << "],[0," << y + 100
+        << "]]}}";
+  }
+  out << "]}";
+  return path;
+}
+
+TEST(RouteSource, TheLineStatesItsOwnErrorInAccuracyM) {
+  EXPECT_EQ(readRouteLine(routeWithAccuracies("three", {"1.5", "null", "3"}), {}).accuracy_m,
+            3.0);  // the largest: the line is as good as its worst part
+  EXPECT_EQ(readRouteLine(routeWithAccuracies("exact", {"0"}), {}).accuracy_m, 0.0);
+  EXPECT_FALSE(readRouteLine(routeWithAccuracies("unset", {"null"}), {}).accuracy_m);
+  EXPECT_FALSE(readRouteLine(data("two-part-route.geojson"), {}).accuracy_m);
+  const std::string bad = routeWithAccuracies("negative", {"1", "-1"});
+  EXPECT_EQ(refusal(bad, {}), "feature 1 of " + bad +
+                                  " layer 'negative': has accuracy_m -1: expected the line's own "
+                                  "error in metres, 0 or more");
 }

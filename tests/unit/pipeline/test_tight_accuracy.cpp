@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -84,16 +85,19 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   const auto& o = run.options;
   const auto& causal = *report.ommgps.truth;
   const auto& smoothed = *report.postprocessed.truth;
-  // Measured: smoothed 0.41 m mean, causal 0.51 m, every epoch; 100 % within bound95_m
-  // (the default 2 m route error across the line, which the simulated route has not; told
-  // the line is exact, below, 93.6 %).
+  // Measured: smoothed 0.41 m mean, causal 0.65 m, every epoch; 93.6 % within bound95_m,
+  // causal and smoothed: the route file states its line's error (accuracy_m, 0 m), which
+  // stands for route_sigma_m, so the bound is the filter's own (below, the same line
+  // unstated: 100 %).
   EXPECT_LT(smoothed.total.mean, 0.75);
   EXPECT_LT(causal.total.mean, 1.2);
   EXPECT_GE(smoothed.matched, 0.99 * report.epochs.total);
-  EXPECT_GT(smoothed.within_bound95, 0.90);
-  EXPECT_GT(report.ommgps.truth->within_bound95, 0.90);
+  for (const double within : {causal.within_bound95, smoothed.within_bound95}) {
+    EXPECT_GE(within, 0.90);
+    EXPECT_LE(within, 0.99);
+  }
   ASSERT_TRUE(report.raw_error_estimate);
-  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.3);  // measured 0.11 m
+  EXPECT_LT(report.raw_error_estimate->median_abs_diff_m, 0.3);  // measured 0.12 m
 
   // The odometer scale against the simulator's own, over the second half (the first is
   // the run-in): measured 0.21 %.
@@ -114,21 +118,37 @@ TEST(TightAccuracy, SampleCanyonTripAgainstTheSimulatorsTruth) {
   EXPECT_LT(sum / (errors.size() - errors.size() / 2), 0.005);
 }
 
-// Told that its line is exact (route_sigma_m=0), the bound is the filter's own with the
-// code's measured long-run error level, which in the simulator is a sixteenth of smartLoc's
-// against the same model: 93.6 % causal and 93.6 % smoothed within bound95_m on seed 1
-// (90.9-98.6 % over seeds 1-8). While the bound took the code's errors to last a fixed 9 s,
-// as smartLoc's do, it held 100 % of every seed's epochs.
-TEST(TightAccuracy, CanyonTripToldItsLineIsExact) {
-  const CanyonRun run =
-      runCanyon(1, test::scratchDir("tight-accuracy-canyon-exact"), 0.0, {"route_sigma_m=0"});
-  const auto& causal = *run.report.ommgps.truth;
-  const auto& smoothed = *run.report.postprocessed.truth;
-  EXPECT_LT(smoothed.total.mean, 0.6);  // measured 0.41 m
-  for (const double within : {causal.within_bound95, smoothed.within_bound95}) {
-    EXPECT_GE(within, 0.90);
-    EXPECT_LE(within, 0.99);
+// The smallest bound95_m of a positions table.
+double smallestBound(const fs::path& csv) {
+  io::CsvTable rows(csv.string());
+  const auto b = rows.require("bound95_m", "the 95 % bound");
+  double least = INFINITY;
+  while (rows.next()) {
+    if (!rows.field(b).empty()) least = std::min(least, rows.number(b));
   }
+  return least;
+}
+
+// The same line read as a map that does not state its error (route_sigma_from_route=false):
+// route_sigma_m's 2 m stay across it, so no epoch's bound is under 1.96 x 2 m, the 95 %
+// radius of that error alone, and every epoch is within (the pseudoranges in the canyon
+// cannot tell an exact line from one 2 m off). Where the file states 0 m, the filter's own
+// bound is under that at most epochs. The error code's long-run level in the simulator is
+// a sixteenth of smartLoc's against the same model: stated, 93.6 % causal and smoothed
+// within on seed 1 (90.9-98.6 % over seeds 1-8).
+TEST(TightAccuracy, CanyonTripOnALineThatDoesNotStateItsError) {
+  const fs::path stated = test::scratchDir("tight-accuracy-canyon-stated");
+  const fs::path unstated = test::scratchDir("tight-accuracy-canyon-unstated");
+  const CanyonRun run_stated = runCanyon(1, stated);
+  const CanyonRun run = runCanyon(1, unstated, 0.0, {"route_sigma_from_route=false"});
+  EXPECT_GE(smallestBound(unstated / "tight.csv"), 2.0 * 1.959963);
+  EXPECT_GE(smallestBound(unstated / "tight-postprocessed.csv"), 2.0 * 1.959963);
+  EXPECT_LT(smallestBound(stated / "tight.csv"), 1.0);
+  EXPECT_EQ(run.report.ommgps.truth->within_bound95, 1.0);
+  EXPECT_EQ(run.report.postprocessed.truth->within_bound95, 1.0);
+  // The positions hardly depend on it: measured 0.41 m smoothed on both.
+  EXPECT_NEAR(run.report.postprocessed.truth->total.mean,
+              run_stated.report.postprocessed.truth->total.mean, 0.1);
 }
 
 // The trip's own single point fixes (GPS alone, validated, as `ommgps spp` gives them) as
@@ -158,7 +178,8 @@ TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
       return true;
     });
   }
-  const io::RunParameters params = tight();
+  // The line as a map that does not state its error, as an agency's GTFS shape.
+  const io::RunParameters params = tight({"route_sigma_from_route=false"});
   const pipeline::TripSetup setup(canyonSetup(dir), params.engine.route);
   pipeline::TripRunOptions o = run.options;
   o.streams.observations.clear();
@@ -183,7 +204,7 @@ TEST(TightAccuracy, CanyonTripFromItsSinglePointFixes) {
 // voted out for five minutes and the smoothed mean was 3.8 m.
 TEST(TightAccuracy, CanyonTripThroughAReceiverClockJump) {
   const CanyonRun run = runCanyon(7, test::scratchDir("tight-accuracy-canyon-7"));
-  // Measured: smoothed 0.93 m, causal 0.87 m (0.61 and 0.70 m told the line is exact).
+  // Measured: smoothed 0.61 m, causal 0.70 m (0.93 and 0.87 m on the line unstated).
   EXPECT_LT(run.report.postprocessed.truth->total.mean, 1.0);
   EXPECT_LT(run.report.ommgps.truth->total.mean, 1.25);
   EXPECT_GE(run.report.postprocessed.truth->matched, 0.99 * run.report.epochs.total);

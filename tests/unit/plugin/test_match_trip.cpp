@@ -25,6 +25,7 @@
 
 #include <QEventLoop>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
@@ -88,9 +89,10 @@ class MatchTripTest : public ::testing::Test {
   }
 
   static Direct runDirect(const ommgps::io::RunParameters& params,
-                          ommgps::pipeline::TripStreams streams, bool with_odometer = true) {
+                          ommgps::pipeline::TripStreams streams, bool with_odometer = true,
+                          const fs::path& route = kRoute) {
     ommgps::pipeline::TripSetupOptions so;
-    so.route = kRoute.string();
+    so.route = route.string();
     so.dtm = (*trip_ / Files::kDtm).string();
     so.navigation = {(*trip_ / Files::kNavigation).string()};
     const ommgps::pipeline::TripSetup setup(so, params.engine.route);
@@ -110,10 +112,10 @@ class MatchTripTest : public ::testing::Test {
     return d;
   }
   static Direct runDirectRinex(const ommgps::io::RunParameters& params = {},
-                               bool with_odometer = true) {
+                               bool with_odometer = true, const fs::path& route = kRoute) {
     ommgps::pipeline::TripStreams s;
     s.observations = (*trip_ / Files::kObservations).string();
-    return runDirect(params, s, with_odometer);
+    return runDirect(params, s, with_odometer, route);
   }
 
   static fs::path* trip_;
@@ -206,6 +208,35 @@ TEST_F(MatchTripTest, WritesWhatRunTripComputesEpochByEpoch) {
   }
   EXPECT_GT(got.size(), 5);
   EXPECT_EQ(got, expected);
+}
+
+// The simulator's route layer states its line's error (accuracy_m, 0 m): read from the QGIS
+// layer, it stands for route_sigma_m as where OGR reads the file, so the positions are
+// runTrip's on that file, and the report says so.
+TEST_F(MatchTripTest, TheRouteLayersStatedErrorStandsForRouteSigma) {
+  auto p = rinexParameters();
+  p["INPUT"] = file(Files::kRoute);
+  const auto run = runAlgorithm("matchtrip", p);
+  ASSERT_TRUE(run.ok) << run.errors.toStdString();
+  const fs::path route = *trip_ / Files::kRoute;
+  expectSamePositions(features(run.outputs["OUTPUT"]), runDirectRinex({}, true, route));
+  QFile report(run.outputs["REPORT"].toString());
+  ASSERT_TRUE(report.open(QIODevice::ReadOnly));
+  const QJsonArray notes = QJsonDocument::fromJson(report.readAll()).object()["notes"].toArray();
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const QJsonValue& n) {
+    return n.toString().startsWith("route: its accuracy_m field gives the line's own error, 0 m");
+  })) << QJsonDocument(notes).toJson().toStdString();
+  // Unread, the line's 2 m move them: the comparison above can tell.
+  ommgps::io::RunParameters unread;
+  ommgps::io::ParameterRegistry().set(unread, "route_sigma_from_route", "false");
+  const Direct other = runDirectRinex(unread, true, route);
+  const Direct stated = runDirectRinex({}, true, route);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < std::min(other.epochs.size(), stated.epochs.size()); ++i) {
+    const auto &a = other.epochs[i].position, &b = stated.epochs[i].position;
+    if (a && b) largest = std::max(largest, (a->point - b->point).norm());
+  }
+  EXPECT_GT(largest, 0.01);
 }
 
 // A criterion of the paper's loop, and the estimator choice itself, set by their Processing

@@ -51,15 +51,18 @@ TEST(Random, NormalDeviatesHaveUnitMoments) {
 // vertices' y is that error. Its RMS is 2 m within the sampling error of about 50
 // independent stretches (25 %), and its correlation 200 m on is 1/e (0.37) within 0.15; the
 // line still runs from the centre-line's first x to its last. With no error the line is the
-// centre-line itself.
+// centre-line itself. Either way the line states its sigma as its accuracy_m.
 TEST(PublishedRoute, LateralErrorHasItsSigmaAndCorrelationLength) {
   io::RouteLine centre;
   centre.vertices = {{0.0, 0.0}, {20000.0, 0.0}};
   TripGeometry g;
   EXPECT_EQ(publishedRoute(centre, g, Rng(5)).vertices, centre.vertices);
+  EXPECT_EQ(publishedRoute(centre, g, Rng(5)).accuracy_m, 0.0);
   g.published_error_m = 2.0;
   g.published_error_length_m = 200.0;
-  const geo::Polyline v = publishedRoute(centre, g, Rng(5)).vertices;
+  const io::RouteLine published = publishedRoute(centre, g, Rng(5));
+  EXPECT_EQ(published.accuracy_m, 2.0);  // as its publisher states it
+  const geo::Polyline& v = published.vertices;
   ASSERT_EQ(v.size(), 4001u);  // every 5 m
   EXPECT_DOUBLE_EQ(v.front().x(), 0.0);
   EXPECT_DOUBLE_EQ(v.back().x(), 20000.0);

@@ -150,6 +150,7 @@ TEST(TripSimulator, FilesReadBackThroughTheProjectReaders) {
   const auto route = io::readRouteLine((dir / TripFiles::kRoute).string(), {});
   ASSERT_EQ(route.vertices.size(), shortRoute().vertices.size());
   EXPECT_NEAR((route.vertices.back() - shortRoute().vertices.back()).norm(), 0.0, 1e-6);
+  EXPECT_EQ(route.accuracy_m, 0.0);  // the file states its line is exact: it is the path's
 }
 
 // A written trip read back epoch by epoch: the observations beside the true antenna.

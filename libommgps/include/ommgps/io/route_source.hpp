@@ -2,6 +2,7 @@
 // Reading the route centre-line: a line layer of any vector format OGR reads, or a GTFS
 // shape (gtfs_shapes.hpp), brought into one projected CRS in travel order.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,18 @@ struct RouteLine {
   std::string shape_id;     // GTFS: the shape read (the feed's only one where none was named)
   std::vector<std::string> notes;  // CRS picked, parts reversed, gaps bridged: tell the user
   double max_gap_m = 0.0;          // largest gap bridged between parts
+  // m, 1 sigma as route_sigma_m: the error of the line itself as the layer declares it, the
+  // largest of its features' accuracy_m field (kRouteAccuracyField) where any has one, as a
+  // surveyed line's metadata gives it; none: the line does not say (GTFS, most maps).
+  std::optional<double> accuracy_m;
 };
+
+inline constexpr const char* kRouteAccuracyField = "accuracy_m";
+
+// Takes one feature's accuracy_m into `accuracy_m`: the larger of it and what is there.
+// Throws InputError naming `feature` for a value that is not a distance (negative, NaN,
+// infinite).
+void addRouteAccuracy(std::optional<double>& accuracy_m, double value, const std::string& feature);
 
 // Throws InputError naming the file, layer and feature for: an unreadable file, an unknown
 // layer (listing those there are), no features, a non-line geometry, an empty line, a layer

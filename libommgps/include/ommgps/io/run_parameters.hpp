@@ -27,6 +27,10 @@ struct RunParameters {
   // m; a route farther than this from the receiver's first fix is a warning naming the
   // distance (issue 15: a wrong route or observation file otherwise fails in silence) [R]
   double first_fix_max_route_distance_m = 1000.0;
+  // A route layer's own accuracy_m (io::RouteLine::accuracy_m), where it has one, stands for
+  // engine.tight.route_sigma_m: the line's error is a property of the line's data, as a
+  // surveyed line's metadata states it. False: route_sigma_m whatever the route says.
+  bool route_sigma_from_route = true;
 };
 
 struct ParameterInfo {

@@ -14,6 +14,7 @@
 #include "ommgps/geo/terrain.hpp"
 #include "ommgps/gnss/navigation_store.hpp"
 #include "ommgps/io/route_source.hpp"
+#include "ommgps/io/run_parameters.hpp"
 
 namespace ommgps::pipeline {
 
@@ -66,5 +67,10 @@ class TripSetup {
   std::vector<std::string> navigation_files_;
   std::vector<std::string> notes_;
 };
+
+// The parameters a trip on `line` runs with: route_sigma_m its own accuracy_m where it has
+// one and route_sigma_from_route is on; and the note that says so, empty where it does not.
+io::RunParameters withRouteAccuracy(io::RunParameters params, const io::RouteLine& line);
+std::string routeAccuracyNote(const io::RunParameters& params, const io::RouteLine& line);
 
 }  // namespace ommgps::pipeline

@@ -14,7 +14,8 @@ namespace ommgps::sim {
 // m, at most this far apart the published line's vertices carry their own lateral error.
 inline constexpr double kPublishedVertexSpacing_m = 5.0;
 
-// The centre-line itself where published_error_m is 0.
+// The centre-line itself where published_error_m is 0. Its accuracy_m is published_error_m,
+// the line's error as its publisher states it (the route file's accuracy_m field).
 io::RouteLine publishedRoute(const io::RouteLine& centre, const TripGeometry& g, Rng rng);
 
 }  // namespace ommgps::sim
