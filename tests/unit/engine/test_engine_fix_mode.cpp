@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "ommgps/core/input_error.hpp"
 #include "ommgps/engine/paper/ommgps_engine.hpp"
@@ -64,6 +65,15 @@ TripRun run(const Trip& trip, double seconds, const std::function<Vec2(double)>&
 
 Vec2 none(double) {
   return Vec2::Zero();
+}
+
+// The tight estimator on the trip's route, with its parameters as `tune` sets them.
+engine::TightEstimator tightOn(const Trip& trip,
+                               const std::function<void(engine::TightParameters&)>& tune) {
+  engine::EngineParameters params;
+  params.estimator = engine::EstimatorKind::tight;
+  tune(params.tight);
+  return engine::TightEstimator({trip.centreline, trip.route, trip.frames}, params, {});
 }
 
 }  // namespace
@@ -231,10 +241,7 @@ TEST(TightFixMode, TheSmoothedTrackDoesNotWalkBackPastAFixOffTheRoute) {
 // fix on the route starts the filter again where the bus is.
 TEST(TightFixMode, OffTheRouteTheCoastingPositionIsLostThenFoundAgain) {
   const Trip trip;
-  engine::EngineParameters params;
-  params.estimator = engine::EstimatorKind::tight;
-  params.tight.reacquire_window_m = 100.0;
-  engine::TightEstimator tight({trip.centreline, trip.route, trip.frames}, params, {});
+  engine::TightEstimator tight = tightOn(trip, [](auto& p) { p.reacquire_window_m = 100.0; });
   std::vector<engine::EpochSolution> out;
   for (double t = 0.0; t <= 90.0; t += 1.0) {
     const bool detour = t >= 10.0 && t < 50.0;
@@ -261,4 +268,27 @@ TEST(TightFixMode, OffTheRouteTheCoastingPositionIsLostThenFoundAgain) {
   EXPECT_EQ(out[50].source, engine::PositionSource::gps);
   EXPECT_LT((out[50].position->point - trip.truth(50.0)).norm(), 10.0);
   EXPECT_LT((out.back().position->point - trip.truth(90.0)).norm(), 10.0);
+}
+
+// A fix every 10 s and an odometer that slips 80 m ahead at 30 s (a wheel spun on ice): the
+// state, sure of the odometer, votes the fixes out. Once three of them have been voted out
+// over longer than their errors last (fix_correlation_s, 15 s here), they are independent
+// witnesses against it, and the filter restarts at the latest: the fixes of 30, 40 and 50 s,
+// 20 s from first to last, move it at 50 s (measured: 86-92 m off before, at most 6.7 m after,
+// while the odometer scale is learnt again; 77-92 m on to the end without the rule).
+TEST(TightFixMode, FixesThatOutvoteTheStateForLongerThanTheirErrorsLastMoveIt) {
+  const Trip trip;
+  engine::TightEstimator tight = tightOn(trip, [](auto& p) { p.fix_correlation_s = 15.0; });
+  std::vector<double> errors;
+  for (double t = 0.0; t <= 110.0; t += 1.0) {
+    const gnss::PositionFix f = trip.fix(t);
+    engine::EpochInput in;
+    in.time = f.time;
+    if (std::fmod(t, 10.0) == 0.0) in.fix = &f;
+    in.odometer_m = kOdoScale * (kSpeed * t + (t >= 30.0 ? 80.0 : 0.0));
+    const engine::EpochSolution e = tight.push(in);
+    errors.push_back(e.position ? (e.position->point - trip.truth(t)).norm() : NAN);
+  }
+  for (int t = 30; t < 50; ++t) EXPECT_GT(errors[t], 80.0) << t;  // the fixes voted out
+  for (int t = 50; t <= 110; ++t) EXPECT_LT(errors[t], 10.0) << t;
 }

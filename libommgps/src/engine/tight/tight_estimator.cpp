@@ -115,6 +115,8 @@ struct TightEstimator::State {
   std::optional<double> prev_odometer;
   bool prev_observed = false;  // the last epoch had observations: the clones take its state
   int inconsistent = 0;        // GNSS epochs in a row with fewer than 2 agreeing pseudoranges
+  std::optional<GpsTime> first_outvoted;  // the first of the fixes voted out in a row
+  int outvoted_fixes = 0;
 
   EpochSolution push(const EpochInput& in);
 
@@ -139,6 +141,8 @@ struct TightEstimator::State {
              EpochSolution& out);
   bool clockJumped(const Eigen::VectorXd& profiled) const;
   void watchConsistency(const UpdateResult& r);
+  bool outvoted(bool used, const GpsTime& t);
+  void moveTo(double s, double var);
   void reacquire(std::optional<double> dd, double dt, const Measured& m, double correlation);
   void describe(EpochSolution& out, int nsat_used) const;
   // along_var: the chainage variance the bound reads (m^2).
@@ -335,6 +339,7 @@ int TightEstimator::State::update(const Measured& m, double correlation, double 
         at_fix, error_factor);
     level.nextEpoch(out.time);
     level.add(kFixLevelSource, r.residual[0], sigma, r.weight[0], r.leverage[0]);
+    if (outvoted(r.used[0], out.time)) moveTo(s_meas, sigma * sigma);
     return r.used[0] ? 1 : 0;
   }
   if (!m.ranges) return 0;
@@ -402,15 +407,35 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
   const Gaussian& g = filter.state();
   const double far = 3.0 * std::sqrt(g.P(kChainage, kChainage)) + tp.init_peak_window_m;
   if (std::fabs(peak.mean - g.x[kChainage]) > far) {
-    Gaussian moved = g;
-    moved.x[kChainage] = peak.mean;
-    restartElement(moved, kChainage, std::max(peak.sigma * peak.sigma, 1.0));
-    filter.reset(moved);
-    ranges->dropCarrierSteps();
-    smoother.flush();
+    moveTo(peak.mean, std::max(peak.sigma * peak.sigma, 1.0));
   }
   search.reset();
   inconsistent = 0;
+}
+
+// Lost, with fixes: they have been voted out, at least two of them, for longer than their
+// errors last (fix_correlation_s), so they are independent witnesses against the state.
+bool TightEstimator::State::outvoted(bool used, const GpsTime& t) {
+  if (used) {
+    first_outvoted.reset();
+    outvoted_fixes = 0;
+    return false;
+  }
+  if (!first_outvoted) first_outvoted = t;
+  return ++outvoted_fixes >= 3 && t - *first_outvoted > tp.fix_correlation_s;
+}
+
+// The filter restarted at chainage s of variance var, its other elements kept: a new
+// smoother chain, and no carrier step across the move.
+void TightEstimator::State::moveTo(double s, double var) {
+  Gaussian moved = filter.state();
+  moved.x[kChainage] = s;
+  restartElement(moved, kChainage, var);
+  filter.reset(moved);
+  if (ranges) ranges->dropCarrierSteps();
+  smoother.flush();
+  first_outvoted.reset();
+  outvoted_fixes = 0;
 }
 
 void TightEstimator::State::stop() {

@@ -58,6 +58,8 @@ struct TightParameters {
   // point fixes' errors are correlated over 19-45 s (1 + 2 sum of their autocorrelation),
   // 30 s in the median. At 1 s (each fix new) the filter followed a minute of fixes 20-40 m
   // ahead and its bound held 71-91 % of the epochs without an odometer; at 30 s, 94-99 %.
+  // Three fixes or more voted out in a row over longer than this outvote the state: the
+  // filter restarts its chainage at the latest.
   double fix_correlation_s = 30.0;
   RobustLoss robust_loss = RobustLoss::cauchy;
   double robust_c = 2.0;  // normalised residual scale of the loss
