@@ -33,21 +33,19 @@ geo::Polyline toPolyline(const QgsPolylineXY& line) {
   return out;
 }
 
-// Feature f's accuracy_m into `into`, the larger kept; a null is no value, text that is not
-// a number an InputError naming the feature.
+// Feature f's accuracy_m into `into`, the larger kept, by libommgps's rules; a null is no
+// value.
 void addAccuracy(const QgsFeature& f, int field, const QString& layer,
                  std::optional<double>& into) {
   const QVariant v = f.attribute(field);
   if (v.isNull()) return;
   const std::string feature =
       QStringLiteral("feature %1 of layer '%2'").arg(f.id()).arg(layer).toStdString();
-  bool ok = false;
-  const double value = v.toDouble(&ok);
-  if (!ok) {
-    throw InputError(feature, std::string("has ") + io::kRouteAccuracyField + " '" +
-                                  v.toString().toStdString() + "': expected metres");
+  if (v.type() == QVariant::String) {
+    io::addRouteAccuracyText(into, v.toString().toStdString(), feature);
+  } else {
+    io::addRouteAccuracy(into, v.toDouble(), feature);
   }
-  io::addRouteAccuracy(into, value, feature);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include <ogrsf_frmts.h>
@@ -94,8 +95,12 @@ SourceParts readLayer(const std::string& path, const RouteSourceOptions& o) {
     ++features;
     const std::string feature = "feature " + std::to_string(f->GetFID()) + " of " + s.label;
     addParts(f->GetGeometryRef(), feature, s.parts);
-    if (accuracy >= 0 && f->IsFieldSetAndNotNull(accuracy))
+    if (accuracy < 0 || !f->IsFieldSetAndNotNull(accuracy)) continue;
+    if (f->GetFieldDefnRef(accuracy)->GetType() == OFTString) {
+      addRouteAccuracyText(s.accuracy_m, f->GetFieldAsString(accuracy), feature);
+    } else {
       addRouteAccuracy(s.accuracy_m, f->GetFieldAsDouble(accuracy), feature);
+    }
   }
   if (features == 0) {
     throw InputError(s.label, o.where.empty() ? "has no features"
@@ -199,6 +204,17 @@ void addRouteAccuracy(std::optional<double>& accuracy_m, double value, const std
     throw InputError(feature, text.str());
   }
   accuracy_m = std::max(accuracy_m.value_or(0.0), value);
+}
+
+void addRouteAccuracyText(std::optional<double>& accuracy_m, const std::string& text,
+                          const std::string& feature) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') {
+    throw InputError(
+        feature, std::string("has ") + kRouteAccuracyField + " '" + text + "': expected metres");
+  }
+  addRouteAccuracy(accuracy_m, value, feature);
 }
 
 RouteLine readRouteLine(const std::string& path, const RouteSourceOptions& o) {

@@ -152,6 +152,11 @@ TEST(RouteSource, TheLineStatesItsOwnErrorInAccuracyM) {
   EXPECT_EQ(readRouteLine(routeWithAccuracies("exact", {"0"}), {}).accuracy_m, 0.0);
   EXPECT_FALSE(readRouteLine(routeWithAccuracies("unset", {"null"}), {}).accuracy_m);
   EXPECT_FALSE(readRouteLine(data("two-part-route.geojson"), {}).accuracy_m);
+  // Held as text, as a GeoJSON string: read as the number it is, or refused, never 0.
+  EXPECT_EQ(readRouteLine(routeWithAccuracies("text", {"\"0.5\""}), {}).accuracy_m, 0.5);
+  const std::string words = routeWithAccuracies("words", {"\"good\""});
+  EXPECT_EQ(refusal(words, {}),
+            "feature 0 of " + words + " layer 'words': has accuracy_m 'good': expected metres");
   const std::string bad = routeWithAccuracies("negative", {"1", "-1"});
   EXPECT_EQ(refusal(bad, {}), "feature 1 of " + bad +
                                   " layer 'negative': has accuracy_m -1: expected the line's own "

@@ -42,6 +42,10 @@ inline constexpr const char* kRouteAccuracyField = "accuracy_m";
 // Throws InputError naming `feature` for a value that is not a distance (negative, NaN,
 // infinite).
 void addRouteAccuracy(std::optional<double>& accuracy_m, double value, const std::string& feature);
+// The same for a value held as text (a GeoJSON string, a CSV column): the whole text must
+// be a number, else InputError naming `feature`.
+void addRouteAccuracyText(std::optional<double>& accuracy_m, const std::string& text,
+                          const std::string& feature);
 
 // Throws InputError naming the file, layer and feature for: an unreadable file, an unknown
 // layer (listing those there are), no features, a non-line geometry, an empty line, a layer
