@@ -62,7 +62,8 @@ void writeRoute(const std::filesystem::path& path, const io::RouteLine& route) {
   std::vector<Vec3> points;
   for (const Vec2& v : route.vertices) points.emplace_back(v.x(), v.y(), 0.0);
   writer.addLine(layer, points,
-                 {std::string("simulated bus route"), route.accuracy_m.value_or(0.0)});
+                 {std::string("simulated bus route"),
+                  route.accuracy_m ? io::FieldValue(*route.accuracy_m) : io::FieldValue()});
   writer.commit();
 }
 

@@ -413,7 +413,7 @@ void TightEstimator::State::reacquire(std::optional<double> dd, double dt, const
   inconsistent = 0;
 }
 
-// Lost, with fixes: they have been voted out, at least two of them, for longer than their
+// Lost, with fixes: they have been voted out, at least three of them, for longer than their
 // errors last (fix_correlation_s), so they are independent witnesses against the state.
 bool TightEstimator::State::outvoted(bool used, const GpsTime& t) {
   if (used) {
